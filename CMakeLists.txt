@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(SudoDEM VERSION 0.1.0 LANGUAGES CXX)
+
+# The plugin ABI: bump the major on any incompatible change of sdk/include.
+set(SUDODEM_ABI_MAJOR 1)
+set(SUDODEM_ABI_MINOR 0)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SUDODEM_WERROR "Treat warnings as errors" OFF)
+option(SUDODEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SUDODEM_BUILD_TESTS "Build the test suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_SOURCE_DIR}/sdk/cmake)
+include(SudoDEMWarnings)
+include(SudoDEMVersion)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+
+# Staged tree: everything runs from build/ without installing.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(SUDODEM_PLUGIN_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/sudodem/plugins)
+set(SUDODEM_PLUGIN_INSTALL_DIR lib/sudodem/plugins)
+
+include(SudoDEMPlugin)
+
+add_subdirectory(kernel)
+add_subdirectory(plugins)
+if(SUDODEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

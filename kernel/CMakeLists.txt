@@ -1,0 +1,30 @@
+add_library(sudodem_core SHARED
+  src/Abi.cpp src/AtomicFile.cpp src/ComponentFactory.cpp src/Diagnostics.cpp src/Dispatcher.cpp
+  src/Expression.cpp src/InteractionLoop.cpp src/JsonSchemaExport.cpp src/Kernel.cpp src/Log.cpp
+  src/PluginLoader.cpp src/Registry.cpp src/SceneLoader.cpp src/Sha256.cpp src/Simulation.cpp)
+add_library(SudoDEM::core ALIAS sudodem_core)
+set_target_properties(sudodem_core PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${SUDODEM_ABI_MAJOR} OUTPUT_NAME sudodem_core)
+target_include_directories(sudodem_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(sudodem_core
+  PUBLIC BOOST_DLL_USE_STD_FS
+  PRIVATE SUDODEM_KERNEL_VERSION="${PROJECT_VERSION}" SUDODEM_KERNEL_VCS_ID="${SUDODEM_VCS_ID}")
+target_link_libraries(sudodem_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PRIVATE spdlog::spdlog PkgConfig::MUPARSER ${CMAKE_DL_LIBS} sudodem_warnings)
+
+# Kernel-internal headers for the CLIs and tests (never for plugins).
+add_library(sudodem_kernel_internal INTERFACE)
+target_include_directories(sudodem_kernel_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sudodem_kernel_internal INTERFACE sudodem_core)
+
+add_executable(sudodem-run app/sudodem-run.cpp)
+target_link_libraries(sudodem-run PRIVATE sudodem_kernel_internal spdlog::spdlog CLI11::CLI11 sudodem_warnings)
+set_target_properties(sudodem-run PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+set_target_properties(sudodem_core PROPERTIES INSTALL_RPATH "$ORIGIN")
+
+install(TARGETS sudodem_core sudodem-run
+  LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/sdk/include/sudodem DESTINATION include)

@@ -1,0 +1,285 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// sudodem-run: load plugins, read a scene, run it.
+
+#include <omp.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "sudodem/Abi.hpp"
+#include "sudodem/Engine.hpp"
+#include "sudodem/kernel/AtomicFile.hpp"
+#include "sudodem/kernel/Diagnostics.hpp"
+#include "sudodem/kernel/JsonSchemaExport.hpp"
+#include "sudodem/kernel/Kernel.hpp"
+#include "sudodem/kernel/SceneLoader.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace sudodem;
+
+namespace {
+
+constexpr int kExitInput = 2;
+
+std::string num17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+std::string dumpFinal(const Scene& s) {
+  std::string out;
+  const auto& b = s.bodies;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    out += std::to_string(i);
+    for (int k = 0; k < 3; ++k) out += " " + num17(b.pos[i][k]);
+    for (int k = 0; k < 3; ++k) out += " " + num17(b.vel[i][k]);
+    const auto& q = b.ori[i];
+    out += " " + num17(q.w()) + " " + num17(q.x()) + " " + num17(q.y()) + " " + num17(q.z());
+    for (int k = 0; k < 3; ++k) out += " " + num17(b.angVel[i][k]);
+    out += "\n";
+  }
+  return out;
+}
+
+/// Applies --set /json/pointer=value to the document (value is JSON, else a string).
+void applySet(json& doc, const std::string& arg, const std::string& file) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos || arg.empty() || arg[0] != '/') {
+    throw InputError(file, "", "--set expects /json/pointer=value, not '" + arg + "'");
+  }
+  const std::string ptr = arg.substr(0, eq), text = arg.substr(eq + 1);
+  json value;
+  try {
+    value = json::parse(text);
+  } catch (const json::parse_error&) {
+    value = text;
+  }
+  try {
+    doc[json::json_pointer(ptr)] = value;
+  } catch (const json::exception& e) {
+    throw InputError(file, ptr, std::string("--set cannot write here: ") + e.what());
+  }
+}
+
+std::string humanRate(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3g", v);
+  return buf;
+}
+
+void printTiming(const Simulation& sim, double wall) {
+  std::printf("%-4s %-28s %10s %12s %10s %6s\n", "#", "engine", "runs", "total [s]", "per step", "share");
+  double sum = 0;
+  for (double t : sim.engineSeconds) sum += t;
+  const double steps = std::max<long long>(1, sim.scene.iter);
+  for (std::size_t i = 0; i < sim.scene.engines.size(); ++i) {
+    const auto& e = *sim.scene.engines[i];
+    std::string name = e.typeName + (e.label.empty() ? "" : " (" + e.label + ")");
+    std::printf("%-4zu %-28s %10lld %12.4f %8.2fus %5.1f%%\n", i, name.c_str(), sim.engineRuns[i], sim.engineSeconds[i],
+                1e6 * sim.engineSeconds[i] / steps, sum > 0 ? 100.0 * sim.engineSeconds[i] / sum : 0.0);
+  }
+  std::printf("     %-28s %10s %12.4f (engines), %.4f (wall)\n", "total", "", sum, wall);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sudodem-run: run a SudoDEM-NG scene (discrete element method for non-spherical particles)"};
+  app.set_version_flag("--version", std::string("sudodem-run ") + kernelVersion() + " (" + kernelVcsId() +
+                                        ", plugin ABI " + std::to_string(kernelAbiMajor()) + "." +
+                                        std::to_string(kernelAbiMinor()) + ")");
+  std::string sceneArg, outDir, dumpFile, describe;
+  std::string listKind;
+  int threads = 1;
+  long long iterations = -1;
+  std::vector<std::string> sets, pluginPaths;
+  bool check = false, schema = false, dispatch = false, plugins = false, timing = false, quiet = false;
+  int verbose = 0;
+  app.add_option("scene", sceneArg, "scene file (JSON)");
+  app.add_option("--out", outDir, "output directory (default out/<scene-stem>/)");
+  app.add_option("--threads", threads, "OpenMP threads (results are identical for any count)")->check(CLI::Range(1, 1024));
+  app.add_option("--iterations", iterations, "run this many steps instead of the scene's 'run'")->check(CLI::NonNegativeNumber);
+  app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)");
+  app.add_flag("--check", check, "validate the scene (and its dispatch tables) without running it");
+  auto* listOpt = app.add_option("--list", listKind, "list registered components (optionally of one kind)")->expected(0, 1);
+  app.add_option("--describe", describe, "describe a component type and its parameters");
+  app.add_flag("--schema", schema, "print the JSON Schema of scenes with every registered component");
+  app.add_flag("--dispatch", dispatch, "print the functors the dispatch tables picked for the scene");
+  app.add_flag("--plugins", plugins, "list loaded plugins with name, version, VCS id and file");
+  app.add_option("--plugin-path", pluginPaths, "directory searched first for plugins (repeatable)");
+  app.add_option("--dump-final", dumpFile, "write the final state: id pos vel ori angVel per body, 17 digits");
+  app.add_flag("--timing", timing, "report the time spent in each engine");
+  app.add_flag("-v,--verbose", verbose, "more log output (repeat for debug)");
+  app.add_flag("-q,--quiet", quiet, "only errors");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitInput;
+  }
+
+  auto logger = spdlog::stderr_color_mt("sudodem");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%^%l%$: %v");
+  spdlog::set_level(quiet ? spdlog::level::err
+                          : (verbose >= 2 ? spdlog::level::trace : (verbose == 1 ? spdlog::level::debug : spdlog::level::info)));
+
+  try {
+    Kernel kernel;
+    std::vector<fs::path> explicitDirs(pluginPaths.begin(), pluginPaths.end());
+    for (const auto& d : explicitDirs) {
+      if (!fs::is_directory(d)) throw InputError("--plugin-path", "", "'" + d.string() + "' is not a directory");
+    }
+
+    // The scene may restrict which plugins load, so read it first.
+    json doc;
+    const bool haveScene = !sceneArg.empty();
+    if (haveScene) {
+      doc = SceneLoader::readFile(sceneArg);
+      for (const auto& s : sets) applySet(doc, s, sceneArg);
+    }
+    std::set<std::string> only;
+    if (haveScene && doc.is_object() && doc.contains("plugins") && doc["plugins"].is_array()) {
+      for (const auto& p : doc["plugins"]) {
+        if (p.is_string()) only.insert(p.get<std::string>());
+      }
+    }
+    kernel.loadPlugins(Kernel::pluginSearchPath(explicitDirs), only);
+
+    if (plugins) {
+      std::printf("%-16s %-10s %-20s %s\n", "plugin", "version", "vcs id", "file");
+      std::printf("%-16s %-10s %-20s %s\n", "core", kernelVersion(), kernelVcsId(), "(kernel)");
+      for (const auto& r : kernel.plugins().loaded()) {
+        std::printf("%-16s %-10s %-20s %s\n", r.name.c_str(), r.version.c_str(), r.vcsId.c_str(), r.file.c_str());
+        std::printf("%-16s   %s\n", "", r.description.c_str());
+      }
+    }
+    if (listOpt->count() > 0) {
+      std::vector<Kind> kinds = {Kind::Shape,       Kind::Material,    Kind::BoundFunctor, Kind::GeomFunctor,
+                                 Kind::PhysFunctor, Kind::LawFunctor, Kind::Engine,       Kind::Generator};
+      if (!listKind.empty()) {
+        std::vector<std::string> names;
+        std::vector<Kind> match;
+        for (Kind k : kinds) {
+          names.push_back(kindName(k));
+          if (editDistance(kindName(k), listKind) == 0) match.push_back(k);
+        }
+        if (match.empty()) {
+          std::string msg = "unknown component kind '" + listKind + "';" + didYouMean(listKind, names);
+          if (msg.back() == ';') msg.pop_back();
+          throw InputError("--list", "", msg + " (kinds: " + joinNames(names) + ")");
+        }
+        kinds = match;
+      }
+      for (Kind k : kinds) {
+        for (const TypeInfo* t : kernel.registry().ofKind(k)) {
+          std::string first = t->doc.substr(0, t->doc.find('.'));
+          std::printf("%-13s %-44s %-14s %s\n", kindName(k), t->name.c_str(), t->plugin.c_str(), first.c_str());
+        }
+      }
+    }
+    if (!describe.empty()) {
+      const TypeInfo* t = kernel.registry().find(describe);
+      if (t == nullptr) {
+        std::vector<std::string> names;
+        for (const auto& [n, ti] : kernel.registry().all()) names.push_back(n);
+        std::string msg = "unknown type '" + describe + "';" + didYouMean(describe, names);
+        if (msg.back() == ';') msg.pop_back();
+        throw InputError("--describe", "", msg + " (sudodem-run --list shows every type)");
+      }
+      std::fputs(describeType(*t).c_str(), stdout);
+    }
+    if (schema) std::printf("%s\n", sceneJsonSchema(kernel.registry()).dump(2).c_str());
+    if (!haveScene) {
+      if (plugins || listOpt->count() > 0 || !describe.empty() || schema) return 0;
+      std::fputs(app.help().c_str(), stderr);
+      return kExitInput;
+    }
+
+    auto sim = kernel.loadScene(doc, sceneArg);
+    sim->scene.threads = threads;
+    sim->timing = timing;
+    omp_set_dynamic(0);
+    omp_set_num_threads(threads);
+    if (iterations >= 0) {
+      sim->limit.iterations = iterations;
+      sim->limit.time = -1;
+    }
+    if (dispatch) std::fputs(sim->dispatcher.describe(sim->scene).c_str(), stdout);
+    if (check) {
+      if (!quiet) std::printf("%s: OK (%zu bodies, %zu materials, %zu engines)\n", sceneArg.c_str(), sim->scene.bodies.size(),
+                              sim->scene.materials.size(), sim->scene.engines.size());
+      return 0;
+    }
+    if (dispatch) return 0;
+
+    fs::path out = outDir.empty() ? fs::path("out") / fs::path(sceneArg).stem() : fs::path(outDir);
+    {
+      std::error_code ec;
+      fs::create_directories(out, ec);
+      if (ec || !fs::is_directory(out)) {
+        throw InputError("--out", "", "cannot create the output directory '" + out.string() + "': " +
+                                          (ec ? ec.message() : "not a directory"));
+      }
+      if (::access(out.c_str(), W_OK) != 0) {
+        throw InputError("--out", "", "the output directory '" + out.string() + "' is not writable");
+      }
+    }
+    sim->scene.outputDir = out;
+    try {
+      sim->setup();
+    } catch (const InputError& e) {
+      std::vector<Problem> ps = e.problems();
+      for (auto& p : ps) p.file = sceneArg;
+      throw InputError(ps);
+    }
+    writeFileAtomically(out / "provenance.json", kernel.provenance(*sim).dump(2) + "\n");
+
+    const bool tty = !quiet && ::isatty(STDERR_FILENO);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto lastPrint = t0;
+    Simulation::Progress progress;
+    if (tty) {
+      progress = [&](const Simulation& s, long long done, long long total) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastPrint < std::chrono::milliseconds(250) && done != total) return;
+        lastPrint = now;
+        const double el = std::chrono::duration<double>(now - t0).count();
+        const double rate = el > 0 ? static_cast<double>(done) / el : 0;
+        const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0;
+        std::fprintf(stderr, "\rstep %lld/%lld (%5.1f%%)  %s steps/s  ETA %.0f s   ", s.scene.iter, total,
+                     total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0,
+                     humanRate(rate).c_str(), eta);
+        if (done == total) std::fputc('\n', stderr);
+      };
+    }
+    const long long steps = sim->run(progress);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    sim->finish();
+    if (!dumpFile.empty()) writeFileAtomically(dumpFile, dumpFinal(sim->scene));
+    const auto particles = sim->movableBodies();
+    if (!quiet) {
+      std::printf("%s: %lld steps, %zu particles, %.3f s, %s particle-steps/s (%d thread%s)\n", sceneArg.c_str(), steps,
+                  particles, wall, humanRate(wall > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / wall : 0).c_str(),
+                  threads, threads == 1 ? "" : "s");
+    }
+    if (timing) printTiming(*sim, wall);
+    return 0;
+  } catch (const InputError& e) {
+    for (const auto& p : e.problems()) std::fprintf(stderr, "%s\n", p.format().c_str());
+    return kExitInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sudodem/Component.hpp"
+#include "sudodem/kernel/Diagnostics.hpp"
+#include "sudodem/kernel/Expression.hpp"
+#include "sudodem/kernel/Registry.hpp"
+
+namespace sudodem {
+
+/// Validates component specifications against their schemas and builds them. Every problem
+/// goes into the Diagnostics (with its JSON pointer); building continues so that the user
+/// sees all problems in one run.
+class ComponentFactory {
+ public:
+  ComponentFactory(const Registry& registry, Diagnostics& diag, Expression& expr, int dimension = 3)
+      : registry_(registry), diag_(diag), expr_(expr), dimension_(dimension) {}
+
+  /// `spec` is {"type": "Name", ...params} or just "Name". Returns null on error.
+  /// `filled`, if given, receives the specification with every default filled in.
+  std::shared_ptr<Component> build(Kind kind, const nlohmann::json& spec, const std::string& pointer,
+                                   nlohmann::json* filled = nullptr);
+
+  /// Validates `obj` against the schema of `type`, filling defaults and evaluating
+  /// expressions. Keys in `extraKeys` are allowed and ignored.
+  std::optional<Params> validate(const TypeInfo& type, const nlohmann::json& obj, const std::string& pointer,
+                                 const std::set<std::string>& extraKeys = {});
+
+  /// A number or an expression string; records a problem and returns nullopt otherwise.
+  std::optional<double> number(const nlohmann::json& v, const std::string& pointer, const std::string& what);
+  std::optional<long long> integer(const nlohmann::json& v, const std::string& pointer, const std::string& what);
+  std::optional<std::vector<double>> numbers(const nlohmann::json& v, const std::string& pointer, std::size_t n,
+                                             const std::string& what);
+
+  /// Every functor built so far, by kind, in scene order (the dispatch tables are built from them).
+  const std::vector<std::shared_ptr<Component>>& builtOfKind(Kind k) const;
+
+  /// Looks up a type of the given kind; reports unknown or wrong-kind names.
+  const TypeInfo* lookup(Kind kind, const std::string& name, const std::string& pointer);
+
+  std::vector<std::string> lookupNames(Kind kind) const { return registry_.namesOfKind(kind); }
+  Diagnostics& diagnostics() { return diag_; }
+  Expression& expression() { return expr_; }
+  int dimension() const { return dimension_; }
+  void setDimension(int d) { dimension_ = d; }
+
+ private:
+  std::optional<nlohmann::json> checkValue(const ParamSpec& spec, const nlohmann::json& v, const std::string& pointer,
+                                           Params& params);
+  const Registry& registry_;
+  Diagnostics& diag_;
+  Expression& expr_;
+  int dimension_;
+  std::map<Kind, std::vector<std::shared_ptr<Component>>> built_;
+};
+
+/// JSON type name for messages ("a string", "an array").
+std::string jsonTypeName(const nlohmann::json& v);
+
+}  // namespace sudodem

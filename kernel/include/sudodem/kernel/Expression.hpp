@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sudodem/Rng.hpp"
+
+namespace sudodem {
+
+class ExpressionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Evaluates numeric expressions ("atan(0.3)", "2*R*nx - R", "uniform(0.4, 0.9)") over
+/// named variables, with muParser. Random functions draw from the Rng given to it, so a
+/// scene is reproducible from its seed.
+class Expression {
+ public:
+  Expression();
+  ~Expression();
+  Expression(const Expression&) = delete;
+  Expression& operator=(const Expression&) = delete;
+
+  void setVariable(const std::string& name, double value);
+  bool hasVariable(const std::string& name) const { return vars_.count(name) != 0; }
+  std::vector<std::string> variableNames() const;
+  void setRng(Rng* rng) { rng_ = rng; }
+
+  /// Throws ExpressionError with a message that names unknown variables and near misses.
+  double evaluate(const std::string& text);
+
+  /// The function names available in expressions (for messages and docs).
+  static std::vector<std::string> functionNames();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::map<std::string, double> vars_;  // node-based: addresses stay valid for muParser
+  bool dirty_ = true;
+  Rng* rng_ = nullptr;
+};
+
+}  // namespace sudodem

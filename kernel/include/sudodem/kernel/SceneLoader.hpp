@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sudodem/kernel/Registry.hpp"
+#include "sudodem/kernel/Simulation.hpp"
+
+namespace sudodem {
+
+/// Reads a scene document (SCENES.md, "Normative") into a Simulation. Every problem is
+/// collected with its JSON pointer and thrown together as one InputError.
+class SceneLoader {
+ public:
+  explicit SceneLoader(const Registry& registry) : registry_(registry) {}
+
+  std::unique_ptr<Simulation> load(const nlohmann::json& doc, const std::string& fileName) const;
+
+  /// Parses JSON text; a syntax error becomes an InputError with line and column.
+  static nlohmann::json parse(const std::string& text, const std::string& fileName);
+  /// Reads and parses a file (InputError if it is missing or unreadable).
+  static nlohmann::json readFile(const std::filesystem::path& file);
+
+  /// The top-level keys of a scene document.
+  static const std::vector<std::string>& topLevelKeys();
+
+ private:
+  const Registry& registry_;
+};
+
+}  // namespace sudodem

@@ -1,0 +1,318 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sudodem/kernel/ComponentFactory.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sudodem {
+
+using nlohmann::json;
+
+std::string jsonTypeName(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: return "an integer";
+    case json::value_t::number_float: return "a number";
+    default: return "a value";
+  }
+}
+
+static std::string fmtNumber(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+const std::vector<std::shared_ptr<Component>>& ComponentFactory::builtOfKind(Kind k) const {
+  static const std::vector<std::shared_ptr<Component>> none;
+  auto it = built_.find(k);
+  return it == built_.end() ? none : it->second;
+}
+
+std::optional<double> ComponentFactory::number(const json& v, const std::string& ptr, const std::string& what) {
+  double x = 0;
+  if (v.is_number()) {
+    x = v.get<double>();
+  } else if (v.is_string()) {
+    try {
+      x = expr_.evaluate(v.get<std::string>());
+    } catch (const ExpressionError& e) {
+      diag_.error(ptr, e.what());
+      return std::nullopt;
+    }
+  } else {
+    diag_.error(ptr, what + " must be a number or an expression string, not " + jsonTypeName(v));
+    return std::nullopt;
+  }
+  if (!std::isfinite(x)) {
+    diag_.error(ptr, what + " is not a finite number (" + fmtNumber(x) + ")");
+    return std::nullopt;
+  }
+  return x;
+}
+
+std::optional<long long> ComponentFactory::integer(const json& v, const std::string& ptr, const std::string& what) {
+  if (v.is_number_integer() || v.is_number_unsigned()) return v.get<long long>();
+  auto x = number(v, ptr, what);
+  if (!x) return std::nullopt;
+  if (std::floor(*x) != *x || std::abs(*x) > 9.0e15) {
+    diag_.error(ptr, what + " must be a whole number, not " + fmtNumber(*x));
+    return std::nullopt;
+  }
+  return static_cast<long long>(*x);
+}
+
+std::optional<std::vector<double>> ComponentFactory::numbers(const json& v, const std::string& ptr, std::size_t n,
+                                                             const std::string& what) {
+  if (!v.is_array() || v.size() != n) {
+    diag_.error(ptr, what + " must be an array of " + std::to_string(n) + " numbers, not " +
+                         (v.is_array() ? "an array of " + std::to_string(v.size()) : jsonTypeName(v)));
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  bool ok = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto x = number(v[i], ptr + "/" + std::to_string(i), what + "[" + std::to_string(i) + "]");
+    if (x) out.push_back(*x);
+    else ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+const TypeInfo* ComponentFactory::lookup(Kind kind, const std::string& name, const std::string& ptr) {
+  const TypeInfo* t = registry_.find(name);
+  if (t == nullptr) {
+    auto names = registry_.namesOfKind(kind);
+    std::string msg = "unknown " + std::string(kindName(kind)) + " type '" + name + "';" + didYouMean(name, names);
+    if (msg.back() == ';') msg.pop_back();
+    msg += names.empty() ? " (no " + std::string(kindName(kind)) + " types are registered: is the plugin path right?)"
+                         : " (registered: " + joinNames(names) + ")";
+    diag_.error(ptr, msg);
+    return nullptr;
+  }
+  if (t->kind != kind) {
+    diag_.error(ptr, "'" + name + "' is a " + kindName(t->kind) + " (from plugin '" + t->plugin + "'), but a " +
+                         kindName(kind) + " is expected here");
+    return nullptr;
+  }
+  return t;
+}
+
+std::optional<json> ComponentFactory::checkValue(const ParamSpec& spec, const json& v, const std::string& ptr,
+                                                 Params& params) {
+  const std::string what = "'" + spec.name + "'";
+  auto checkRange = [&](double x) -> bool {
+    if (spec.min && (spec.minExclusive ? x <= *spec.min : x < *spec.min)) {
+      diag_.error(ptr, what + " must be " + (spec.minExclusive ? "> " : ">= ") + fmtNumber(*spec.min) + ", not " +
+                           fmtNumber(x));
+      return false;
+    }
+    if (spec.max && x > *spec.max) {
+      diag_.error(ptr, what + " must be <= " + fmtNumber(*spec.max) + ", not " + fmtNumber(x));
+      return false;
+    }
+    return true;
+  };
+  switch (spec.type) {
+    case ParamType::Float: {
+      auto x = number(v, ptr, what);
+      if (!x || !checkRange(*x)) return std::nullopt;
+      return json(*x);
+    }
+    case ParamType::Int: {
+      if (v.is_boolean()) {
+        diag_.error(ptr, what + " must be an integer, not a boolean");
+        return std::nullopt;
+      }
+      auto x = integer(v, ptr, what);
+      if (!x || !checkRange(static_cast<double>(*x))) return std::nullopt;
+      return json(*x);
+    }
+    case ParamType::Bool:
+      if (!v.is_boolean()) {
+        diag_.error(ptr, what + " must be true or false, not " + jsonTypeName(v));
+        return std::nullopt;
+      }
+      return v;
+    case ParamType::String: {
+      if (!v.is_string()) {
+        diag_.error(ptr, what + " must be a string, not " + jsonTypeName(v));
+        return std::nullopt;
+      }
+      const auto s = v.get<std::string>();
+      if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
+        std::string msg = what + " must be one of " + joinNames(spec.choices) + ", not '" + s + "';" +
+                          didYouMean(s, spec.choices);
+        if (msg.back() == ';') msg.pop_back();
+        diag_.error(ptr, msg);
+        return std::nullopt;
+      }
+      return v;
+    }
+    case ParamType::Vector3: {
+      json in = v;
+      if (dimension_ == 2 && v.is_array() && v.size() == 2) in.push_back(0.0);
+      auto xs = numbers(in, ptr, 3, what);
+      if (!xs) return std::nullopt;
+      return json(*xs);
+    }
+    case ParamType::Vector2: {
+      auto xs = numbers(v, ptr, 2, what);
+      if (!xs) return std::nullopt;
+      return json(*xs);
+    }
+    case ParamType::Quaternion: {
+      auto xs = numbers(v, ptr, 4, what);
+      if (!xs) return std::nullopt;
+      const double n = std::sqrt((*xs)[0] * (*xs)[0] + (*xs)[1] * (*xs)[1] + (*xs)[2] * (*xs)[2] + (*xs)[3] * (*xs)[3]);
+      if (n == 0) {
+        diag_.error(ptr, what + " is a zero quaternion");
+        return std::nullopt;
+      }
+      for (auto& x : *xs) x /= n;
+      return json(*xs);
+    }
+    case ParamType::StringList: {
+      if (!v.is_array()) {
+        diag_.error(ptr, what + " must be an array of strings, not " + jsonTypeName(v));
+        return std::nullopt;
+      }
+      bool ok = true;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!v[i].is_string()) {
+          diag_.error(ptr + "/" + std::to_string(i), "items of " + what + " must be strings, not " + jsonTypeName(v[i]));
+          ok = false;
+        }
+      }
+      if (!ok) return std::nullopt;
+      return v;
+    }
+    case ParamType::Json: return v;
+    case ParamType::Component: {
+      json filled;
+      auto c = build(spec.componentKind, v, ptr, &filled);
+      if (!c) return std::nullopt;
+      params.setComponents(spec.name, {c});
+      return filled;
+    }
+    case ParamType::ComponentList: {
+      if (!v.is_array()) {
+        diag_.error(ptr, what + " must be an array of components, not " + jsonTypeName(v));
+        return std::nullopt;
+      }
+      std::vector<std::shared_ptr<Component>> list;
+      json filledList = json::array();
+      bool ok = true;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        json filled;
+        auto c = build(spec.componentKind, v[i], ptr + "/" + std::to_string(i), &filled);
+        if (c) {
+          list.push_back(c);
+          filledList.push_back(filled);
+        } else {
+          ok = false;
+        }
+      }
+      if (!ok) return std::nullopt;
+      params.setComponents(spec.name, std::move(list));
+      return filledList;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Params> ComponentFactory::validate(const TypeInfo& type, const json& obj, const std::string& ptr,
+                                                 const std::set<std::string>& extraKeys) {
+  Params params;
+  bool ok = true;
+  std::vector<std::string> valid;
+  for (const auto& p : type.schema.params()) valid.push_back(p.name);
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    const std::string& key = it.key();
+    if (key == "type" || extraKeys.count(key)) continue;
+    if (type.schema.find(key) == nullptr) {
+      std::string msg = "unknown parameter '" + key + "' of " + type.name + ";" + didYouMean(key, valid);
+      if (msg.back() == ';') msg.pop_back();
+      msg += " (valid: " + joinNames(valid) + ")";
+      diag_.error(ptr + "/" + pointerEscape(key), msg);
+      ok = false;
+    }
+  }
+  for (const auto& spec : type.schema.params()) {
+    const std::string p = ptr + "/" + pointerEscape(spec.name);
+    auto it = obj.find(spec.name);
+    if (it == obj.end()) {
+      if (spec.required || spec.defaultValue.is_null()) {
+        if (spec.type == ParamType::Json && !spec.required) {
+          params.values()[spec.name] = nullptr;
+          continue;
+        }
+        diag_.error(ptr, "missing required parameter '" + spec.name + "' of " + type.name + " (" + spec.doc + ")");
+        ok = false;
+        continue;
+      }
+      auto v = checkValue(spec, spec.defaultValue, p, params);
+      if (v) params.values()[spec.name] = *v;
+      continue;
+    }
+    auto v = checkValue(spec, *it, p, params);
+    if (v) params.values()[spec.name] = *v;
+    else ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return params;
+}
+
+std::shared_ptr<Component> ComponentFactory::build(Kind kind, const json& spec, const std::string& ptr, json* filled) {
+  json obj;
+  if (spec.is_string()) {
+    obj = json{{"type", spec}};
+  } else if (spec.is_object()) {
+    obj = spec;
+  } else {
+    diag_.error(ptr, std::string("expected a ") + kindName(kind) + " ({\"type\": \"...\", ...} or a type name), not " +
+                         jsonTypeName(spec));
+    return nullptr;
+  }
+  auto t = obj.find("type");
+  if (t == obj.end()) {
+    auto names = registry_.namesOfKind(kind);
+    diag_.error(ptr, std::string("missing required key 'type' (the ") + kindName(kind) +
+                         " type; registered: " + joinNames(names) + ")");
+    return nullptr;
+  }
+  if (!t->is_string()) {
+    diag_.error(ptr + "/type", "'type' must be a string, not " + jsonTypeName(*t));
+    return nullptr;
+  }
+  const TypeInfo* type = lookup(kind, t->get<std::string>(), ptr + "/type");
+  if (type == nullptr) return nullptr;
+  auto params = validate(*type, obj, ptr);
+  if (!params) return nullptr;
+  std::shared_ptr<Component> c;
+  try {
+    c = type->factory(*params);
+  } catch (const InputError& e) {
+    for (const auto& p : e.problems()) diag_.error(ptr + p.pointer, p.message);
+    return nullptr;
+  } catch (const std::invalid_argument& e) {
+    diag_.error(ptr, type->name + ": " + e.what());
+    return nullptr;
+  }
+  c->typeName = type->name;
+  if (filled != nullptr) {
+    *filled = params->values();
+    (*filled)["type"] = type->name;
+  }
+  built_[kind].push_back(c);
+  return c;
+}
+
+}  // namespace sudodem

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sudodem/kernel/Expression.hpp"
+
+#include <muParser.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sudodem/kernel/Diagnostics.hpp"
+
+namespace sudodem {
+
+namespace {
+// muParser callbacks are plain functions; the generator in use is set around each evaluation.
+thread_local Rng* currentRng = nullptr;
+
+Rng& rngOrThrow() {
+  if (currentRng == nullptr) throw mu::ParserError("random numbers are not available here");
+  return *currentRng;
+}
+double fnUniform(double a, double b) { return rngOrThrow().uniform(a, b); }
+double fnNormal(double m, double s) { return rngOrThrow().normal(m, s); }
+double fnAtan2(double y, double x) { return std::atan2(y, x); }
+double fnPow(double x, double y) { return std::pow(x, y); }
+double fnFloor(double x) { return std::floor(x); }
+double fnCeil(double x) { return std::ceil(x); }
+double fnFmod(double x, double y) { return std::fmod(x, y); }
+}  // namespace
+
+struct Expression::Impl {
+  mu::Parser parser;
+};
+
+Expression::Expression() : impl_(std::make_unique<Impl>()) {}
+Expression::~Expression() = default;
+
+void Expression::setVariable(const std::string& name, double value) {
+  auto [it, added] = vars_.try_emplace(name, value);
+  if (!added) it->second = value;
+  if (added) dirty_ = true;
+}
+
+std::vector<std::string> Expression::variableNames() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : vars_) out.push_back(k);
+  return out;
+}
+
+std::vector<std::string> Expression::functionNames() {
+  return {"sin",  "cos",  "tan",   "asin",  "acos", "atan", "atan2", "sinh", "cosh", "tanh",    "exp",    "log",
+          "ln",   "log2", "log10", "sqrt",  "abs",  "sign", "rint",  "min",  "max",  "floor",   "ceil",   "pow",
+          "fmod", "sum",  "avg",   "uniform", "normal"};
+}
+
+double Expression::evaluate(const std::string& text) {
+  auto& p = impl_->parser;
+  if (dirty_) {
+    p.ClearVar();
+    p.ClearConst();
+    p.DefineConst("pi", std::numbers::pi);
+    p.DefineConst("e", std::numbers::e);
+    p.DefineFun("uniform", fnUniform, false);
+    p.DefineFun("normal", fnNormal, false);
+    p.DefineFun("atan2", fnAtan2);
+    p.DefineFun("pow", fnPow);
+    p.DefineFun("floor", fnFloor);
+    p.DefineFun("ceil", fnCeil);
+    p.DefineFun("fmod", fnFmod);
+    for (auto& [k, v] : vars_) p.DefineVar(k, &v);
+    dirty_ = false;
+  }
+  currentRng = rng_;
+  try {
+    p.SetExpr(text);
+    const double v = p.Eval();
+    currentRng = nullptr;
+    return v;
+  } catch (mu::Parser::exception_type& e) {
+    currentRng = nullptr;
+    const std::string tok = e.GetToken();
+    if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && !tok.empty()) {
+      std::vector<std::string> known = variableNames();
+      for (const auto& f : functionNames()) known.push_back(f);
+      known.push_back("pi");
+      std::string msg = "unknown name '" + tok + "' in expression \"" + text + "\";" + didYouMean(tok, known);
+      if (msg.back() == ';') msg.pop_back();
+      auto vars = variableNames();
+      msg += vars.empty() ? " (the scene defines no variables)" : " (variables: " + joinNames(vars) + ")";
+      throw ExpressionError(msg);
+    }
+    throw ExpressionError("cannot evaluate \"" + text + "\": " + e.GetMsg());
+  }
+}
+
+}  // namespace sudodem

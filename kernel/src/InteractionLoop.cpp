@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sudodem/kernel/InteractionLoop.hpp"
+
+#include <stdexcept>
+
+#include "sudodem/kernel/Dispatcher.hpp"
+
+namespace sudodem {
+
+InteractionLoop::InteractionLoop(const Params& p) : Engine(p) {}
+
+Schema InteractionLoop::schema() {
+  Schema s = Engine::baseSchema();
+  s.components("geometry", Kind::GeomFunctor,
+               "Ig2 functors, as in SudoDEM; left out, the kernel picks registered ones covering the shapes present");
+  s.components("physics", Kind::PhysFunctor,
+               "Ip2 functors; left out, the kernel picks registered ones covering the materials present");
+  s.components("laws", Kind::LawFunctor,
+               "contact laws; left out, the kernel picks registered ones covering the geometry/physics pairs");
+  return s;
+}
+
+bool InteractionLoop::attribute(std::string_view name, double& out) const {
+  if (name == "realContacts") out = static_cast<double>(real_);
+  else if (name == "potentialContacts") out = static_cast<double>(potential_);
+  else return false;
+  return true;
+}
+
+void InteractionLoop::run(Scene& scene) {
+  if (dispatcher_ == nullptr) throw std::logic_error("InteractionLoop without dispatch tables");
+  auto& contacts = scene.contacts;
+  const auto n = static_cast<long long>(contacts.size());
+  const Dispatcher& dispatch = *dispatcher_;
+#pragma omp parallel for schedule(guided, 64)
+  for (long long k = 0; k < n; ++k) {
+    Contact& c = contacts[static_cast<std::size_t>(k)];
+    if (c.ig2 == nullptr && !dispatch.resolve(scene, c)) continue;
+    if (!c.ig2->go(scene, c)) {
+      if (c.geom || c.phys) c.reset();
+      continue;
+    }
+    if (!c.phys) {
+      const Material& m1 = scene.materialOf(c.id1);
+      const Material& m2 = scene.materialOf(c.id2);
+      if (c.ip2Swapped) c.ip2->go(scene, m2, m1, c);
+      else c.ip2->go(scene, m1, m2, c);
+      c.iterMadeReal = scene.iter;
+    }
+    if (!c.law->go(scene, c)) {
+      // The law ends the contact: history goes; the collider removes the pair once the
+      // bounds separate, or it becomes real again.
+      c.reset();
+    }
+  }
+
+  // Gather in contact order: no atomics, and the same sums for any thread count.
+  auto& f = scene.bodies.force;
+  auto& t = scene.bodies.torque;
+  std::size_t real = 0;
+  for (const Contact& c : contacts) {
+    if (!c.isReal()) continue;
+    ++real;
+    const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
+    f[i1] += c.force;
+    f[i2] -= c.force;
+    t[i1] += c.torque1;
+    t[i2] += c.torque2;
+  }
+  real_ = real;
+  potential_ = contacts.size() - real;
+}
+
+}  // namespace sudodem

@@ -1,0 +1,545 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sudodem/kernel/SceneLoader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "sudodem/Engine.hpp"
+#include "sudodem/Generator.hpp"
+#include "sudodem/Material.hpp"
+#include "sudodem/Shape.hpp"
+#include "sudodem/kernel/ComponentFactory.hpp"
+#include "sudodem/kernel/Diagnostics.hpp"
+#include "sudodem/kernel/Expression.hpp"
+#include "sudodem/kernel/InteractionLoop.hpp"
+
+namespace sudodem {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& SceneLoader::topLevelKeys() {
+  static const std::vector<std::string> keys = {"sudodem", "description", "dimension", "seed",   "variables", "plugins",
+                                                "dt",      "materials",   "bodies",    "engines", "run",       "stages",
+                                                "start"};
+  return keys;
+}
+
+json SceneLoader::parse(const std::string& text, const std::string& fileName) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into line and column, which is what an editor shows.
+    std::size_t line = 1, col = 1;
+    const std::size_t upto = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    for (std::size_t i = 0; i < upto; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    std::string what = e.what();
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 3, column 1: syntax error ..."
+    const auto colon = what.find(": ", what.find("parse error"));
+    const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+    throw InputError(fileName + ":" + std::to_string(line) + ":" + std::to_string(col), "",
+                     "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + detail);
+  }
+}
+
+json SceneLoader::readFile(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw InputError(file.string(), "", "no such scene file");
+  if (fs::is_directory(file, ec)) throw InputError(file.string(), "", "is a directory, not a scene file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), "", "cannot read the scene file (permission denied?)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse(ss.str(), file.string());
+}
+
+namespace {
+
+/// Builds bodies (directly listed or from generators) into the scene.
+class BodyBuilder : public GeneratorContext {
+ public:
+  BodyBuilder(ComponentFactory& f, Scene& scene, const std::map<std::string, int>& materialLabels, Rng& rng)
+      : f_(f), scene_(scene), labels_(materialLabels), rng_(rng) {}
+
+  struct Aborted {};
+
+  /// Builds one body from `spec` at `ptr`; `offset` is added to its position.
+  BodyId build(const json& spec, const std::string& ptr, const Vector3r& offset, bool positionRequired) {
+    auto& diag = f_.diagnostics();
+    const std::size_t before = diag.problems().size();
+    if (!spec.is_object()) {
+      diag.error(ptr, "a body must be an object with 'shape', 'material' and 'pos', or a generator "
+                      "{\"generate\": ...}, not " + jsonTypeName(spec));
+      return -1;
+    }
+    static const std::vector<std::string> keys = {"shape", "material", "pos",   "ori",   "vel",
+                                                  "angVel", "fixed",   "blockedDOFs", "color", "label"};
+    for (auto it = spec.begin(); it != spec.end(); ++it) {
+      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) {
+        std::string msg = "unknown body key '" + it.key() + "';" + didYouMean(it.key(), keys);
+        if (msg.back() == ';') msg.pop_back();
+        diag.error(ptr + "/" + pointerEscape(it.key()), msg + " (valid: " + joinNames(keys) + ")");
+      }
+    }
+    auto shapeIt = spec.find("shape");
+    std::shared_ptr<Shape> shape;
+    if (shapeIt == spec.end()) {
+      diag.error(ptr, "missing required key 'shape' (registered shapes: " +
+                          joinNames(f_.lookupNames(Kind::Shape)) + ")");
+    } else {
+      shape = std::dynamic_pointer_cast<Shape>(f_.build(Kind::Shape, *shapeIt, ptr + "/shape"));
+    }
+    int material = resolveMaterial(spec, ptr);
+    Vector3r pos = offset;
+    if (auto p = spec.find("pos"); p != spec.end()) {
+      if (auto v = vec3(*p, ptr + "/pos", "'pos'")) pos += *v;
+    } else if (positionRequired) {
+      diag.error(ptr, "missing required key 'pos' (the body's position [x, y, z] in m)");
+    }
+    Quaternionr ori = Quaternionr::Identity();
+    if (auto o = spec.find("ori"); o != spec.end()) {
+      if (o->is_string() && stripped(o->get<std::string>()) == "randomOrientation()") {
+        ori = randomOrientation();
+      } else if (auto q = f_.numbers(*o, ptr + "/ori", 4, "'ori' (quaternion w, x, y, z)")) {
+        const Quaternionr qq((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
+        if (qq.norm() == 0) diag.error(ptr + "/ori", "'ori' is a zero quaternion");
+        else ori = qq.normalized();
+      }
+    }
+    Vector3r vel = Vector3r::Zero(), angVel = Vector3r::Zero(), color(0.5, 0.5, 0.5);
+    if (auto v = spec.find("vel"); v != spec.end()) {
+      if (auto x = vec3(*v, ptr + "/vel", "'vel'")) vel = *x;
+    }
+    if (auto v = spec.find("angVel"); v != spec.end()) {
+      if (auto x = vec3(*v, ptr + "/angVel", "'angVel'")) angVel = *x;
+    }
+    if (auto v = spec.find("color"); v != spec.end()) {
+      if (auto x = vec3(*v, ptr + "/color", "'color'")) color = *x;
+    }
+    std::optional<bool> fixed;
+    if (auto v = spec.find("fixed"); v != spec.end()) {
+      if (!v->is_boolean()) diag.error(ptr + "/fixed", "'fixed' must be true or false, not " + jsonTypeName(*v));
+      else fixed = v->get<bool>();
+    }
+    std::optional<std::uint8_t> blocked;
+    if (auto v = spec.find("blockedDOFs"); v != spec.end()) blocked = parseDofs(*v, ptr + "/blockedDOFs");
+    std::string label;
+    if (auto v = spec.find("label"); v != spec.end()) {
+      if (!v->is_string()) diag.error(ptr + "/label", "'label' must be a string, not " + jsonTypeName(*v));
+      else label = v->get<std::string>();
+    }
+    if (diag.problems().size() != before || !shape || material < 0) return -1;
+
+    auto& b = scene_.bodies;
+    const Material& mat = *scene_.materials[static_cast<std::size_t>(material)];
+    const BodyId id = b.add(shape, material, pos);
+    const auto i = static_cast<std::size_t>(id);
+    const MassProperties mp = shape->massProperties(mat.density);
+    b.mass[i] = mp.mass;
+    b.inertia[i] = mp.inertia;
+    b.ori[i] = ori;
+    b.vel[i] = vel;
+    b.angVel[i] = angVel;
+    b.color[i] = color;
+    b.label[i] = label;
+    std::uint8_t dofs = (fixed.value_or(shape->fixedByDefault())) ? DOF_ALL : DOF_NONE;
+    if (blocked) dofs = static_cast<std::uint8_t>(dofs | *blocked);
+    if (scene_.dimension == 2) dofs = static_cast<std::uint8_t>(dofs | DOF_Z | DOF_RX | DOF_RY);
+    b.blockedDOFs[i] = dofs;
+    if (dofs != DOF_ALL && !(mp.mass > 0)) {
+      diag.error(ptr, "the body is not fixed but has no mass (shape " + shape->typeName + ", density " +
+                          std::to_string(mat.density) + "); give it a material with density > 0 or \"fixed\": true");
+    }
+    // Aspherical bodies start with the angular momentum of their initial spin.
+    if (b.aspherical[i]) {
+      const Matrix3r R = ori.toRotationMatrix();
+      b.angMom[i] = R * mp.inertia.asDiagonal() * R.transpose() * angVel;
+    }
+    lastRadius_ = shape->boundingRadius();
+    ++scene_.bodiesVersion;
+    return id;
+  }
+
+  // GeneratorContext
+  BodyId emit(const Vector3r& offset, const Variables& vars) override {
+    for (const auto& [k, v] : vars) f_.expression().setVariable(k, v);
+    const BodyId id = build(*template_, templatePtr_, offset, false);
+    if (id < 0) throw Aborted{};
+    return id;
+  }
+  double lastBoundingRadius() const override { return lastRadius_; }
+  void retractLast() override {
+    auto& b = scene_.bodies;
+    if (b.size() == 0) return;
+    auto pop = [](auto& v) { v.pop_back(); };
+    pop(b.pos); pop(b.vel); pop(b.angVel); pop(b.angMom); pop(b.force); pop(b.torque); pop(b.inertia);
+    pop(b.ori); pop(b.mass); pop(b.blockedDOFs); pop(b.aspherical); pop(b.shape); pop(b.shapeType);
+    pop(b.material); pop(b.aabbMin); pop(b.aabbMax); pop(b.label); pop(b.color);
+    ++scene_.bodiesVersion;
+  }
+  Rng& rng() override { return rng_; }
+  int dimension() const override { return scene_.dimension; }
+
+  void setTemplate(const json* t, std::string ptr) {
+    template_ = t;
+    templatePtr_ = std::move(ptr);
+  }
+
+ private:
+  static std::string stripped(std::string s) {
+    s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }), s.end());
+    return s;
+  }
+
+  /// Uniform on SO(3) (Shoemake's subgroup algorithm).
+  Quaternionr randomOrientation() {
+    const double u1 = rng_.uniform01(), u2 = rng_.uniform01(), u3 = rng_.uniform01();
+    const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+    const double t1 = 2 * std::numbers::pi * u2, t2 = 2 * std::numbers::pi * u3;
+    return Quaternionr(b * std::cos(t2), a * std::sin(t1), a * std::cos(t1), b * std::sin(t2)).normalized();
+  }
+
+  std::optional<Vector3r> vec3(const json& v, const std::string& ptr, const std::string& what) {
+    json in = v;
+    if (scene_.dimension == 2 && v.is_array() && v.size() == 2) in.push_back(0.0);
+    auto xs = f_.numbers(in, ptr, 3, what);
+    if (!xs) return std::nullopt;
+    return Vector3r((*xs)[0], (*xs)[1], (*xs)[2]);
+  }
+
+  std::optional<std::uint8_t> parseDofs(const json& v, const std::string& ptr) {
+    if (!v.is_string()) {
+      f_.diagnostics().error(ptr, "'blockedDOFs' must be a string of the letters xyzXYZ, not " + jsonTypeName(v));
+      return std::nullopt;
+    }
+    std::uint8_t bits = 0;
+    for (char c : v.get<std::string>()) {
+      switch (c) {
+        case 'x': bits |= DOF_X; break;
+        case 'y': bits |= DOF_Y; break;
+        case 'z': bits |= DOF_Z; break;
+        case 'X': bits |= DOF_RX; break;
+        case 'Y': bits |= DOF_RY; break;
+        case 'Z': bits |= DOF_RZ; break;
+        default:
+          f_.diagnostics().error(ptr, std::string("'blockedDOFs' has the letter '") + c +
+                                          "'; use x, y, z (translation) and X, Y, Z (rotation)");
+          return std::nullopt;
+      }
+    }
+    return bits;
+  }
+
+  int resolveMaterial(const json& spec, const std::string& ptr) {
+    auto& diag = f_.diagnostics();
+    const int n = static_cast<int>(scene_.materials.size());
+    auto it = spec.find("material");
+    if (it == spec.end()) {
+      // SudoDEM's rule: a body without a material takes the last one defined.
+      if (n == 0) {
+        diag.error(ptr, "the body has no 'material' and the scene defines no materials");
+        return -1;
+      }
+      return n - 1;
+    }
+    if (it->is_string()) {
+      auto l = labels_.find(it->get<std::string>());
+      if (l != labels_.end()) return l->second;
+      std::vector<std::string> names;
+      for (const auto& [k, v] : labels_) names.push_back(k);
+      std::string msg = "unknown material label '" + it->get<std::string>() + "';" + didYouMean(it->get<std::string>(), names);
+      if (msg.back() == ';') msg.pop_back();
+      diag.error(ptr + "/material", msg + (names.empty() ? " (no material has a label)" : " (labels: " + joinNames(names) + ")"));
+      return -1;
+    }
+    if (it->is_number_integer() || it->is_number_unsigned()) {
+      const long long k = it->get<long long>();
+      if (k < 0 || k >= n) {
+        diag.error(ptr + "/material", "material index " + std::to_string(k) + " is out of range (the scene has " +
+                                          std::to_string(n) + " materials)");
+        return -1;
+      }
+      return static_cast<int>(k);
+    }
+    diag.error(ptr + "/material", "'material' must be a material label or index, not " + jsonTypeName(*it));
+    return -1;
+  }
+
+  ComponentFactory& f_;
+  Scene& scene_;
+  const std::map<std::string, int>& labels_;
+  Rng& rng_;
+  const json* template_ = nullptr;
+  std::string templatePtr_;
+  double lastRadius_ = 0;
+};
+
+/// Evaluates `variables` in any order (a variable may use others defined in the same object).
+void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
+  if (!vars.is_object()) {
+    diag.error("/variables", "'variables' must be an object of name: number or expression, not " + jsonTypeName(vars));
+    return;
+  }
+  std::vector<std::string> pending;
+  for (auto it = vars.begin(); it != vars.end(); ++it) {
+    const std::string& name = it.key();
+    bool valid = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_');
+    for (char c : name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+    if (!valid) {
+      diag.error("/variables/" + pointerEscape(name), "variable names are letters, digits and '_', starting with a letter");
+      continue;
+    }
+    if (!it->is_number() && !it->is_string()) {
+      diag.error("/variables/" + pointerEscape(name), "a variable must be a number or an expression string, not " +
+                                                          jsonTypeName(*it));
+      continue;
+    }
+    pending.push_back(name);
+  }
+  std::map<std::string, std::string> lastError;
+  while (!pending.empty()) {
+    std::vector<std::string> still;
+    for (const auto& name : pending) {
+      const json& v = vars[name];
+      if (v.is_number()) {
+        expr.setVariable(name, v.get<double>());
+        continue;
+      }
+      // Unresolved names may be variables defined later in the object: hide those for now.
+      try {
+        const double x = expr.evaluate(v.get<std::string>());
+        if (!std::isfinite(x)) {
+          diag.error("/variables/" + pointerEscape(name), "evaluates to a non-finite number");
+          continue;
+        }
+        expr.setVariable(name, x);
+      } catch (const ExpressionError& e) {
+        lastError[name] = e.what();
+        still.push_back(name);
+      }
+    }
+    if (still.size() == pending.size()) {
+      for (const auto& name : still) diag.error("/variables/" + pointerEscape(name), lastError[name]);
+      return;
+    }
+    pending = std::move(still);
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string& fileName) const {
+  Diagnostics diag(fileName);
+  if (!doc.is_object()) {
+    diag.error("", "a scene must be a JSON object, not " + jsonTypeName(doc));
+    diag.throwIfAny();
+  }
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    const auto& keys = topLevelKeys();
+    if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) {
+      std::string msg = "unknown top-level key '" + it.key() + "';" + didYouMean(it.key(), keys);
+      if (msg.back() == ';') msg.pop_back();
+      diag.error("/" + pointerEscape(it.key()), msg + " (valid: " + joinNames(keys) + ")");
+    }
+  }
+  auto sim = std::make_unique<Simulation>();
+  Scene& scene = sim->scene;
+  scene.sceneFile = fileName;
+
+  if (auto v = doc.find("sudodem"); v == doc.end()) {
+    diag.error("", "missing required key 'sudodem' (the scene format version; write \"sudodem\": 1)");
+  } else if (!v->is_number_integer() || v->get<long long>() != 1) {
+    diag.error("/sudodem", "this program reads scene format version 1, not " + v->dump());
+  }
+  if (auto v = doc.find("description"); v != doc.end() && !v->is_string()) {
+    diag.error("/description", "'description' must be a string, not " + jsonTypeName(*v));
+  }
+  if (auto v = doc.find("dimension"); v != doc.end()) {
+    if (!v->is_number_integer() || (v->get<long long>() != 2 && v->get<long long>() != 3)) {
+      diag.error("/dimension", "'dimension' must be 2 or 3, not " + v->dump());
+    } else {
+      scene.dimension = static_cast<int>(v->get<long long>());
+    }
+  }
+  if (auto v = doc.find("seed"); v != doc.end()) {
+    if (!v->is_number_integer() && !v->is_number_unsigned()) diag.error("/seed", "'seed' must be a non-negative integer, not " + v->dump());
+    else if (v->is_number_integer() && v->get<long long>() < 0) diag.error("/seed", "'seed' must be a non-negative integer, not " + v->dump());
+    else scene.seed = v->get<std::uint64_t>();
+  }
+  if (auto v = doc.find("stages"); v != doc.end()) {
+    diag.error("/stages", "'stages' are not supported by this version of SudoDEM-NG yet; use \"run\"");
+  }
+  if (auto v = doc.find("start"); v != doc.end()) {
+    diag.error("/start", "'start' (starting from a checkpoint) is not supported by this version of SudoDEM-NG yet");
+  }
+  if (auto v = doc.find("plugins"); v != doc.end()) {
+    if (!v->is_array() || !std::all_of(v->begin(), v->end(), [](const json& x) { return x.is_string(); })) {
+      diag.error("/plugins", "'plugins' must be an array of plugin names");
+    }
+  }
+
+  Rng rng(scene.seed);
+  Expression expr;
+  expr.setRng(&rng);
+  if (auto v = doc.find("variables"); v != doc.end()) evaluateVariables(*v, expr, diag);
+
+  ComponentFactory factory(registry_, diag, expr, scene.dimension);
+
+  if (auto v = doc.find("dt"); v == doc.end()) {
+    diag.error("", "missing required key 'dt' (the time step in s)");
+  } else if (auto dt = factory.number(*v, "/dt", "'dt'")) {
+    if (*dt <= 0) diag.error("/dt", "'dt' must be > 0, not " + v->dump());
+    else scene.dt = *dt;
+  }
+
+  json resolved = doc;
+
+  // Materials.
+  std::map<std::string, int> labels;
+  if (auto v = doc.find("materials"); v != doc.end()) {
+    if (!v->is_array()) {
+      diag.error("/materials", "'materials' must be an array of materials, not " + jsonTypeName(*v));
+    } else {
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        const std::string ptr = "/materials/" + std::to_string(i);
+        json filled;
+        auto m = std::dynamic_pointer_cast<Material>(factory.build(Kind::Material, (*v)[i], ptr, &filled));
+        if (!m) {
+          // Keep indices stable so later references are judged against the right material.
+          m = nullptr;
+        } else {
+          resolved["materials"][i] = filled;
+          if (!m->label.empty()) {
+            if (labels.count(m->label)) diag.error(ptr + "/label", "material label '" + m->label + "' is used twice");
+            labels[m->label] = static_cast<int>(i);
+          }
+          m->index = static_cast<int>(i);
+          const auto mats = registry_.namesOfKind(Kind::Material);
+          m->materialType = static_cast<int>(std::find(mats.begin(), mats.end(), m->typeName) - mats.begin());
+        }
+        scene.materials.push_back(m);
+      }
+    }
+  }
+  const bool materialsOk = std::all_of(scene.materials.begin(), scene.materials.end(), [](const auto& m) { return m != nullptr; });
+
+  // Shapes get their dispatch index from the registry's order.
+  const auto shapeNames = registry_.namesOfKind(Kind::Shape);
+
+  // Bodies.
+  if (auto v = doc.find("bodies"); v != doc.end() && materialsOk) {
+    if (!v->is_array()) {
+      diag.error("/bodies", "'bodies' must be an array, not " + jsonTypeName(*v));
+    } else {
+      BodyBuilder builder(factory, scene, labels, rng);
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        const std::string ptr = "/bodies/" + std::to_string(i);
+        const json& spec = (*v)[i];
+        if (spec.is_object() && spec.contains("generate")) {
+          json genSpec = spec;
+          genSpec["type"] = spec["generate"];
+          genSpec.erase("generate");
+          genSpec.erase("body");
+          if (!spec.contains("body")) {
+            diag.error(ptr, "a generator needs a 'body' template (shape, material, ...)");
+            continue;
+          }
+          // Errors in the generator's own keys point at 'generate' rather than 'type'.
+          const std::size_t before = diag.problems().size();
+          auto gen = std::dynamic_pointer_cast<Generator>(factory.build(Kind::Generator, genSpec, ptr));
+          diag.repoint(before, ptr + "/type", ptr + "/generate");
+          if (!gen) continue;
+          builder.setTemplate(&spec["body"], ptr + "/body");
+          try {
+            gen->generate(builder);
+          } catch (const BodyBuilder::Aborted&) {
+          } catch (const InputError& e) {
+            for (const auto& p : e.problems()) diag.error(ptr + p.pointer, p.message);
+          }
+          continue;
+        }
+        builder.build(spec, ptr, Vector3r::Zero(), true);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    auto& s = *scene.bodies.shape[i];
+    s.shapeType = static_cast<int>(std::find(shapeNames.begin(), shapeNames.end(), s.typeName) - shapeNames.begin());
+    scene.bodies.shapeType[i] = s.shapeType;
+  }
+
+  // Engines.
+  std::string boundWhere = "/engines", interactionWhere = "/engines";
+  if (auto v = doc.find("engines"); v != doc.end()) {
+    if (!v->is_array()) {
+      diag.error("/engines", "'engines' must be an array, not " + jsonTypeName(*v));
+    } else {
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        const std::string ptr = "/engines/" + std::to_string(i);
+        json filled;
+        auto e = std::dynamic_pointer_cast<Engine>(factory.build(Kind::Engine, (*v)[i], ptr, &filled));
+        if (!e) continue;
+        resolved["engines"][i] = filled;
+        if (filled.contains("bounders")) boundWhere = ptr + "/bounders";
+        if (e->typeName == "InteractionLoop") interactionWhere = ptr;
+        scene.engines.push_back(e);
+      }
+    }
+  }
+  // Labels must be unique: recorders and stages find engines by label.
+  {
+    std::map<std::string, std::size_t> seen;
+    for (std::size_t i = 0; i < scene.engines.size(); ++i) {
+      const auto& l = scene.engines[i]->label;
+      if (l.empty()) continue;
+      if (seen.count(l)) diag.error("/engines/" + std::to_string(i) + "/label", "engine label '" + l + "' is used twice");
+      seen[l] = i;
+    }
+  }
+
+  // Run length.
+  if (auto v = doc.find("run"); v != doc.end()) {
+    if (!v->is_object() || v->size() != 1 || !(v->contains("iterations") || v->contains("time"))) {
+      diag.error("/run", "'run' must be {\"iterations\": N} or {\"time\": T}, not " + v->dump());
+    } else if (v->contains("iterations")) {
+      if (auto n = factory.integer((*v)["iterations"], "/run/iterations", "'iterations'")) {
+        if (*n < 0) diag.error("/run/iterations", "'iterations' must be >= 0");
+        else sim->limit.iterations = *n;
+      }
+    } else if (auto t = factory.number((*v)["time"], "/run/time", "'time'")) {
+      if (*t < 0) diag.error("/run/time", "'time' must be >= 0");
+      else sim->limit.time = *t;
+    }
+  } else if (!doc.contains("stages")) {
+    diag.error("", "missing key 'run' ({\"iterations\": N} or {\"time\": T}): how long to run");
+  }
+
+  diag.throwIfAny();
+
+  // Dispatch tables: from the functors the scene lists, else from the registry.
+  Dispatcher::Functors listed;
+  listed.bound = factory.builtOfKind(Kind::BoundFunctor);
+  listed.geom = factory.builtOfKind(Kind::GeomFunctor);
+  listed.phys = factory.builtOfKind(Kind::PhysFunctor);
+  listed.law = factory.builtOfKind(Kind::LawFunctor);
+  sim->dispatcher.build(registry_, scene, std::move(listed), diag, boundWhere, interactionWhere);
+  diag.throwIfAny();
+  for (auto& e : scene.engines) {
+    if (auto* il = dynamic_cast<InteractionLoop*>(e.get())) il->setDispatcher(&sim->dispatcher);
+  }
+  resolved["seed"] = scene.seed;
+  resolved["dimension"] = scene.dimension;
+  sim->resolved = std::move(resolved);
+  return sim;
+}
+
+}  // namespace sudodem

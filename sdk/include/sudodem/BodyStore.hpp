@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sudodem/Shape.hpp"
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+/// Body state as parallel arrays (structure of arrays): the hot loops stream through
+/// positions, velocities and forces without chasing pointers.
+class BodyStore {
+ public:
+  std::vector<Vector3r> pos, vel, angVel, angMom, force, torque, inertia;
+  std::vector<Quaternionr> ori;
+  std::vector<Real> mass;
+  std::vector<std::uint8_t> blockedDOFs;  ///< Dof bits
+  std::vector<std::uint8_t> aspherical;
+  std::vector<std::shared_ptr<Shape>> shape;
+  std::vector<int> shapeType;  ///< copy of shape->shapeType, for dispatch without indirection
+  std::vector<int> material;   ///< index into Scene::materials
+  std::vector<Vector3r> aabbMin, aabbMax;  ///< exact bounds, written by the Bo1 functors
+  std::vector<std::string> label;
+  std::vector<Vector3r> color;
+
+  std::size_t size() const { return pos.size(); }
+  bool isFixed(BodyId i) const { return blockedDOFs[static_cast<std::size_t>(i)] == DOF_ALL; }
+
+  /// Appends a body at rest; returns its id.
+  BodyId add(std::shared_ptr<Shape> s, int materialIndex, const Vector3r& position) {
+    const auto id = static_cast<BodyId>(pos.size());
+    pos.push_back(position);
+    vel.push_back(Vector3r::Zero());
+    angVel.push_back(Vector3r::Zero());
+    angMom.push_back(Vector3r::Zero());
+    force.push_back(Vector3r::Zero());
+    torque.push_back(Vector3r::Zero());
+    inertia.push_back(Vector3r::Zero());
+    ori.push_back(Quaternionr::Identity());
+    mass.push_back(0);
+    blockedDOFs.push_back(DOF_NONE);
+    aspherical.push_back(s->aspherical() ? 1 : 0);
+    shapeType.push_back(s->shapeType);
+    shape.push_back(std::move(s));
+    material.push_back(materialIndex);
+    aabbMin.push_back(Vector3r::Zero());
+    aabbMax.push_back(Vector3r::Zero());
+    label.emplace_back();
+    color.push_back(Vector3r(0.5, 0.5, 0.5));
+    return id;
+  }
+};
+
+}  // namespace sudodem

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <memory>
+
+#include "sudodem/IGeom.hpp"
+#include "sudodem/IPhys.hpp"
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+class GeomFunctor;
+class PhysFunctor;
+class LawFunctor;
+
+/// A pair of bodies whose bounds overlap ("potential") or that touch ("real": geometry and
+/// physics exist). The body order is fixed when the functors are resolved, so that body 1
+/// has the first shape type of the Ig2 functor.
+struct Contact {
+  BodyId id1 = -1;
+  BodyId id2 = -1;
+  std::unique_ptr<IGeom> geom;
+  std::unique_ptr<IPhys> phys;
+
+  /// Functors resolved once per contact from the kernel's dispatch tables.
+  const GeomFunctor* ig2 = nullptr;
+  const PhysFunctor* ip2 = nullptr;
+  const LawFunctor* law = nullptr;
+  bool ip2Swapped = false;  ///< the Ip2 functor takes the materials in the other order
+
+  long long iterMadeReal = -1;
+
+  /// What the law applied this step: force on body 1 (body 2 gets the opposite) and the
+  /// torque on each body. Summed per body in a fixed order, never with atomics.
+  Vector3r force = Vector3r::Zero();
+  Vector3r torque1 = Vector3r::Zero();
+  Vector3r torque2 = Vector3r::Zero();
+
+  bool isReal() const { return geom != nullptr && phys != nullptr; }
+  bool isFresh(long long iter) const { return iterMadeReal == iter; }
+  /// Back to a potential contact: history is dropped.
+  void reset() {
+    geom.reset();
+    phys.reset();
+    iterMadeReal = -1;
+    force.setZero();
+    torque1.setZero();
+    torque2.setZero();
+  }
+};
+
+}  // namespace sudodem

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "sudodem/Contact.hpp"
+
+namespace sudodem {
+
+/// Flat storage of contacts with O(1) lookup by body pair. The order of contacts depends
+/// only on the order of insertions and erasures (both serial), never on the thread count.
+class ContactContainer {
+ public:
+  static std::uint64_t key(BodyId a, BodyId b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  }
+
+  std::size_t size() const { return contacts_.size(); }
+  bool empty() const { return contacts_.empty(); }
+  Contact& operator[](std::size_t i) { return contacts_[i]; }
+  const Contact& operator[](std::size_t i) const { return contacts_[i]; }
+  auto begin() { return contacts_.begin(); }
+  auto end() { return contacts_.end(); }
+  auto begin() const { return contacts_.begin(); }
+  auto end() const { return contacts_.end(); }
+
+  Contact* find(BodyId a, BodyId b) {
+    auto it = index_.find(key(a, b));
+    return it == index_.end() ? nullptr : &contacts_[it->second];
+  }
+  const Contact* find(BodyId a, BodyId b) const {
+    auto it = index_.find(key(a, b));
+    return it == index_.end() ? nullptr : &contacts_[it->second];
+  }
+  bool contains(BodyId a, BodyId b) const { return index_.count(key(a, b)) != 0; }
+
+  /// Adds a potential contact unless the pair is already present; returns whether it was added.
+  bool insert(BodyId a, BodyId b) {
+    auto [it, added] = index_.try_emplace(key(a, b), static_cast<std::uint32_t>(contacts_.size()));
+    if (!added) return false;
+    Contact c;
+    c.id1 = std::min(a, b);
+    c.id2 = std::max(a, b);
+    contacts_.push_back(std::move(c));
+    return true;
+  }
+
+  /// Removes every contact for which pred(contact) holds; the survivors keep their order.
+  template <class Pred>
+  std::size_t eraseIf(Pred pred) {
+    std::size_t out = 0;
+    const std::size_t n = contacts_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (pred(contacts_[i])) continue;
+      if (out != i) contacts_[out] = std::move(contacts_[i]);
+      ++out;
+    }
+    const std::size_t removed = n - out;
+    if (removed != 0) {
+      contacts_.resize(out);
+      rebuildIndex();
+    }
+    return removed;
+  }
+
+  void clear() {
+    contacts_.clear();
+    index_.clear();
+  }
+
+ private:
+  void rebuildIndex() {
+    index_.clear();
+    index_.reserve(contacts_.size());
+    for (std::uint32_t i = 0; i < contacts_.size(); ++i) index_.emplace(key(contacts_[i].id1, contacts_[i].id2), i);
+  }
+  std::vector<Contact> contacts_;
+  std::unordered_map<std::uint64_t, std::uint32_t> index_;
+};
+
+}  // namespace sudodem

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+/// Contact physics: stiffnesses and the forces the law last computed (history lives here).
+class IPhys {
+ public:
+  IPhys() = default;
+  IPhys(const IPhys&) = default;
+  IPhys& operator=(const IPhys&) = default;
+  virtual ~IPhys() = default;
+
+  Real kn = 0;
+  Real ks = 0;
+  Vector3r normalForce = Vector3r::Zero();
+  Vector3r shearForce = Vector3r::Zero();
+};
+
+}  // namespace sudodem

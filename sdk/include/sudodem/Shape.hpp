@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sudodem/Component.hpp"
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+/// Mass properties of a shape in its local (principal) frame.
+struct MassProperties {
+  Real mass = 0;
+  Vector3r inertia = Vector3r::Zero();  ///< principal moments [kg m^2]
+};
+
+class Shape : public Component {
+ public:
+  using Component::Component;
+
+  /// Index of the shape's type in the dispatch tables (set by the kernel).
+  int shapeType = -1;
+
+  virtual Real volume() const = 0;
+  virtual MassProperties massProperties(Real density) const = 0;
+  /// Aspherical bodies integrate rotation through angular momentum (exact for any inertia).
+  virtual bool aspherical() const { return false; }
+  /// Infinite or boundary shapes (walls) are fixed unless the scene says otherwise.
+  virtual bool fixedByDefault() const { return false; }
+  /// Radius of a sphere around the body's centre that holds the whole shape (infinity if unbounded).
+  virtual Real boundingRadius() const = 0;
+};
+
+}  // namespace sudodem
