@@ -1,1 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(SUDODEM_STAGED_PLUGIN_DIR ${SUDODEM_PLUGIN_OUTPUT_DIRECTORY})
+set(SUDODEM_FIXTURE_DIR ${CMAKE_BINARY_DIR}/test-fixtures)
+
+# Test support: a kernel with the staged plugins loaded, scene helpers.
+add_library(sudodem_test_support STATIC support/TestKernel.cpp)
+target_include_directories(sudodem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(sudodem_test_support PUBLIC sudodem_kernel_internal GTest::gtest PRIVATE sudodem_warnings)
+target_compile_definitions(sudodem_test_support PUBLIC
+  SUDODEM_STAGED_PLUGIN_DIR="${SUDODEM_STAGED_PLUGIN_DIR}"
+  SUDODEM_FIXTURE_DIR="${SUDODEM_FIXTURE_DIR}"
+  SUDODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SUDODEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Every plugin of the tree must be built before tests that load them run.
+set(SUDODEM_ALL_PLUGIN_TARGETS "")
+foreach(p dem-basic collider-sap recorder generators)
+  if(TARGET sudodem_plugin_${p})
+    list(APPEND SUDODEM_ALL_PLUGIN_TARGETS sudodem_plugin_${p})
+  endif()
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/CMakeLists.txt)
+  add_subdirectory(unit)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
+  add_subdirectory(physics)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/errors/CMakeLists.txt)
+  add_subdirectory(errors)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/threads/CMakeLists.txt)
+  add_subdirectory(threads)
+endif()

@@ -55,7 +55,9 @@ std::string dumpFinal(const Scene& s) {
 void applySet(json& doc, const std::string& arg, const std::string& file) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || arg.empty() || arg[0] != '/') {
-    throw InputError(file, "", "--set expects /json/pointer=value, not '" + arg + "'");
+    std::string hint;
+    if (eq != std::string::npos && !arg.empty() && arg[0] != '/') hint = " (did you mean '/" + arg + "'?)";
+    throw InputError(file, "", "--set expects /json/pointer=value, not '" + arg + "'" + hint);
   }
   const std::string ptr = arg.substr(0, eq), text = arg.substr(eq + 1);
   json value;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "sudodem/ParamError.hpp"
+
 namespace sudodem {
 
 using nlohmann::json;
@@ -22,7 +24,13 @@ std::string jsonTypeName(const json& v) {
   }
 }
 
+static std::string withArticle(const std::string& noun) {
+  const bool vowel = !noun.empty() && std::string("AEIOUaeiou").find(noun[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + noun;
+}
+
 static std::string fmtNumber(double v) {
+  if (std::isnan(v)) return "NaN";
   std::ostringstream s;
   s.precision(12);
   s << v;
@@ -98,8 +106,8 @@ const TypeInfo* ComponentFactory::lookup(Kind kind, const std::string& name, con
     return nullptr;
   }
   if (t->kind != kind) {
-    diag_.error(ptr, "'" + name + "' is a " + kindName(t->kind) + " (from plugin '" + t->plugin + "'), but a " +
-                         kindName(kind) + " is expected here");
+    diag_.error(ptr, "'" + name + "' is " + withArticle(kindName(t->kind)) + " (from plugin '" + t->plugin + "'), but " +
+                         withArticle(kindName(kind)) + " is expected here");
     return nullptr;
   }
   return t;
@@ -277,7 +285,7 @@ std::shared_ptr<Component> ComponentFactory::build(Kind kind, const json& spec, 
   } else if (spec.is_object()) {
     obj = spec;
   } else {
-    diag_.error(ptr, std::string("expected a ") + kindName(kind) + " ({\"type\": \"...\", ...} or a type name), not " +
+    diag_.error(ptr, "expected " + withArticle(kindName(kind)) + " ({\"type\": \"...\", ...} or a type name), not " +
                          jsonTypeName(spec));
     return nullptr;
   }
@@ -301,6 +309,9 @@ std::shared_ptr<Component> ComponentFactory::build(Kind kind, const json& spec, 
     c = type->factory(*params);
   } catch (const InputError& e) {
     for (const auto& p : e.problems()) diag_.error(ptr + p.pointer, p.message);
+    return nullptr;
+  } catch (const ParamError& e) {
+    diag_.error(ptr + e.pointer(), type->name + ": " + e.what());
     return nullptr;
   } catch (const std::invalid_argument& e) {
     diag_.error(ptr, type->name + ": " + e.what());

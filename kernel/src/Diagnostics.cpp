@@ -47,7 +47,7 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 std::vector<std::string> nearestNames(const std::string& word, const std::vector<std::string>& candidates,
                                       std::size_t count) {
   // A typo changes a few characters; allow more for long names.
-  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  const std::size_t limit = word.size() <= 3 ? 1 : std::max<std::size_t>(2, word.size() / 3);
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const auto& c : candidates) {
     std::size_t d = editDistance(word, c);
@@ -56,6 +56,8 @@ std::vector<std::string> nearestNames(const std::string& word, const std::vector
     std::transform(lw.begin(), lw.end(), lw.begin(), [](unsigned char ch) { return std::tolower(ch); });
     std::transform(lc.begin(), lc.end(), lc.begin(), [](unsigned char ch) { return std::tolower(ch); });
     if (lw.size() >= 4 && lc.find(lw) != std::string::npos) d = std::min(d, limit);
+    // ...and an abbreviation the user spelt out ("position" for "pos").
+    if (lc.size() >= 3 && lw.rfind(lc, 0) == 0) d = std::min(d, limit);
     if (d <= limit) scored.emplace_back(d, c);
   }
   std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });

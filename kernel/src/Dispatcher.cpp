@@ -52,8 +52,7 @@ Match bestPair(const Registry& reg, const std::vector<std::shared_ptr<Component>
 
 }  // namespace
 
-void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagnostics& diag,
-                       const std::string& boundWhere, const std::string& interactionWhere) {
+void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagnostics& diag, const Where& where) {
   const auto& bodies = scene.bodies;
   const auto shapeTypes = reg.namesOfKind(Kind::Shape);
   nShapes_ = static_cast<int>(shapeTypes.size());
@@ -121,7 +120,7 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     }
     if (best == nullptr) {
       auto names = reg.namesOfKind(Kind::BoundFunctor);
-      diag.error(boundWhere, "no bound functor (Bo1) for shape " + shapeTypes[static_cast<std::size_t>(s)] +
+      diag.error(where.bound, "no bound functor (Bo1) for shape " + shapeTypes[static_cast<std::size_t>(s)] +
                                  (autoBound ? " among the registered ones (" : " in the list given (registered: ") +
                                  joinNames(names) + ")");
       continue;
@@ -145,13 +144,13 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
       Match m = bestPair(reg, listed.geom, na, nb);
       if (m.functor == nullptr) {
         auto names = reg.namesOfKind(Kind::GeomFunctor);
-        diag.error(interactionWhere, "no geometry functor (Ig2) for the shape pair (" + na + ", " + nb + ")" +
+        diag.error(where.geom, "no geometry functor (Ig2) for the shape pair (" + na + ", " + nb + ")" +
                                          (autoGeom ? "; registered Ig2 functors: " : " in the list given; registered: ") +
                                          joinNames(names));
         continue;
       }
       if (m.ambiguous) {
-        diag.error(interactionWhere, "two geometry functors fit the shape pair (" + na + ", " + nb + "): " +
+        diag.error(where.geom, "two geometry functors fit the shape pair (" + na + ", " + nb + "): " +
                                          m.functor->typeName + " and " + m.other + "; list only one of them");
         continue;
       }
@@ -182,13 +181,13 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     const std::string pairName = "(" + A.typeName + " '" + A.label + "', " + B.typeName + " '" + B.label + "')";
     if (m.functor == nullptr) {
       auto names = reg.namesOfKind(Kind::PhysFunctor);
-      diag.error(interactionWhere, "no physics functor (Ip2) for the material pair " + pairName +
+      diag.error(where.phys, "no physics functor (Ip2) for the material pair " + pairName +
                                        (autoPhys ? "; registered Ip2 functors: " : " in the list given; registered: ") +
                                        joinNames(names));
       continue;
     }
     if (m.ambiguous) {
-      diag.error(interactionWhere, "two physics functors fit the material pair " + pairName + ": " +
+      diag.error(where.phys, "two physics functors fit the material pair " + pairName + ": " +
                                        m.functor->typeName + " and " + m.other + "; list only one of them");
       continue;
     }
@@ -246,14 +245,14 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
       }
       if (best == nullptr) {
         auto names = reg.namesOfKind(Kind::LawFunctor);
-        diag.error(interactionWhere, "no contact law for geometry " + g + " (from " + geomUsed_[gi].functorName +
+        diag.error(where.law, "no contact law for geometry " + g + " (from " + geomUsed_[gi].functorName +
                                          ") with physics " + p + " (from " + physUsed_[pi].functorName + ")" +
                                          (autoLaw ? "; registered laws: " : " in the list given; registered: ") +
                                          joinNames(names));
         continue;
       }
       if (ambiguous) {
-        diag.error(interactionWhere, "two laws fit (" + g + ", " + p + "): " + best->typeName + " and " + other +
+        diag.error(where.law, "two laws fit (" + g + ", " + p + "): " + best->typeName + " and " + other +
                                          "; list only one of them");
         continue;
       }

@@ -86,7 +86,7 @@ double Expression::evaluate(const std::string& text) {
       if (msg.back() == ';') msg.pop_back();
       auto vars = variableNames();
       msg += vars.empty() ? " (the scene defines no variables)" : " (variables: " + joinNames(vars) + ")";
-      throw ExpressionError(msg);
+      throw ExpressionError(msg, tok);
     }
     throw ExpressionError("cannot evaluate \"" + text + "\": " + e.GetMsg());
   }

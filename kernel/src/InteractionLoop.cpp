@@ -32,7 +32,7 @@ void InteractionLoop::run(Scene& scene) {
   auto& contacts = scene.contacts;
   const auto n = static_cast<long long>(contacts.size());
   const Dispatcher& dispatch = *dispatcher_;
-#pragma omp parallel for schedule(guided, 64)
+#pragma omp parallel for schedule(guided, 64) if (n > 512)
   for (long long k = 0; k < n; ++k) {
     Contact& c = contacts[static_cast<std::size_t>(k)];
     if (c.ig2 == nullptr && !dispatch.resolve(scene, c)) continue;
@@ -62,10 +62,11 @@ void InteractionLoop::run(Scene& scene) {
     if (!c.isReal()) continue;
     ++real;
     const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
-    f[i1] += c.force;
-    f[i2] -= c.force;
-    t[i1] += c.torque1;
-    t[i2] += c.torque2;
+    const IPhys& p = *c.phys;
+    f[i1] += p.force;
+    f[i2] -= p.force;
+    t[i1] += p.torque1;
+    t[i2] += p.torque2;
   }
   real_ = real;
   potential_ = contacts.size() - real;

@@ -128,8 +128,13 @@ std::string describeType(const TypeInfo& t) {
     if (p.required) o << " required";
     else if (!p.defaultValue.is_null()) o << " = " << p.defaultValue.dump();
     if (p.min || p.max) {
-      o << " in " << (p.min ? (p.minExclusive ? "(" : "[") : "(") << (p.min ? std::to_string(*p.min) : "-inf") << ", "
-        << (p.max ? std::to_string(*p.max) : "inf") << (p.max ? "]" : ")");
+      auto num = [](double v) {
+        std::ostringstream s;
+        s << v;
+        return s.str();
+      };
+      o << " in " << (p.min ? (p.minExclusive ? "(" : "[") : "(") << (p.min ? num(*p.min) : "-inf") << ", "
+        << (p.max ? num(*p.max) : "inf") << (p.max ? "]" : ")");
     }
     if (!p.choices.empty()) {
       o << " one of:";

@@ -9,6 +9,7 @@
 #include "sudodem/Engine.hpp"
 #include "sudodem/Generator.hpp"
 #include "sudodem/Material.hpp"
+#include "sudodem/ParamError.hpp"
 #include "sudodem/Shape.hpp"
 #include "sudodem/kernel/ComponentFactory.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
@@ -305,7 +306,7 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
     }
     pending.push_back(name);
   }
-  std::map<std::string, std::string> lastError;
+  std::map<std::string, ExpressionError> lastError;
   while (!pending.empty()) {
     std::vector<std::string> still;
     for (const auto& name : pending) {
@@ -323,12 +324,38 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
         }
         expr.setVariable(name, x);
       } catch (const ExpressionError& e) {
-        lastError[name] = e.what();
+        lastError.insert_or_assign(name, e);
         still.push_back(name);
       }
     }
     if (still.size() == pending.size()) {
-      for (const auto& name : still) diag.error("/variables/" + pointerEscape(name), lastError[name]);
+      std::vector<std::string> all;
+      for (auto it = vars.begin(); it != vars.end(); ++it) all.push_back(it.key());
+      for (const auto& name : still) {
+        const ExpressionError& e = lastError.at(name);
+        // Follow "a needs b" links: a name that leads back to itself is a cycle.
+        std::vector<std::string> chain{name};
+        std::string next = e.unknownName();
+        while (!next.empty() && lastError.count(next) &&
+               std::find(chain.begin(), chain.end(), next) == chain.end()) {
+          chain.push_back(next);
+          next = lastError.at(next).unknownName();
+        }
+        const std::string ptr = "/variables/" + pointerEscape(name);
+        if (!next.empty() && std::find(chain.begin(), chain.end(), next) != chain.end()) {
+          std::string path;
+          for (const auto& c : chain) path += c + " -> ";
+          diag.error(ptr, "'" + name + "' cannot be evaluated: the variables are defined through each other (a cycle: " +
+                              path + next + ")");
+        } else if (!e.unknownName().empty() && !lastError.count(e.unknownName())) {
+          std::string msg = "unknown name '" + e.unknownName() + "' in \"" + vars[name].get<std::string>() + "\";" +
+                            didYouMean(e.unknownName(), all);
+          if (msg.back() == ';') msg.pop_back();
+          diag.error(ptr, msg + " (variables: " + joinNames(all) + ")");
+        } else if (e.unknownName().empty()) {
+          diag.error(ptr, e.what());
+        }
+      }
       return;
     }
     pending = std::move(still);
@@ -464,6 +491,10 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
           } catch (const BodyBuilder::Aborted&) {
           } catch (const InputError& e) {
             for (const auto& p : e.problems()) diag.error(ptr + p.pointer, p.message);
+          } catch (const ParamError& e) {
+            diag.error(ptr + e.pointer(), gen->typeName + ": " + e.what());
+          } catch (const std::invalid_argument& e) {
+            diag.error(ptr, gen->typeName + ": " + e.what());
           }
           continue;
         }
@@ -478,7 +509,7 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
   }
 
   // Engines.
-  std::string boundWhere = "/engines", interactionWhere = "/engines";
+  Dispatcher::Where where;
   if (auto v = doc.find("engines"); v != doc.end()) {
     if (!v->is_array()) {
       diag.error("/engines", "'engines' must be an array, not " + jsonTypeName(*v));
@@ -489,8 +520,17 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
         auto e = std::dynamic_pointer_cast<Engine>(factory.build(Kind::Engine, (*v)[i], ptr, &filled));
         if (!e) continue;
         resolved["engines"][i] = filled;
-        if (filled.contains("bounders")) boundWhere = ptr + "/bounders";
-        if (e->typeName == "InteractionLoop") interactionWhere = ptr;
+        // Point dispatch problems at the list the user wrote, or at the engine that would hold it.
+        auto listed = [&](const char* key) {
+          const auto& spec = (*v)[i];
+          return spec.is_object() && spec.contains(key) ? ptr + "/" + key : ptr;
+        };
+        if (filled.contains("bounders")) where.bound = listed("bounders");
+        if (e->typeName == "InteractionLoop") {
+          where.geom = listed("geometry");
+          where.phys = listed("physics");
+          where.law = listed("laws");
+        }
         scene.engines.push_back(e);
       }
     }
@@ -531,7 +571,7 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
   listed.geom = factory.builtOfKind(Kind::GeomFunctor);
   listed.phys = factory.builtOfKind(Kind::PhysFunctor);
   listed.law = factory.builtOfKind(Kind::LawFunctor);
-  sim->dispatcher.build(registry_, scene, std::move(listed), diag, boundWhere, interactionWhere);
+  sim->dispatcher.build(registry_, scene, std::move(listed), diag, where);
   diag.throwIfAny();
   for (auto& e : scene.engines) {
     if (auto* il = dynamic_cast<InteractionLoop*>(e.get())) il->setDispatcher(&sim->dispatcher);

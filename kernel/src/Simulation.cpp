@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sudodem/Engine.hpp"
+#include "sudodem/ParamError.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 
 namespace sudodem {
@@ -18,6 +19,10 @@ void Simulation::setup() {
       scene.engines[i]->setup(scene);
     } catch (const InputError& e) {
       for (const auto& p : e.problems()) diag.error("/engines/" + std::to_string(i) + p.pointer, p.message);
+    } catch (const ParamError& e) {
+      diag.error("/engines/" + std::to_string(i) + e.pointer(), scene.engines[i]->typeName + ": " + e.what());
+    } catch (const std::invalid_argument& e) {
+      diag.error("/engines/" + std::to_string(i), scene.engines[i]->typeName + ": " + e.what());
     }
   }
   diag.throwIfAny();

@@ -15,7 +15,9 @@ class LawFunctor;
 
 /// A pair of bodies whose bounds overlap ("potential") or that touch ("real": geometry and
 /// physics exist). The body order is fixed when the functors are resolved, so that body 1
-/// has the first shape type of the Ig2 functor.
+/// has the first shape type of the Ig2 functor. Kept to one cache line: the interaction
+/// loop streams through every contact each step, most of them potential ones; the forces
+/// live in the physics object, which only real contacts have.
 struct Contact {
   BodyId id1 = -1;
   BodyId id2 = -1;
@@ -30,12 +32,6 @@ struct Contact {
 
   long long iterMadeReal = -1;
 
-  /// What the law applied this step: force on body 1 (body 2 gets the opposite) and the
-  /// torque on each body. Summed per body in a fixed order, never with atomics.
-  Vector3r force = Vector3r::Zero();
-  Vector3r torque1 = Vector3r::Zero();
-  Vector3r torque2 = Vector3r::Zero();
-
   bool isReal() const { return geom != nullptr && phys != nullptr; }
   bool isFresh(long long iter) const { return iterMadeReal == iter; }
   /// Back to a potential contact: history is dropped.
@@ -43,9 +39,6 @@ struct Contact {
     geom.reset();
     phys.reset();
     iterMadeReal = -1;
-    force.setZero();
-    torque1.setZero();
-    torque2.setZero();
   }
 };
 

@@ -30,7 +30,7 @@ class PhysFunctor : public Component {
   virtual void go(const Scene& scene, const Material& m1, const Material& m2, Contact& contact) const = 0;
 };
 
-/// Law: computes forces from geometry and physics, writing contact.force/torque1/torque2.
+/// Law: computes forces from geometry and physics, writing contact.phys->force, torque1, torque2.
 /// Returns false when the contact should be dropped.
 class LawFunctor : public Component {
  public:

@@ -24,8 +24,11 @@ class Dispatcher {
   /// in the scene are used; for a kind with none listed, the registered functors that
   /// cover what is present are instantiated with defaults. Every pair that can occur must
   /// be covered: a gap is recorded in `diag` (pointer `where` for each kind).
-  void build(const Registry& registry, Scene& scene, Functors listed, Diagnostics& diag,
-             const std::string& boundWhere, const std::string& interactionWhere);
+  /// Where each kind of functor list is (or would be) in the scene, for messages.
+  struct Where {
+    std::string bound = "/engines", geom = "/engines", phys = "/engines", law = "/engines";
+  };
+  void build(const Registry& registry, Scene& scene, Functors listed, Diagnostics& diag, const Where& where);
 
   /// Fixes the body order of a new contact and caches its functors. Returns false if the
   /// pair never interacts (both bodies fixed).

@@ -13,7 +13,13 @@ namespace sudodem {
 
 class ExpressionError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ExpressionError(const std::string& message, std::string unknownName = {})
+      : std::runtime_error(message), unknownName_(std::move(unknownName)) {}
+  /// The undefined name the expression used, if that was the problem.
+  const std::string& unknownName() const { return unknownName_; }
+
+ private:
+  std::string unknownName_;
 };
 
 /// Evaluates numeric expressions ("atan(0.3)", "2*R*nx - R", "uniform(0.4, 0.9)") over

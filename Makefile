@@ -1,0 +1,70 @@
+# Quick start: `make run` (install missing packages as root, configure, build, run example 0)
+# and `make test` (build and run the test suite without the long `slow` runs).
+
+BUILD      ?= build
+ASAN_BUILD ?= build-asan
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_ARGS ?=
+CTEST_ARGS ?=
+
+# Debian 12 packages the build and the tests need.
+DEBIAN_PACKAGES = cmake g++ make pkg-config git libeigen3-dev libboost-dev libboost-filesystem-dev \
+  nlohmann-json3-dev libspdlog-dev libcli11-dev libmuparser-dev zlib1g-dev libgtest-dev
+
+ifeq ($(CI),true)
+  CMAKE_ARGS += -DSUDODEM_WERROR=ON
+endif
+
+.PHONY: all deps configure build run test test-all test-sanitize bench clean format
+
+all: build
+
+deps:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = "0" ]; then \
+	    echo "Installing:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	  else \
+	    echo "Missing Debian packages:$$missing"; echo "Install them with: sudo apt-get install$$missing"; exit 1; \
+	  fi; \
+	fi
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+
+configure: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/bin/sudodem-run scenes/example0-freefall.json
+	@echo "--- out/example0-freefall/data.dat (first rows) ---"
+	@head -8 out/example0-freefall/data.dat
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow $(CTEST_ARGS)
+
+test-all: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer build of the unit tests.
+test-sanitize: deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DSUDODEM_SANITIZE=ON $(CMAKE_ARGS)
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L unit $(CTEST_ARGS)
+
+bench: build
+	@for n in 10 20 30; do $(BUILD)/bin/sudodem-run -q scenes/bench/spheres-grid-$$n.json --threads 1 >/dev/null; \
+	  $(BUILD)/bin/sudodem-run scenes/bench/spheres-grid-$$n.json --threads 1; done
+
+format:
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD) out

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "Law2_ScGeom_FrictPhys_CundallStrack.hpp"
+
+#include "FrictPhys.hpp"
+#include "ScGeom.hpp"
+
+namespace sudodem {
+
+Law2_ScGeom_FrictPhys_CundallStrack::Law2_ScGeom_FrictPhys_CundallStrack(const Params& p)
+    : LawFunctor(p), neverErase(p.boolean("neverErase")) {}
+
+Schema Law2_ScGeom_FrictPhys_CundallStrack::schema() {
+  Schema s = Component::baseSchema();
+  s.boolean("neverErase", false, "keep separated contacts (with zero force) instead of ending them");
+  return s;
+}
+
+void Law2_ScGeom_FrictPhys_CundallStrack::applyForces(const Scene& scene, Contact& c, ScGeom& g, FrictPhys& p) {
+  const Real depth = g.penetrationDepth > 0 ? g.penetrationDepth : 0;
+  p.normalForce = (p.kn * depth) * g.normal;
+  Vector3r& fs = p.shearForce;
+  g.rotate(fs);
+  fs -= p.ks * g.shearInc;
+  const Real maxFs2 = p.normalForce.squaredNorm() * p.tangensOfFrictionAngle * p.tangensOfFrictionAngle;
+  const Real fs2 = fs.squaredNorm();
+  if (fs2 > maxFs2) fs *= fs2 > 0 ? std::sqrt(maxFs2 / fs2) : 0.0;
+  // Body 1 is pushed back along -n; both feel the force at the contact point.
+  const Vector3r f1 = -(p.normalForce + fs);
+  const auto& pos = scene.bodies.pos;
+  p.force = f1;
+  p.torque1 = (g.contactPoint - pos[static_cast<std::size_t>(c.id1)]).cross(f1);
+  p.torque2 = (g.contactPoint - pos[static_cast<std::size_t>(c.id2)]).cross(-f1);
+}
+
+bool Law2_ScGeom_FrictPhys_CundallStrack::go(const Scene& scene, Contact& c) const {
+  auto& g = static_cast<ScGeom&>(*c.geom);
+  auto& p = static_cast<FrictPhys&>(*c.phys);
+  if (g.penetrationDepth < 0) {
+    if (!neverErase) return false;
+    p.normalForce.setZero();
+    p.shearForce.setZero();
+    p.force.setZero();
+    p.torque1.setZero();
+    p.torque2.setZero();
+    return true;
+  }
+  applyForces(scene, c, g, p);
+  return true;
+}
+
+}  // namespace sudodem

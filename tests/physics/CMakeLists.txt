@@ -1,0 +1,14 @@
+add_executable(physics_tests
+  FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp)
+target_link_libraries(physics_tests PRIVATE sudodem_test_support GTest::gtest_main sudodem_warnings)
+if(SUDODEM_ALL_PLUGIN_TARGETS)
+  add_dependencies(physics_tests ${SUDODEM_ALL_PLUGIN_TARGETS})
+endif()
+gtest_discover_tests(physics_tests PROPERTIES LABELS physics DISCOVERY_TIMEOUT 60)
+
+# The seed's example 0 at full length (1.6 million steps), through the command line.
+add_test(NAME example0_full_length
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example0-freefall.json
+          -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/data/example0-data.dat -DOUT=${CMAKE_CURRENT_BINARY_DIR}/example0-full
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_example0.cmake)
+set_tests_properties(example0_full_length PROPERTIES LABELS "slow;physics")
