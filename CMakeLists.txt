@@ -40,9 +40,13 @@ set(SUDODEM_PLUGIN_INSTALL_DIR lib/sudodem/plugins)
 
 include(SudoDEMPlugin)
 
+if(SUDODEM_BUILD_TESTS)
+  # Before the plugins: their folders register unit tests too.
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
 add_subdirectory(kernel)
 add_subdirectory(plugins)
 if(SUDODEM_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

@@ -69,12 +69,21 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     materialsOfShape[s].insert(bodies.material[i]);
   }
 
-  auto autoPick = [&](Kind kind, std::vector<std::shared_ptr<Component>>& list, auto&& needed) {
+  auto autoPick = [&](Kind kind, std::vector<std::shared_ptr<Component>>& list, const std::string& ptr, auto&& needed) {
     if (!list.empty()) return;
     for (const TypeInfo* t : reg.ofKind(kind)) {
       if (!needed(*t)) continue;
       nlohmann::json vals = nlohmann::json::object();
-      for (const auto& p : t->schema.params()) vals[p.name] = p.defaultValue;
+      bool complete = true;
+      for (const auto& p : t->schema.params()) {
+        if (p.required) {
+          diag.error(ptr, t->name + " would be picked automatically, but its parameter '" + p.name +
+                              "' has no default: list it here with a value");
+          complete = false;
+        }
+        vals[p.name] = p.defaultValue;
+      }
+      if (!complete) continue;
       auto c = t->factory(Params(vals));
       c->typeName = t->name;
       list.push_back(c);
@@ -94,11 +103,11 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
   }
   const bool autoBound = listed.bound.empty(), autoGeom = listed.geom.empty(), autoPhys = listed.phys.empty(),
              autoLaw = listed.law.empty();
-  autoPick(Kind::BoundFunctor, listed.bound, [&](const TypeInfo& t) { return isPresentShape(t.dispatchTypes[0]); });
-  autoPick(Kind::GeomFunctor, listed.geom, [&](const TypeInfo& t) {
+  autoPick(Kind::BoundFunctor, listed.bound, where.bound, [&](const TypeInfo& t) { return isPresentShape(t.dispatchTypes[0]); });
+  autoPick(Kind::GeomFunctor, listed.geom, where.geom, [&](const TypeInfo& t) {
     return isPresentShape(t.dispatchTypes[0]) && isPresentShape(t.dispatchTypes[1]);
   });
-  autoPick(Kind::PhysFunctor, listed.phys, [&](const TypeInfo& t) {
+  autoPick(Kind::PhysFunctor, listed.phys, where.phys, [&](const TypeInfo& t) {
     return presentMaterialTypes.count(t.dispatchTypes[0]) && presentMaterialTypes.count(t.dispatchTypes[1]);
   });
   // Laws are picked below, once the geometry and physics types in use are known.
@@ -207,7 +216,7 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     for (const auto& p : physUsed_) lawPairs.insert({g.producedType, p.producedType});
   }
   if (autoLaw) {
-    autoPick(Kind::LawFunctor, listed.law, [&](const TypeInfo& t) {
+    autoPick(Kind::LawFunctor, listed.law, where.law, [&](const TypeInfo& t) {
       for (const auto& [g, p] : lawPairs) {
         const auto lg = reg.lineage(g), lp = reg.lineage(p);
         if (std::find(lg.begin(), lg.end(), t.dispatchTypes[0]) != lg.end() &&

@@ -3,6 +3,7 @@
 
 #include <muParser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -78,6 +79,10 @@ double Expression::evaluate(const std::string& text) {
   } catch (mu::Parser::exception_type& e) {
     currentRng = nullptr;
     const std::string tok = e.GetToken();
+    if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && std::find(broken_.begin(), broken_.end(), tok) != broken_.end()) {
+      throw ExpressionError("\"" + text + "\" uses variable '" + tok + "', which has an error (see /variables/" + tok + ")",
+                            tok);
+    }
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && !tok.empty()) {
       std::vector<std::string> known = variableNames();
       for (const auto& f : functionNames()) known.push_back(f);

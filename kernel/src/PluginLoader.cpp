@@ -135,10 +135,14 @@ void PluginLoader::loadFile(const fs::path& file, Registry& registry) {
   rec.sha256 = Sha256::ofFile(file);
 
   registry.setCurrentPlugin(name);
+  auto before = registry.snapshot();
   try {
     m.registerTypes(registry);
   } catch (const RegistryError& e) {
+    registry.restore(std::move(before));
     registry.setCurrentPlugin("core");
+    // The library stays mapped: nothing of it is referenced, but unmapping code that ran is not worth the risk.
+    keptLibraries().push_back(std::move(lib));
     fail(e.what());
   }
   registry.setCurrentPlugin("core");

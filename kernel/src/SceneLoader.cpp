@@ -331,6 +331,9 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
     if (still.size() == pending.size()) {
       std::vector<std::string> all;
       for (auto it = vars.begin(); it != vars.end(); ++it) all.push_back(it.key());
+      std::vector<std::string> known = all;
+      for (const auto& f : Expression::functionNames()) known.push_back(f);
+      for (const auto& name : still) expr.markBroken(name);
       for (const auto& name : still) {
         const ExpressionError& e = lastError.at(name);
         // Follow "a needs b" links: a name that leads back to itself is a cycle.
@@ -349,7 +352,7 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
                               path + next + ")");
         } else if (!e.unknownName().empty() && !lastError.count(e.unknownName())) {
           std::string msg = "unknown name '" + e.unknownName() + "' in \"" + vars[name].get<std::string>() + "\";" +
-                            didYouMean(e.unknownName(), all);
+                            didYouMean(e.unknownName(), known);
           if (msg.back() == ';') msg.pop_back();
           diag.error(ptr, msg + " (variables: " + joinNames(all) + ")");
         } else if (e.unknownName().empty()) {

@@ -36,6 +36,8 @@ class Expression {
   bool hasVariable(const std::string& name) const { return vars_.count(name) != 0; }
   std::vector<std::string> variableNames() const;
   void setRng(Rng* rng) { rng_ = rng; }
+  /// A variable the scene defines but that could not be evaluated (messages point there).
+  void markBroken(const std::string& name) { broken_.push_back(name); }
 
   /// Throws ExpressionError with a message that names unknown variables and near misses.
   double evaluate(const std::string& text);
@@ -47,6 +49,7 @@ class Expression {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::map<std::string, double> vars_;  // node-based: addresses stay valid for muParser
+  std::vector<std::string> broken_;
   bool dirty_ = true;
   Rng* rng_ = nullptr;
 };

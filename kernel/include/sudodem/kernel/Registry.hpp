@@ -36,6 +36,19 @@ class Registry : public Registrar {
   /// and physics types.
   std::vector<std::string> lineage(const std::string& name) const;
 
+  /// What a plugin's register function may change, so a refused plugin leaves no trace.
+  struct Snapshot {
+    std::map<std::string, TypeInfo> types;
+    std::map<std::string, std::vector<std::string>> declaredBases;
+    std::map<std::string, std::string> declaredBy;
+  };
+  Snapshot snapshot() const { return {types_, declaredBases_, declaredBy_}; }
+  void restore(Snapshot s) {
+    types_ = std::move(s.types);
+    declaredBases_ = std::move(s.declaredBases);
+    declaredBy_ = std::move(s.declaredBy);
+  }
+
  private:
   std::map<std::string, TypeInfo> types_;
   std::map<std::string, std::vector<std::string>> declaredBases_;

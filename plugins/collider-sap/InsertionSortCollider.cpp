@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "InsertionSortCollider.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "sudodem/Functors.hpp"
+#include "sudodem/Log.hpp"
+#include "sudodem/ParamError.hpp"
+
+namespace sudodem {
+
+namespace {
+
+// Below these body counts the work is too small to pay for an OpenMP parallel region.
+constexpr std::size_t kParallelCheck = 32768;
+constexpr std::size_t kCheckBlock = 4096;
+constexpr std::size_t kParallelBounds = 1024;
+constexpr std::size_t kParallelSweep = 2048;
+// The sweep splits the sorted array into blocks of this many entries; the block size is a
+// constant (not a function of the thread count) so the concatenated result is the same
+// for any number of threads.
+constexpr std::size_t kBlock = 256;
+
+Real paramReal(const Params& p, const char* key, Real def) { return p.has(key) ? p.real(key) : def; }
+long long paramInt(const Params& p, const char* key, long long def) { return p.has(key) ? p.integer(key) : def; }
+
+Real maxNorm(const Vector3r& d) { return std::max(std::abs(d[0]), std::max(std::abs(d[1]), std::abs(d[2]))); }
+
+}  // namespace
+
+InsertionSortCollider::InsertionSortCollider(const Params& p)
+    : Engine(p),
+      verletDistParam_(paramReal(p, "verletDist", -0.5)),
+      sortAxis_(static_cast<int>(paramInt(p, "sortAxis", 0))) {
+  if (sortAxis_ < 0 || sortAxis_ > 2) {
+    throw ParamError("/sortAxis", "sortAxis must be 0, 1 or 2, not " + std::to_string(sortAxis_));
+  }
+  if (!std::isfinite(verletDistParam_)) throw ParamError("/verletDist", "verletDist must be finite");
+}
+
+Schema InsertionSortCollider::schema() {
+  Schema s = Engine::baseSchema();
+  s.components("bounders", Kind::BoundFunctor,
+               "Bo1 functors computing the exact bounds of each shape type, as in SudoDEM's constructor list; left "
+               "out, the kernel picks registered ones covering the shapes present");
+  s.real("verletDist", -0.5,
+         "Verlet margin added to every side of each body's bounding box; the broad phase runs again only when some "
+         "body moved (or, if aspherical, turned) so far that its surface may leave the enlarged box. A negative value "
+         "means |verletDist| times the smallest finite bounding radius among the bodies; 0 runs the broad phase "
+         "at every step")
+      .units("m");
+  s.integer("sortAxis", 0, "axis (0 = x, 1 = y, 2 = z) along which the bounds are sorted and swept").range(0, 2);
+  return s;
+}
+
+void InsertionSortCollider::setup(Scene& scene) {
+  // Resolve the effective Verlet distance early, so recorders can read it before step 0.
+  rebuild(scene);
+}
+
+bool InsertionSortCollider::attribute(std::string_view name, double& out) const {
+  if (name == "numRuns") {
+    out = static_cast<double>(numRuns_);
+  } else if (name == "verletDist") {
+    out = verletDist_;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::vector<std::string> InsertionSortCollider::attributeNames() const { return {"numRuns", "verletDist"}; }
+
+bool InsertionSortCollider::needsRun(const Scene& scene) const {
+  const BodyStore& bodies = scene.bodies;
+  const std::size_t n = bodies.size();
+  if (numRuns_ == 0 || !built_ || scene.bodiesVersion != bodiesVersion_ || n != order_.size()) return true;
+  if (!(verletDist_ > 0)) return true;
+  if (n == 0) return false;
+
+  // Largest max-norm displacement since the last bound update. The positions are read as
+  // one flat array of 3N coordinates (Eigen stores a Vector3r as three packed Reals) so the
+  // loop vectorises. The maximum is exact, so the parallel reduction is the same for any
+  // thread count.
+  static_assert(sizeof(Vector3r) == 3 * sizeof(Real), "Vector3r must be three packed Reals");
+  const Real* pos = bodies.pos.data()->data();
+  const Real* ref = refPos_.data()->data();
+  const auto nBlocks = static_cast<long long>((n + kCheckBlock - 1) / kCheckBlock);
+  auto blockMax = [&](long long blk) {
+    const std::size_t begin = static_cast<std::size_t>(blk) * kCheckBlock;
+    const auto len = static_cast<Eigen::Index>(3 * (std::min(n, begin + kCheckBlock) - begin));
+    const Eigen::Map<const Eigen::Array<Real, Eigen::Dynamic, 1>> p(pos + 3 * begin, len), r(ref + 3 * begin, len);
+    return (p - r).abs().maxCoeff();
+  };
+  Real dmax = 0;
+  // An OpenMP region costs microseconds even when serialised by an if() clause, so small
+  // scenes take a plain loop.
+  if (n >= kParallelCheck) {
+#pragma omp parallel for schedule(static) reduction(max : dmax)
+    for (long long blk = 0; blk < nBlocks; ++blk) dmax = std::max(dmax, blockMax(blk));
+  } else {
+    for (long long blk = 0; blk < nBlocks; ++blk) dmax = std::max(dmax, blockMax(blk));
+  }
+  if (dmax > verletDist_) return true;
+
+  // Aspherical bodies: a surface point at distance <= R from the centre moves by at most
+  // |dx| + 2 R sin(theta / 2) when the body also turns by theta.
+  for (std::size_t k = 0; k < aspherical_.size(); ++k) {
+    const auto i = static_cast<std::size_t>(aspherical_[k]);
+    const Quaternionr& q = bodies.ori[i];
+    const Quaternionr& q0 = refOri_[i];
+    const Real radius = asphRadius_[k];
+    if (!std::isfinite(radius)) {
+      if (q.coeffs() != q0.coeffs()) return true;
+      continue;
+    }
+    const Quaternionr rel = q * q0.conjugate();
+    const Real norm = rel.norm();
+    const Real halfSine = norm > 0 ? rel.vec().norm() / norm : Real(0);
+    if (maxNorm(bodies.pos[i] - refPos_[i]) + 2 * radius * halfSine > verletDist_) return true;
+  }
+  return false;
+}
+
+void InsertionSortCollider::run(Scene& scene) {
+  if (!needsRun(scene)) return;
+  if (!built_ || scene.bodiesVersion != bodiesVersion_ || scene.bodies.size() != order_.size()) rebuild(scene);
+  updateBounds(scene);
+  sortEntries();
+  sweep();
+  erasePairs(scene);
+  insertPairs(scene);
+  ++numRuns_;
+}
+
+void InsertionSortCollider::finish(Scene& scene) {
+  std::ostringstream msg;
+  msg << "InsertionSortCollider: the broad phase ran " << numRuns_ << " times in " << scene.iter
+      << " steps (verletDist = " << verletDist_ << " m)";
+  log::debug(msg.str());
+}
+
+void InsertionSortCollider::rebuild(const Scene& scene) {
+  const BodyStore& bodies = scene.bodies;
+  const std::size_t n = bodies.size();
+
+  // Every body needs a Bo1 functor; checked here, outside the parallel bound update.
+  for (std::size_t i = 0; i < n; ++i) {
+    const int st = bodies.shapeType[i];
+    if (st < 0 || static_cast<std::size_t>(st) >= scene.boundFunctors.size() ||
+        scene.boundFunctors[static_cast<std::size_t>(st)] == nullptr) {
+      const auto& shape = bodies.shape[i];
+      throw ParamError("/bounders", "no bound functor (Bo1) for body " + std::to_string(i) + " (shape " +
+                                        (shape && !shape->typeName.empty() ? shape->typeName
+                                                                           : "of type index " + std::to_string(st)) +
+                                        "); add one to 'bounders'");
+    }
+  }
+
+  // Effective Verlet distance.
+  Real v = verletDistParam_;
+  if (v < 0) {
+    Real rmin = std::numeric_limits<Real>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Real r = bodies.shape[i]->boundingRadius();
+      if (std::isfinite(r) && r > 0) rmin = std::min(rmin, r);
+    }
+    if (std::isfinite(rmin)) {
+      v = -verletDistParam_ * rmin;
+    } else {
+      v = 0;
+      if (n != 0 && !warnedNoRadius_) {
+        warnedNoRadius_ = true;
+        log::warn(
+            "InsertionSortCollider: verletDist < 0 asks for a multiple of the smallest bounding radius, but no body "
+            "has a finite one; using verletDist = 0 (the broad phase runs at every step)");
+      }
+    }
+  }
+  if (v != verletDist_ || !built_) {
+    std::ostringstream msg;
+    msg << "InsertionSortCollider: verletDist = " << v << " m";
+    log::debug(msg.str());
+  }
+  verletDist_ = v;
+
+  lo_.resize(n);
+  hi_.resize(n);
+  refPos_.resize(n);
+  refOri_.resize(n);
+  fixed_.resize(n);
+  aspherical_.clear();
+  asphRadius_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (bodies.aspherical[i] != 0) aspherical_.push_back(static_cast<BodyId>(i));
+  }
+  asphRadius_.resize(aspherical_.size());
+
+  // A fresh array in id order; sortEntries() sorts it fully (std::sort) on the first run.
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = Entry{0, static_cast<BodyId>(i)};
+  sMin_.resize(n);
+  sMax_.resize(n);
+  bMin_.resize(n);
+  bMax_.resize(n);
+  cMin_.resize(n);
+  cMax_.resize(n);
+  sId_.resize(n);
+  sFixed_.resize(n);
+  blockPairs_.resize((n + kBlock - 1) / kBlock);
+
+  built_ = true;
+  bodiesVersion_ = scene.bodiesVersion;
+  fullSort_ = true;
+}
+
+void InsertionSortCollider::updateBounds(Scene& scene) {
+  BodyStore& bodies = scene.bodies;
+  const std::size_t n = bodies.size();
+  const auto nn = static_cast<long long>(n);
+  const Real v = verletDist_;
+  const Vector3r margin = Vector3r::Constant(v);
+  auto update = [&](long long ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    scene.boundFunctors[static_cast<std::size_t>(bodies.shapeType[i])]->go(scene, static_cast<BodyId>(ii));
+    // Infinite bounds (walls) stay infinite: -inf - v = -inf.
+    lo_[i] = bodies.aabbMin[i] - margin;
+    hi_[i] = bodies.aabbMax[i] + margin;
+    refPos_[i] = bodies.pos[i];
+    refOri_[i] = bodies.ori[i];
+    fixed_[i] = bodies.isFixed(static_cast<BodyId>(ii)) ? 1 : 0;
+  };
+  if (n >= kParallelBounds) {
+#pragma omp parallel for schedule(static)
+    for (long long ii = 0; ii < nn; ++ii) update(ii);
+  } else {
+    for (long long ii = 0; ii < nn; ++ii) update(ii);
+  }
+  for (std::size_t k = 0; k < aspherical_.size(); ++k) {
+    asphRadius_[k] = bodies.shape[static_cast<std::size_t>(aspherical_[k])]->boundingRadius();
+  }
+}
+
+void InsertionSortCollider::sortEntries() {
+  const std::size_t n = order_.size();
+  const auto axis = static_cast<Eigen::Index>(sortAxis_);
+  for (auto& e : order_) {
+    e.key = lo_[static_cast<std::size_t>(e.id)][axis];
+    if (std::isnan(e.key)) {
+      throw std::runtime_error("InsertionSortCollider: body " + std::to_string(e.id) +
+                               " has a NaN bound (is its position finite?)");
+    }
+  }
+
+  if (fullSort_) {
+    std::sort(order_.begin(), order_.end(), less);
+    fullSort_ = false;
+  } else {
+    // Insertion sort: the array is nearly sorted between runs, so this is ~O(N). If the
+    // bodies were shuffled (many shifts), finish with std::sort: the order is total, so
+    // both give the same array.
+    const std::size_t limit = 16 * n + 1024;
+    std::size_t shifts = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+      const Entry e = order_[k];
+      std::size_t j = k;
+      while (j > 0 && less(e, order_[j - 1])) {
+        order_[j] = order_[j - 1];
+        --j;
+      }
+      order_[j] = e;
+      shifts += k - j;
+      if (shifts > limit) {
+        std::sort(order_.begin(), order_.end(), less);
+        break;
+      }
+    }
+  }
+
+  const auto b = static_cast<Eigen::Index>((sortAxis_ + 1) % 3);
+  const auto c = static_cast<Eigen::Index>((sortAxis_ + 2) % 3);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(order_[k].id);
+    sId_[k] = order_[k].id;
+    sMin_[k] = order_[k].key;
+    sMax_[k] = hi_[i][axis];
+    bMin_[k] = lo_[i][b];
+    bMax_[k] = hi_[i][b];
+    cMin_[k] = lo_[i][c];
+    cMax_[k] = hi_[i][c];
+    sFixed_[k] = fixed_[i];
+  }
+}
+
+void InsertionSortCollider::sweep() {
+  const std::size_t n = sId_.size();
+  const auto nBlocks = static_cast<long long>(blockPairs_.size());
+  const Real* sMin = sMin_.data();
+  const Real* sMax = sMax_.data();
+  const Real* bMin = bMin_.data();
+  const Real* bMax = bMax_.data();
+  const Real* cMin = cMin_.data();
+  const Real* cMax = cMax_.data();
+  const BodyId* ids = sId_.data();
+  const std::uint8_t* fixed = sFixed_.data();
+  auto sweepBlock = [&](long long blk) {
+    auto& out = blockPairs_[static_cast<std::size_t>(blk)];
+    out.clear();
+    const std::size_t begin = static_cast<std::size_t>(blk) * kBlock;
+    const std::size_t end = std::min(n, begin + kBlock);
+    for (std::size_t k = begin; k < end; ++k) {
+      const Real hi = sMax[k];
+      const Real b0 = bMin[k], b1 = bMax[k], c0 = cMin[k], c1 = cMax[k];
+      const bool fk = fixed[k] != 0;
+      // Every later entry has min >= this min; it overlaps on the sort axis iff min <= hi.
+      for (std::size_t m = k + 1; m < n && sMin[m] <= hi; ++m) {
+        if (bMin[m] > b1 || b0 > bMax[m] || cMin[m] > c1 || c0 > cMax[m]) continue;
+        if (fk && fixed[m] != 0) continue;  // two fixed bodies never interact
+        out.emplace_back(ids[k], ids[m]);
+      }
+    }
+  };
+  if (n >= kParallelSweep) {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long long blk = 0; blk < nBlocks; ++blk) sweepBlock(blk);
+  } else {
+    for (long long blk = 0; blk < nBlocks; ++blk) sweepBlock(blk);
+  }
+}
+
+bool InsertionSortCollider::overlap(std::size_t a, std::size_t b) const {
+  const Vector3r& la = lo_[a];
+  const Vector3r& ha = hi_[a];
+  const Vector3r& lb = lo_[b];
+  const Vector3r& hb = hi_[b];
+  return la[0] <= hb[0] && lb[0] <= ha[0] && la[1] <= hb[1] && lb[1] <= ha[1] && la[2] <= hb[2] && lb[2] <= ha[2];
+}
+
+void InsertionSortCollider::erasePairs(Scene& scene) const {
+  const auto n = static_cast<BodyId>(lo_.size());
+  scene.contacts.eraseIf([&](const Contact& c) {
+    // A contact naming a body that no longer exists is dropped whatever its state.
+    if (c.id1 < 0 || c.id2 < 0 || c.id1 >= n || c.id2 >= n) return true;
+    if (c.isReal()) return false;
+    const auto a = static_cast<std::size_t>(c.id1), b = static_cast<std::size_t>(c.id2);
+    if (fixed_[a] != 0 && fixed_[b] != 0) return true;
+    return !overlap(a, b);
+  });
+}
+
+void InsertionSortCollider::insertPairs(Scene& scene) const {
+  for (const auto& block : blockPairs_) {
+    for (const auto& [a, b] : block) scene.contacts.insert(a, b);
+  }
+}
+
+}  // namespace sudodem

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "sudodem/Engine.hpp"
+#include "sudodem/Params.hpp"
+#include "sudodem/Scene.hpp"
+#include "sudodem/Schema.hpp"
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+/// Sweep-and-prune broad phase with a fixed Verlet margin (SudoDEM's InsertionSortCollider).
+///
+/// Each run computes the exact bounds of every body with its Bo1 functor, enlarges them by
+/// the Verlet distance, re-sorts a persistent array of the lower bounds along `sortAxis`
+/// with insertion sort and sweeps it to find every pair of overlapping enlarged boxes.
+/// Between runs the collider only checks, in O(N), whether some body moved (or, if it is
+/// aspherical, turned) far enough to leave its enlarged box; until then every pair that can
+/// touch is already in the contact container.
+class InsertionSortCollider : public Engine {
+ public:
+  explicit InsertionSortCollider(const Params& p);
+
+  static Schema schema();
+
+  void setup(Scene& scene) override;
+  void run(Scene& scene) override;
+  void finish(Scene& scene) override;
+
+  bool attribute(std::string_view name, double& out) const override;
+  std::vector<std::string> attributeNames() const override;
+
+  /// Whether the broad phase has to run at this step (first run, bodies added or removed,
+  /// or some body may have left its enlarged box). O(N), no allocation.
+  bool needsRun(const Scene& scene) const;
+
+  /// The Verlet distance in use (|verletDist| x smallest bounding radius when negative).
+  Real effectiveVerletDist() const { return verletDist_; }
+  /// How many times the broad phase ran.
+  long long numRuns() const { return numRuns_; }
+
+ private:
+  /// An entry of the persistent array sorted along the sort axis.
+  struct Entry {
+    Real key;  ///< lower bound of the enlarged box on the sort axis
+    BodyId id;
+  };
+  /// Total order (key, then id): the sorted order depends only on the bounds, never on
+  /// the history of the array, so a rebuilt array sorts exactly like a persistent one.
+  static bool less(const Entry& a, const Entry& b) { return a.key < b.key || (a.key == b.key && a.id < b.id); }
+
+  void rebuild(const Scene& scene);
+  void updateBounds(Scene& scene);
+  void sortEntries();
+  void sweep();
+  void erasePairs(Scene& scene) const;
+  void insertPairs(Scene& scene) const;
+  bool overlap(std::size_t a, std::size_t b) const;
+
+  // Parameters.
+  Real verletDistParam_;
+  int sortAxis_;
+
+  // State.
+  Real verletDist_ = 0;
+  long long numRuns_ = 0;
+  bool built_ = false;
+  bool warnedNoRadius_ = false;
+  bool fullSort_ = true;  ///< sort the next run with std::sort (fresh array)
+  std::uint64_t bodiesVersion_ = 0;
+
+  std::vector<Vector3r> lo_, hi_;    ///< enlarged boxes, by body id
+  std::vector<Vector3r> refPos_;     ///< position at the last bound update, by body id
+  std::vector<Quaternionr> refOri_;  ///< orientation at the last bound update, by body id
+  std::vector<BodyId> aspherical_;   ///< ids of aspherical bodies (rotation moves their surface)
+  std::vector<Real> asphRadius_;     ///< bounding radius of each of them, at the last update
+  std::vector<std::uint8_t> fixed_;  ///< by body id, refreshed at every run
+
+  std::vector<Entry> order_;  ///< persistent, sorted by less()
+
+  // The sorted array as structure of arrays for the sweep (index = position in order_).
+  std::vector<Real> sMin_, sMax_;                ///< sort axis
+  std::vector<Real> bMin_, bMax_, cMin_, cMax_;  ///< the two other axes
+  std::vector<BodyId> sId_;
+  std::vector<std::uint8_t> sFixed_;
+
+  /// Candidate pairs found in each fixed block of the sorted array, concatenated in block
+  /// order for insertion: the same order for any thread count.
+  std::vector<std::vector<std::pair<BodyId, BodyId>>> blockPairs_;
+};
+
+}  // namespace sudodem

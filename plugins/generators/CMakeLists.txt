@@ -1,0 +1,13 @@
+# Body generators for the scene's "bodies": {"generate": "Grid" | "RandomBox", ..., "body": {...}}.
+sudodem_add_plugin(generators VERSION 1.0.0 SOURCES Grid.cpp RandomBox.cpp Plugin.cpp)
+
+if(SUDODEM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  # The plugin's sources are compiled into the test itself: no module is loaded.
+  add_executable(test_generators tests/GeneratorsTest.cpp Grid.cpp RandomBox.cpp)
+  target_include_directories(test_generators PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_generators PRIVATE GTest::gtest_main sudodem_core sudodem_warnings)
+  add_test(NAME generators.unit COMMAND test_generators)
+  set_tests_properties(generators.unit PROPERTIES LABELS unit)
+endif()

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <array>
+
+#include "sudodem/Generator.hpp"
+
+namespace sudodem {
+
+/// Places one body at every node of a regular lattice (nx × ny × nz nodes), i fastest,
+/// then j, then k: layer by layer from the bottom, as SudoDEM's nested loops do.
+class Grid : public Generator {
+ public:
+  explicit Grid(const Params& p);
+  static Schema schema();
+
+  void generate(GeneratorContext& ctx) const override;
+
+  /// Nodes along x, y, z (z is 1 when only [nx, ny] was given).
+  const std::array<long long, 3>& counts() const { return counts_; }
+
+ private:
+  std::array<long long, 3> counts_{1, 1, 1};
+  std::size_t given_ = 3;  ///< how many entries 'counts' had (2 or 3)
+  Vector3r spacing_;
+  Vector3r origin_;
+};
+
+}  // namespace sudodem
