@@ -55,8 +55,9 @@ TEST(Sliding, ShearForceCappedAtMuN) {
   sim->limit.iterations = static_cast<long long>(1.5 * tStop / dt);
   sim->run();
   EXPECT_NEAR(sim->scene.bodies.pos[0].x(), v0 * v0 / (2 * mu * g), 1e-4 * v0 * v0 / (2 * mu * g) + 10 * v0 * dt);
-  // Once stuck, the elastic shear spring oscillates with speed amplitude mu g sqrt(m/ks) ~ 1e-5 m/s.
-  EXPECT_LT(std::abs(sim->scene.bodies.vel[0].x()), 1e-4);
+  // Once stuck, the elastic shear spring (ks = kn) released from mu N oscillates with speed
+  // amplitude mu g sqrt(m / ks) (3.1e-4 m/s here): bounded by that, not sliding on.
+  EXPECT_LE(std::abs(sim->scene.bodies.vel[0].x()), 1.01 * mu * g * std::sqrt(m / kn));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 # Runs the full example 0 through sudodem-run and compares its first seven rows with the
-# seed's table (|difference| <= 1e-9 m), and that all 160 rows were written.
+# seed's table (|difference| <= 1e-9 m), and that all rows were written: steps 0 to
+# 1 599 999 run, the recorder writes at 10 000, 20 000, ..., 1 590 000 (159 rows).
 execute_process(COMMAND ${RUN} -q ${SCENE} --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sudodem-run failed (${rc}): ${err}")
@@ -7,8 +8,8 @@ endif()
 file(STRINGS ${OUT}/data.dat got)
 file(STRINGS ${REFERENCE} ref)
 list(LENGTH got ngot)
-if(NOT ngot EQUAL 161)
-  message(FATAL_ERROR "expected a header and 160 rows in data.dat, got ${ngot} lines")
+if(NOT ngot EQUAL 160)
+  message(FATAL_ERROR "expected a header and 159 rows in data.dat, got ${ngot} lines")
 endif()
 list(GET got 0 h1)
 list(GET ref 0 h2)
@@ -56,4 +57,4 @@ foreach(i RANGE 1 7)
     endif()
   endforeach()
 endforeach()
-message(STATUS "example 0: 160 rows, first seven match the seed to 1e-9 m")
+message(STATUS "example 0: 159 rows, first seven match the seed to 1e-9 m")
