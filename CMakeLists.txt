@@ -22,6 +22,9 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_
 include(SudoDEMWarnings)
 include(SudoDEMVersion)
 
+# sqrt and friends need not set errno: lets the compiler use the instruction inline.
+add_compile_options(-fno-math-errno)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 #include <numbers>
 
 #include "sudodem/kernel/Diagnostics.hpp"
@@ -29,7 +30,9 @@ double fnFmod(double x, double y) { return std::fmod(x, y); }
 }  // namespace
 
 struct Expression::Impl {
-  mu::Parser parser;
+  // One parser per expression text: a generator evaluates the same template expressions
+  // for every body, and muParser keeps the compiled form of an expression between calls.
+  std::unordered_map<std::string, std::unique_ptr<mu::Parser>> parsers;
 };
 
 Expression::Expression() : impl_(std::make_unique<Impl>()) {}
@@ -54,10 +57,15 @@ std::vector<std::string> Expression::functionNames() {
 }
 
 double Expression::evaluate(const std::string& text) {
-  auto& p = impl_->parser;
   if (dirty_) {
-    p.ClearVar();
-    p.ClearConst();
+    impl_->parsers.clear();
+    dirty_ = false;
+  }
+  auto& slot = impl_->parsers[text];
+  const bool fresh = !slot;
+  if (fresh) slot = std::make_unique<mu::Parser>();
+  auto& p = *slot;
+  if (fresh) {
     p.DefineConst("pi", std::numbers::pi);
     p.DefineConst("e", std::numbers::e);
     p.DefineFun("uniform", fnUniform, false);
@@ -68,16 +76,16 @@ double Expression::evaluate(const std::string& text) {
     p.DefineFun("ceil", fnCeil);
     p.DefineFun("fmod", fnFmod);
     for (auto& [k, v] : vars_) p.DefineVar(k, &v);
-    dirty_ = false;
   }
   currentRng = rng_;
   try {
-    p.SetExpr(text);
+    if (fresh) p.SetExpr(text);
     const double v = p.Eval();
     currentRng = nullptr;
     return v;
   } catch (mu::Parser::exception_type& e) {
     currentRng = nullptr;
+    impl_->parsers.erase(text);
     const std::string tok = e.GetToken();
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && std::find(broken_.begin(), broken_.end(), tok) != broken_.end()) {
       throw ExpressionError("\"" + text + "\" uses variable '" + tok + "', which has an error (see /variables/" + tok + ")",

@@ -211,6 +211,7 @@ void InsertionSortCollider::rebuild(const Scene& scene) {
   cMax_.resize(n);
   sId_.resize(n);
   sFixed_.resize(n);
+  reach_.resize(n);
   blockPairs_.resize((n + kBlock - 1) / kBlock);
 
   built_ = true;
@@ -233,6 +234,9 @@ void InsertionSortCollider::updateBounds(Scene& scene) {
     refPos_[i] = bodies.pos[i];
     refOri_[i] = bodies.ori[i];
     fixed_[i] = bodies.isFixed(static_cast<BodyId>(ii)) ? 1 : 0;
+    // A body triggers a new run once it moved more than v along some axis, so until then
+    // it moved at most sqrt(3) v.
+    reach_[i] = bodies.shape[i]->boundingRadius() + std::sqrt(3.0) * v;
   };
   if (n >= kParallelBounds) {
 #pragma omp parallel for schedule(static)
@@ -320,6 +324,7 @@ void InsertionSortCollider::sweep() {
       for (std::size_t m = k + 1; m < n && sMin[m] <= hi; ++m) {
         if (bMin[m] > b1 || b0 > bMax[m] || cMin[m] > c1 || c0 > cMax[m]) continue;
         if (fk && fixed[m] != 0) continue;  // two fixed bodies never interact
+        if (!spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(ids[m]))) continue;
         out.emplace_back(ids[k], ids[m]);
       }
     }
@@ -348,7 +353,7 @@ void InsertionSortCollider::erasePairs(Scene& scene) const {
     if (c.isReal()) return false;
     const auto a = static_cast<std::size_t>(c.id1), b = static_cast<std::size_t>(c.id2);
     if (fixed_[a] != 0 && fixed_[b] != 0) return true;
-    return !overlap(a, b);
+    return !overlap(a, b) || !spheresOverlap(a, b);
   });
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <limits>
 #include <vector>
 
 #include "sudodem/Engine.hpp"
@@ -63,6 +64,12 @@ class InsertionSortCollider : public Engine {
   void erasePairs(Scene& scene) const;
   void insertPairs(Scene& scene) const;
   bool overlap(std::size_t a, std::size_t b) const;
+  bool spheresOverlap(std::size_t a, std::size_t b) const {
+    const Real ra = reach_[a], rb = reach_[b];
+    if (!(ra < kInf) || !(rb < kInf)) return true;
+    return (refPos_[a] - refPos_[b]).squaredNorm() <= (ra + rb) * (ra + rb);
+  }
+  static constexpr Real kInf = std::numeric_limits<Real>::infinity();
 
   // Parameters.
   Real verletDistParam_;
@@ -82,6 +89,10 @@ class InsertionSortCollider : public Engine {
   std::vector<BodyId> aspherical_;   ///< ids of aspherical bodies (rotation moves their surface)
   std::vector<Real> asphRadius_;     ///< bounding radius of each of them, at the last update
   std::vector<std::uint8_t> fixed_;  ///< by body id, refreshed at every run
+  /// Bounding radius plus the farthest a body may move (Euclidean) before the next run:
+  /// boxes of neighbours on a lattice overlap at their corners, spheres do not, and the
+  /// narrow phase then sees a quarter of the pairs. Infinite for unbounded shapes.
+  std::vector<Real> reach_;
 
   std::vector<Entry> order_;  ///< persistent, sorted by less()
 

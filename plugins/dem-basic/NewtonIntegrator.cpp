@@ -58,10 +58,6 @@ std::vector<std::string> NewtonIntegrator::attributeNames() const { return {"kin
 
 namespace {
 
-/// SudoDEM's second-order local damping of one acceleration component:
-/// a <- a (1 - damping sgn(a (v + a dt/2))).
-inline Real damped(Real a, Real v, Real dt, Real damping) { return a * (1 - damping * sgn(a * (v + 0.5 * dt * a))); }
-
 /// dq/dt for body-frame angular velocity w: q * (0, w) / 2.
 inline Quaternionr qdot(const Vector3r& wBody, const Quaternionr& q) {
   const Quaternionr w(0, wBody.x(), wBody.y(), wBody.z());
@@ -72,67 +68,86 @@ inline Quaternionr qdot(const Vector3r& wBody, const Quaternionr& q) {
 
 }  // namespace
 
-void NewtonIntegrator::integrateBody(Scene& scene, std::size_t i) const {
+void NewtonIntegrator::integrateAspherical(Scene& scene, std::size_t i) const {
+  // Angular-momentum leapfrog (quaternion form), with first-order damping of the torque as
+  // SudoDEM applies to aspherical bodies.
   auto& b = scene.bodies;
   const Real dt = scene.dt;
   const std::uint8_t blocked = b.blockedDOFs[i];
-  Vector3r& v = b.vel[i];
-  Vector3r& w = b.angVel[i];
-  if (blocked != DOF_ALL) {
-    const Vector3r& f = b.force[i];
-    const Real m = b.mass[i];
-    for (int k = 0; k < 3; ++k) {
-      if (blocked & (1u << k)) continue;  // velocity stays as prescribed
-      const Real a = f[k] / m + gravity[k];
-      v[k] += dt * damped(a, v[k], dt, damping);
-    }
-    const bool aspherical = exactAsphericalRot && b.aspherical[i];
-    if (!aspherical) {
-      const Vector3r& t = b.torque[i];
-      const Vector3r& I = b.inertia[i];
-      for (int k = 0; k < 3; ++k) {
-        if (blocked & (1u << (k + 3))) continue;
-        const Real alpha = t[k] / I[k];
-        w[k] += dt * damped(alpha, w[k], dt, damping);
-      }
-    } else {
-      // Angular-momentum leapfrog for aspherical bodies (quaternion form), with first-order
-      // damping of the torque as SudoDEM applies to aspherical bodies.
-      Vector3r M = b.torque[i];
-      for (int k = 0; k < 3; ++k) {
-        if (blocked & (1u << (k + 3))) M[k] = 0;
-        else M[k] *= 1 - damping * sgn(M[k] * w[k]);
-      }
-      Vector3r& L = b.angMom[i];
-      Quaternionr& q = b.ori[i];
-      const Vector3r& I = b.inertia[i];
-      const Matrix3r toLocal = q.conjugate().toRotationMatrix();
-      const Vector3r Ln = L + 0.5 * dt * M;
-      const Vector3r wn = (toLocal * Ln).cwiseQuotient(I);
-      Quaternionr qHalf = q;
-      qHalf.coeffs() += 0.5 * dt * qdot(wn, q).coeffs();
-      L += dt * M;
-      const Vector3r wHalf = (toLocal * L).cwiseQuotient(I);
-      q.coeffs() += dt * qdot(wHalf, qHalf).coeffs();
-      q.normalize();
-      w = q * wHalf;
-      b.pos[i] += dt * v;
-      return;
-    }
+  const Vector3r& w = b.angVel[i];
+  Vector3r M = b.torque[i];
+  for (int k = 0; k < 3; ++k) {
+    if (blocked & (1u << (k + 3))) M[k] = 0;
+    else M[k] *= 1 - damping * sgn(M[k] * w[k]);
   }
-  // Spherical rotation (also for fixed bodies turning at a prescribed angular velocity).
-  const Real wn = w.norm();
-  if (wn > 0) {
-    b.ori[i] = AngleAxisr(wn * dt, w / wn) * b.ori[i];
-    b.ori[i].normalize();
-  }
-  b.pos[i] += dt * v;
+  Vector3r& L = b.angMom[i];
+  Quaternionr& q = b.ori[i];
+  const Vector3r& I = b.inertia[i];
+  const Matrix3r toLocal = q.conjugate().toRotationMatrix();
+  const Vector3r Ln = L + 0.5 * dt * M;
+  const Vector3r wn = (toLocal * Ln).cwiseQuotient(I);
+  Quaternionr qHalf = q;
+  qHalf.coeffs() += 0.5 * dt * qdot(wn, q).coeffs();
+  L += dt * M;
+  const Vector3r wHalf = (toLocal * L).cwiseQuotient(I);
+  q.coeffs() += dt * qdot(wHalf, qHalf).coeffs();
+  q.normalize();
+  b.angVel[i] = q * wHalf;
 }
 
 void NewtonIntegrator::run(Scene& scene) {
-  const auto n = static_cast<long long>(scene.bodies.size());
+  auto& b = scene.bodies;
+  const auto n = static_cast<long long>(b.size());
+  const Real dt = scene.dt, lambda = damping, halfDt = 0.5 * scene.dt;
+  const Vector3r g = gravity;
+  // Raw arrays: the loop is the hottest per-body code of a step.
+  Vector3r* pos = b.pos.data();
+  Vector3r* vel = b.vel.data();
+  Vector3r* angVel = b.angVel.data();
+  Quaternionr* ori = b.ori.data();
+  const Vector3r* force = b.force.data();
+  const Vector3r* torque = b.torque.data();
+  const Vector3r* inertia = b.inertia.data();
+  const Real* mass = b.mass.data();
+  const std::uint8_t* blockedDOFs = b.blockedDOFs.data();
+  const std::uint8_t* aspherical = b.aspherical.data();
+  const bool exact = exactAsphericalRot;
+  // SudoDEM's second-order local damping: a <- a (1 - damping sgn(a (v + a dt/2))).
+  auto damped = [lambda, halfDt](Real a, Real v) {
+    const Real s = a * (v + halfDt * a);
+    return a * (1 - lambda * static_cast<Real>((s > 0) - (s < 0)));
+  };
 #pragma omp parallel for schedule(static) if (n > 512)
-  for (long long i = 0; i < n; ++i) integrateBody(scene, static_cast<std::size_t>(i));
+  for (long long ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const std::uint8_t blocked = blockedDOFs[i];
+    Vector3r& v = vel[i];
+    Vector3r& w = angVel[i];
+    if (blocked != DOF_ALL) {
+      const Real m = mass[i];
+      for (int k = 0; k < 3; ++k) {
+        if (blocked & (1u << k)) continue;  // the velocity stays as prescribed
+        v[k] += dt * damped(force[i][k] / m + g[k], v[k]);
+      }
+      if (exact && aspherical[i]) {
+        integrateAspherical(scene, i);
+        pos[i] += dt * v;
+        continue;
+      }
+      for (int k = 0; k < 3; ++k) {
+        if (blocked & (1u << (k + 3))) continue;
+        w[k] += dt * damped(torque[i][k] / inertia[i][k], w[k]);
+      }
+    }
+    // Spherical rotation (also for fixed bodies turning at a prescribed angular velocity).
+    const Real wn2 = w.squaredNorm();
+    if (wn2 > 0) {
+      const Real wn = std::sqrt(wn2);
+      ori[i] = AngleAxisr(wn * dt, w / wn) * ori[i];
+      ori[i].normalize();
+    }
+    pos[i] += dt * v;
+  }
 }
 
 }  // namespace sudodem

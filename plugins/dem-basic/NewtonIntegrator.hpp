@@ -23,7 +23,7 @@ class NewtonIntegrator : public Engine {
   static Real kineticEnergy(const Scene& scene);
 
  private:
-  void integrateBody(Scene& scene, std::size_t i) const;
+  void integrateAspherical(Scene& scene, std::size_t i) const;
   const Scene* scene_ = nullptr;
 };
 
