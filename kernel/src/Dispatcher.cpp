@@ -266,7 +266,8 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
         continue;
       }
       law_[gi * physUsed_.size() + pi] = static_cast<const LawFunctor*>(best);
-      report_.push_back("Law  (" + g + ", " + p + ") -> " + best->typeName);
+      const std::string line = "Law  (" + g + ", " + p + ") -> " + best->typeName;
+      if (std::find(report_.begin(), report_.end(), line) == report_.end()) report_.push_back(line);
     }
   }
   functors_ = std::move(listed);

@@ -73,6 +73,18 @@ nlohmann::json Kernel::provenance(const Simulation& sim) const {
   char buf[64];
   std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   p["created"] = buf;
+  // What the dispatch tables picked (also when the scene left the functor lists out).
+  nlohmann::json dispatch = nlohmann::json::array();
+  std::string lines = sim.dispatcher.describe(sim.scene), line;
+  for (char ch : lines) {
+    if (ch == '\n') {
+      dispatch.push_back(line);
+      line.clear();
+    } else {
+      line += ch;
+    }
+  }
+  p["dispatch"] = dispatch;
   p["scene"] = sim.resolved;
   return p;
 }

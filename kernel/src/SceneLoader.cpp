@@ -74,7 +74,9 @@ class BodyBuilder : public GeneratorContext {
   struct Aborted {};
 
   /// Builds one body from `spec` at `ptr`; `offset` is added to its position.
-  BodyId build(const json& spec, const std::string& ptr, const Vector3r& offset, bool positionRequired) {
+  /// `filled`, if given, receives the body with every default written out (provenance).
+  BodyId build(const json& spec, const std::string& ptr, const Vector3r& offset, bool positionRequired,
+               json* filled = nullptr) {
     auto& diag = f_.diagnostics();
     const std::size_t before = diag.problems().size();
     if (!spec.is_object()) {
@@ -97,7 +99,9 @@ class BodyBuilder : public GeneratorContext {
       diag.error(ptr, "missing required key 'shape' (registered shapes: " +
                           joinNames(f_.lookupNames(Kind::Shape)) + ")");
     } else {
-      shape = std::dynamic_pointer_cast<Shape>(f_.build(Kind::Shape, *shapeIt, ptr + "/shape"));
+      json filledShape;
+      shape = std::dynamic_pointer_cast<Shape>(f_.build(Kind::Shape, *shapeIt, ptr + "/shape", &filledShape));
+      if (filled != nullptr) (*filled)["shape"] = filledShape;
     }
     int material = resolveMaterial(spec, ptr);
     Vector3r pos = offset;
@@ -164,6 +168,22 @@ class BodyBuilder : public GeneratorContext {
     if (b.aspherical[i]) {
       const Matrix3r R = ori.toRotationMatrix();
       b.angMom[i] = R * mp.inertia.asDiagonal() * R.transpose() * angVel;
+    }
+    if (filled != nullptr) {
+      auto& o = *filled;
+      o["material"] = spec.contains("material") ? spec["material"] : json(material);
+      o["pos"] = {pos.x(), pos.y(), pos.z()};
+      o["ori"] = {ori.w(), ori.x(), ori.y(), ori.z()};
+      o["vel"] = {vel.x(), vel.y(), vel.z()};
+      o["angVel"] = {angVel.x(), angVel.y(), angVel.z()};
+      o["fixed"] = dofs == DOF_ALL;
+      std::string letters;
+      for (int k = 0; k < 6; ++k) {
+        if (dofs & (1u << k)) letters += "xyzXYZ"[k];
+      }
+      o["blockedDOFs"] = letters;
+      o["color"] = {color.x(), color.y(), color.z()};
+      o["label"] = label;
     }
     lastRadius_ = shape->boundingRadius();
     ++scene_.bodiesVersion;
@@ -485,7 +505,14 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
           }
           // Errors in the generator's own keys point at 'generate' rather than 'type'.
           const std::size_t before = diag.problems().size();
-          auto gen = std::dynamic_pointer_cast<Generator>(factory.build(Kind::Generator, genSpec, ptr));
+          json filledGen;
+          auto gen = std::dynamic_pointer_cast<Generator>(factory.build(Kind::Generator, genSpec, ptr, &filledGen));
+          if (gen) {
+            filledGen["generate"] = filledGen["type"];
+            filledGen.erase("type");
+            filledGen["body"] = spec["body"];
+            resolved["bodies"][i] = filledGen;
+          }
           diag.repoint(before, ptr + "/type", ptr + "/generate");
           if (!gen) continue;
           builder.setTemplate(&spec["body"], ptr + "/body");
@@ -501,7 +528,8 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
           }
           continue;
         }
-        builder.build(spec, ptr, Vector3r::Zero(), true);
+        json filledBody = json::object();
+        if (builder.build(spec, ptr, Vector3r::Zero(), true, &filledBody) >= 0) resolved["bodies"][i] = filledBody;
       }
     }
   }
