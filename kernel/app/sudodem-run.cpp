@@ -67,7 +67,12 @@ void applySet(json& doc, const std::string& arg, const std::string& file) {
     value = text;
   }
   try {
-    doc[json::json_pointer(ptr)] = value;
+    const json::json_pointer jp(ptr);
+    // Only existing values, or new keys of existing objects: never pad arrays with nulls.
+    if (!doc.contains(jp) && !(doc.contains(jp.parent_pointer()) && doc[jp.parent_pointer()].is_object())) {
+      throw InputError(file, ptr, "--set: nothing to set at this pointer (its parent is not an existing object)");
+    }
+    doc[jp] = value;
   } catch (const json::exception& e) {
     throw InputError(file, ptr, std::string("--set cannot write here: ") + e.what());
   }
@@ -111,14 +116,15 @@ int main(int argc, char** argv) {
   app.add_option("--out", outDir, "output directory (default out/<scene-stem>/)");
   app.add_option("--threads", threads, "OpenMP threads (results are identical for any count)")->check(CLI::Range(1, 1024));
   app.add_option("--iterations", iterations, "run this many steps instead of the scene's 'run'")->check(CLI::NonNegativeNumber);
-  app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)");
+  // One value per occurrence: a repeatable option must not swallow the scene file.
+  app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)")->expected(1);
   app.add_flag("--check", check, "validate the scene (and its dispatch tables) without running it");
   auto* listOpt = app.add_option("--list", listKind, "list registered components (optionally of one kind)")->expected(0, 1);
   app.add_option("--describe", describe, "describe a component type and its parameters");
   app.add_flag("--schema", schema, "print the JSON Schema of scenes with every registered component");
   app.add_flag("--dispatch", dispatch, "print the functors the dispatch tables picked for the scene");
   app.add_flag("--plugins", plugins, "list loaded plugins with name, version, VCS id and file");
-  app.add_option("--plugin-path", pluginPaths, "directory searched first for plugins (repeatable)");
+  app.add_option("--plugin-path", pluginPaths, "directory searched first for plugins (repeatable)")->expected(1);
   app.add_option("--dump-final", dumpFile, "write the final state: id pos vel ori angVel per body, 17 digits");
   app.add_flag("--timing", timing, "report the time spent in each engine");
   app.add_flag("-v,--verbose", verbose, "more log output (repeat for debug)");
@@ -156,7 +162,30 @@ int main(int argc, char** argv) {
         if (p.is_string()) only.insert(p.get<std::string>());
       }
     }
-    kernel.loadPlugins(Kernel::pluginSearchPath(explicitDirs), only);
+    const auto searchPath = Kernel::pluginSearchPath(explicitDirs);
+    kernel.loadPlugins(searchPath, only);
+    if (!only.empty()) {
+      std::vector<std::string> available;
+      for (const auto& dir : searchPath) {
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(dir, ec)) {
+          const std::string f = e.path().filename().string();
+          if (f.rfind("libsudodem_", 0) == 0 && e.path().extension() == ".so") {
+            available.push_back(e.path().stem().string().substr(11));
+          }
+        }
+      }
+      std::vector<Problem> missing;
+      for (std::size_t i = 0; i < doc["plugins"].size(); ++i) {
+        const auto& p = doc["plugins"][i];
+        if (!p.is_string() || kernel.plugins().find(p.get<std::string>())) continue;
+        std::string msg = "no plugin '" + p.get<std::string>() + "' in the plugin path;" +
+                          didYouMean(p.get<std::string>(), available);
+        if (msg.back() == ';') msg.pop_back();
+        missing.push_back({sceneArg, "/plugins/" + std::to_string(i), msg + " (available: " + joinNames(available) + ")"});
+      }
+      if (!missing.empty()) throw InputError(missing);
+    }
 
     if (plugins) {
       std::printf("%-16s %-10s %-20s %s\n", "plugin", "version", "vcs id", "file");
@@ -216,9 +245,24 @@ int main(int argc, char** argv) {
     if (iterations >= 0) {
       sim->limit.iterations = iterations;
       sim->limit.time = -1;
+      sim->resolved["run"] = {{"iterations", iterations}};
     }
     if (dispatch) std::fputs(sim->dispatcher.describe(sim->scene).c_str(), stdout);
     if (check) {
+      // Engines check what needs the whole scene (recorder columns naming bodies) in
+      // setup(); give them a scratch output directory that is removed afterwards.
+      const fs::path scratch = fs::temp_directory_path() / ("sudodem-check-" + std::to_string(::getpid()));
+      fs::create_directories(scratch);
+      sim->scene.outputDir = scratch;
+      try {
+        sim->setup();
+      } catch (const InputError& e) {
+        fs::remove_all(scratch);
+        std::vector<Problem> ps = e.problems();
+        for (auto& p : ps) p.file = sceneArg;
+        throw InputError(ps);
+      }
+      fs::remove_all(scratch);
       if (!quiet) std::printf("%s: OK (%zu bodies, %zu materials, %zu engines)\n", sceneArg.c_str(), sim->scene.bodies.size(),
                               sim->scene.materials.size(), sim->scene.engines.size());
       return 0;

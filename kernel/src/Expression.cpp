@@ -65,6 +65,8 @@ double Expression::evaluate(const std::string& text) {
   const bool fresh = !slot;
   if (fresh) slot = std::make_unique<mu::Parser>();
   auto& p = *slot;
+  currentRng = rng_;
+  try {
   if (fresh) {
     p.DefineConst("pi", std::numbers::pi);
     p.DefineConst("e", std::numbers::e);
@@ -77,8 +79,6 @@ double Expression::evaluate(const std::string& text) {
     p.DefineFun("fmod", fnFmod);
     for (auto& [k, v] : vars_) p.DefineVar(k, &v);
   }
-  currentRng = rng_;
-  try {
     if (fresh) p.SetExpr(text);
     const double v = p.Eval();
     currentRng = nullptr;

@@ -32,13 +32,12 @@ void InteractionLoop::run(Scene& scene) {
   auto& contacts = scene.contacts;
   const auto n = static_cast<long long>(contacts.size());
   const Dispatcher& dispatch = *dispatcher_;
-#pragma omp parallel for schedule(guided, 64) if (n > 512)
-  for (long long k = 0; k < n; ++k) {
+  auto one = [&](long long k) {
     Contact& c = contacts[static_cast<std::size_t>(k)];
-    if (c.ig2 == nullptr && !dispatch.resolve(scene, c)) continue;
+    if (c.ig2 == nullptr && !dispatch.resolve(scene, c)) return;
     if (!c.ig2->go(scene, c)) {
       if (c.geom || c.phys) c.reset();
-      continue;
+      return;
     }
     if (!c.phys) {
       const Material& m1 = scene.materialOf(c.id1);
@@ -52,6 +51,14 @@ void InteractionLoop::run(Scene& scene) {
       // bounds separate, or it becomes real again.
       c.reset();
     }
+  };
+  // An OpenMP region costs microseconds even when it runs on one thread (an if() clause
+  // does not avoid that): small scenes take the plain loop.
+  if (n > 512 && scene.threads > 1) {
+#pragma omp parallel for schedule(guided, 64)
+    for (long long k = 0; k < n; ++k) one(k);
+  } else {
+    for (long long k = 0; k < n; ++k) one(k);
   }
 
   // Gather in contact order: no atomics, and the same sums for any thread count.

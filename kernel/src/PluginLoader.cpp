@@ -69,8 +69,8 @@ std::string describeKeyMismatch(const std::string& plugin, const std::string& ke
 }
 
 std::string fixHint() {
-  return "rebuild the plugin against this kernel's SDK (find_package(SudoDEM " + std::to_string(kernelAbiMajor()) +
-         ") and sudodem_add_plugin()), or remove it from the plugin path";
+  return "rebuild the plugin against this kernel's SDK headers (plugin ABI " + std::to_string(kernelAbiMajor()) +
+         ", built with sudodem_add_plugin()), or remove it from the plugin path";
 }
 
 }  // namespace
@@ -138,12 +138,17 @@ void PluginLoader::loadFile(const fs::path& file, Registry& registry) {
   auto before = registry.snapshot();
   try {
     m.registerTypes(registry);
-  } catch (const RegistryError& e) {
+  } catch (const std::exception& e) {
     registry.restore(std::move(before));
     registry.setCurrentPlugin("core");
-    // The library stays mapped: nothing of it is referenced, but unmapping code that ran is not worth the risk.
+    // Keep the library mapped: the exception object may live in its code.
     keptLibraries().push_back(std::move(lib));
-    fail(e.what());
+    fail(std::string("its register function failed: ") + e.what());
+  } catch (...) {
+    registry.restore(std::move(before));
+    registry.setCurrentPlugin("core");
+    keptLibraries().push_back(std::move(lib));
+    fail("its register function threw an unknown exception");
   }
   registry.setCurrentPlugin("core");
   keptLibraries().push_back(std::move(lib));

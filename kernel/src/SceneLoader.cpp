@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "sudodem/Engine.hpp"
@@ -143,6 +144,7 @@ class BodyBuilder : public GeneratorContext {
       else label = v->get<std::string>();
     }
     if (diag.problems().size() != before || !shape || material < 0) return -1;
+    if (!scene_.materials[static_cast<std::size_t>(material)]) return -1;  // its error is reported already
 
     auto& b = scene_.bodies;
     const Material& mat = *scene_.materials[static_cast<std::size_t>(material)];
@@ -161,8 +163,9 @@ class BodyBuilder : public GeneratorContext {
     if (scene_.dimension == 2) dofs = static_cast<std::uint8_t>(dofs | DOF_Z | DOF_RX | DOF_RY);
     b.blockedDOFs[i] = dofs;
     if (dofs != DOF_ALL && !(mp.mass > 0)) {
-      diag.error(ptr, "the body is not fixed but has no mass (shape " + shape->typeName + ", density " +
-                          std::to_string(mat.density) + "); give it a material with density > 0 or \"fixed\": true");
+      diag.error(ptr, "the body is not fixed but has no mass (" +
+                          std::string(shape->volume() > 0 ? "its material's density is 0" : "a " + shape->typeName + " has no volume") +
+                          "); make it \"fixed\": true" + (shape->volume() > 0 ? " or give it a denser material" : ""));
     }
     // Aspherical bodies start with the angular momentum of their initial spin.
     if (b.aspherical[i]) {
@@ -192,7 +195,14 @@ class BodyBuilder : public GeneratorContext {
 
   // GeneratorContext
   BodyId emit(const Vector3r& offset, const Variables& vars) override {
-    for (const auto& [k, v] : vars) f_.expression().setVariable(k, v);
+    auto& expr = f_.expression();
+    for (const auto& [k, v] : vars) {
+      // Remember what a generator variable shadows, to restore it after the generator.
+      if (!shadowed_.count(k)) {
+        shadowed_[k] = expr.hasVariable(k) ? std::optional<double>(expr.variable(k)) : std::nullopt;
+      }
+      expr.setVariable(k, v);
+    }
     const BodyId id = build(*template_, templatePtr_, offset, false);
     if (id < 0) throw Aborted{};
     return id;
@@ -213,6 +223,15 @@ class BodyBuilder : public GeneratorContext {
   void setTemplate(const json* t, std::string ptr) {
     template_ = t;
     templatePtr_ = std::move(ptr);
+  }
+  /// Generator variables (i, j, k, n ...) exist only inside their generator's template.
+  void endGenerator() {
+    auto& expr = f_.expression();
+    for (const auto& [k, old] : shadowed_) {
+      if (old) expr.setVariable(k, *old);
+      else expr.removeVariable(k);
+    }
+    shadowed_.clear();
   }
 
  private:
@@ -286,7 +305,7 @@ class BodyBuilder : public GeneratorContext {
       const long long k = it->get<long long>();
       if (k < 0 || k >= n) {
         diag.error(ptr + "/material", "material index " + std::to_string(k) + " is out of range (the scene has " +
-                                          std::to_string(n) + " materials)");
+                                          std::to_string(n) + (n == 1 ? " material)" : " materials)"));
         return -1;
       }
       return static_cast<int>(k);
@@ -300,6 +319,7 @@ class BodyBuilder : public GeneratorContext {
   const std::map<std::string, int>& labels_;
   Rng& rng_;
   const json* template_ = nullptr;
+  std::map<std::string, std::optional<double>> shadowed_;
   std::string templatePtr_;
   double lastRadius_ = 0;
 };
@@ -317,6 +337,13 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
     for (char c : name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
     if (!valid) {
       diag.error("/variables/" + pointerEscape(name), "variable names are letters, digits and '_', starting with a letter");
+      continue;
+    }
+    const auto fns = Expression::functionNames();
+    if (name == "pi" || name == "e" || std::find(fns.begin(), fns.end(), name) != fns.end()) {
+      diag.error("/variables/" + pointerEscape(name), "'" + name + "' is a built-in " +
+                                                          std::string(name == "pi" || name == "e" ? "constant" : "function") +
+                                                          " of expressions; choose another variable name");
       continue;
     }
     if (!it->is_number() && !it->is_string()) {
@@ -464,8 +491,12 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
         json filled;
         auto m = std::dynamic_pointer_cast<Material>(factory.build(Kind::Material, (*v)[i], ptr, &filled));
         if (!m) {
-          // Keep indices stable so later references are judged against the right material.
-          m = nullptr;
+          // Keep indices and labels, so that bodies using this material are not also
+          // reported as referring to an unknown one.
+          const json& spec = (*v)[i];
+          if (spec.is_object() && spec.contains("label") && spec["label"].is_string()) {
+            labels.emplace(spec["label"].get<std::string>(), static_cast<int>(i));
+          }
         } else {
           resolved["materials"][i] = filled;
           if (!m->label.empty()) {
@@ -480,13 +511,12 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
       }
     }
   }
-  const bool materialsOk = std::all_of(scene.materials.begin(), scene.materials.end(), [](const auto& m) { return m != nullptr; });
 
   // Shapes get their dispatch index from the registry's order.
   const auto shapeNames = registry_.namesOfKind(Kind::Shape);
 
   // Bodies.
-  if (auto v = doc.find("bodies"); v != doc.end() && materialsOk) {
+  if (auto v = doc.find("bodies"); v != doc.end()) {
     if (!v->is_array()) {
       diag.error("/bodies", "'bodies' must be an array, not " + jsonTypeName(*v));
     } else {
@@ -516,6 +546,10 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
           diag.repoint(before, ptr + "/type", ptr + "/generate");
           if (!gen) continue;
           builder.setTemplate(&spec["body"], ptr + "/body");
+          struct End {
+            BodyBuilder& b;
+            ~End() { b.endGenerator(); }
+          } end{builder};
           try {
             gen->generate(builder);
           } catch (const BodyBuilder::Aborted&) {

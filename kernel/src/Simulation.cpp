@@ -23,6 +23,9 @@ void Simulation::setup() {
       diag.error("/engines/" + std::to_string(i) + e.pointer(), scene.engines[i]->typeName + ": " + e.what());
     } catch (const std::invalid_argument& e) {
       diag.error("/engines/" + std::to_string(i), scene.engines[i]->typeName + ": " + e.what());
+    } catch (const std::runtime_error& e) {
+      // E.g. an output file that cannot be opened: the user's setup, not a crash.
+      diag.error("/engines/" + std::to_string(i), scene.engines[i]->typeName + ": " + e.what());
     }
   }
   diag.throwIfAny();

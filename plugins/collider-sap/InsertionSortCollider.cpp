@@ -236,7 +236,10 @@ void InsertionSortCollider::updateBounds(Scene& scene) {
     fixed_[i] = bodies.isFixed(static_cast<BodyId>(ii)) ? 1 : 0;
     // A body triggers a new run once it moved more than v along some axis, so until then
     // it moved at most sqrt(3) v.
-    reach_[i] = bodies.shape[i]->boundingRadius() + std::sqrt(3.0) * v;
+    // A Bo1 functor may enlarge the box beyond the shape (aabbEnlargeFactor): the sphere
+    // must then cover the box's half-extent too.
+    const Vector3r half = 0.5 * (bodies.aabbMax[i] - bodies.aabbMin[i]);
+    reach_[i] = std::max(bodies.shape[i]->boundingRadius(), half.maxCoeff()) + std::sqrt(3.0) * v;
   };
   if (n >= kParallelBounds) {
 #pragma omp parallel for schedule(static)

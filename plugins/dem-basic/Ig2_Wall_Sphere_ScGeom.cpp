@@ -24,14 +24,15 @@ bool Ig2_Wall_Sphere_ScGeom::go(const Scene& scene, Contact& c) const {
   const Real r = static_cast<const Sphere&>(*b.shape[is]).radius;
   const int ax = wall.axis;
   const Real s = b.pos[is][ax] - b.pos[iw][ax];
-  // Which way the wall pushes: a one-sided wall always towards its active side (so a
-  // sphere that crossed its centre plane is pushed back, not through); a two-sided wall
-  // towards the side the sphere's centre is on.
+  // Which way the wall pushes: a one-sided wall always towards its active side; a
+  // two-sided wall towards the side the sphere's centre is on.
   const Real side = wall.sense != 0 ? static_cast<Real>(wall.sense) : (s > 0 ? 1.0 : -1.0);
   const Real dist = side * s;  // signed distance of the centre in front of the active side
   const bool isNew = !c.geom;
   if (isNew) {
-    if (dist > r || dist < -r) return false;
+    // A contact starts only on the active side: a sphere behind a one-sided wall does not
+    // interact with it. Once in contact, a sphere pushed past the plane is pushed back.
+    if (dist > r || dist <= 0) return false;
     c.geom = std::make_unique<ScGeom>();
   }
   auto& g = static_cast<ScGeom&>(*c.geom);

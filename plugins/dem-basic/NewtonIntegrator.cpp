@@ -117,8 +117,7 @@ void NewtonIntegrator::run(Scene& scene) {
     const Real s = a * (v + halfDt * a);
     return a * (1 - lambda * static_cast<Real>((s > 0) - (s < 0)));
   };
-#pragma omp parallel for schedule(static) if (n > 512)
-  for (long long ii = 0; ii < n; ++ii) {
+  auto one = [&](long long ii) {
     const auto i = static_cast<std::size_t>(ii);
     const std::uint8_t blocked = blockedDOFs[i];
     Vector3r& v = vel[i];
@@ -132,7 +131,7 @@ void NewtonIntegrator::run(Scene& scene) {
       if (exact && aspherical[i]) {
         integrateAspherical(scene, i);
         pos[i] += dt * v;
-        continue;
+        return;
       }
       for (int k = 0; k < 3; ++k) {
         if (blocked & (1u << (k + 3))) continue;
@@ -147,6 +146,13 @@ void NewtonIntegrator::run(Scene& scene) {
       ori[i].normalize();
     }
     pos[i] += dt * v;
+  };
+  // An OpenMP region costs microseconds even on one thread: small scenes loop plainly.
+  if (n > 512 && scene.threads > 1) {
+#pragma omp parallel for schedule(static)
+    for (long long ii = 0; ii < n; ++ii) one(ii);
+  } else {
+    for (long long ii = 0; ii < n; ++ii) one(ii);
   }
 }
 

@@ -34,6 +34,10 @@ class Expression {
 
   void setVariable(const std::string& name, double value);
   bool hasVariable(const std::string& name) const { return vars_.count(name) != 0; }
+  double variable(const std::string& name) const { return vars_.at(name); }
+  void removeVariable(const std::string& name) {
+    if (vars_.erase(name) != 0) dirty_ = true;
+  }
   std::vector<std::string> variableNames() const;
   void setRng(Rng* rng) { rng_ = rng; }
   /// A variable the scene defines but that could not be evaluated (messages point there).
