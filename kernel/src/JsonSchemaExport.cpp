@@ -17,7 +17,13 @@ json paramSchema(const ParamSpec& p) {
   json s;
   switch (p.type) {
     case ParamType::Float:
-    case ParamType::Int: s = numberOrExpression(); break;
+    case ParamType::Int: {
+      json num = {{"type", p.type == ParamType::Int ? "integer" : "number"}};
+      if (p.min) num[p.minExclusive ? "exclusiveMinimum" : "minimum"] = *p.min;
+      if (p.max) num["maximum"] = *p.max;
+      s = {{"anyOf", json::array({num, json{{"type", "string"}, {"description", "expression"}}})}};
+      break;
+    }
     case ParamType::Bool: s = {{"type", "boolean"}}; break;
     case ParamType::String:
       s = {{"type", "string"}};
@@ -89,6 +95,7 @@ json sceneJsonSchema(const Registry& reg) {
                  {"title", "SudoDEM-NG scene"},
                  {"type", "object"},
                  {"required", json::array({"sudodem", "dt"})},
+                 {"oneOf", json::array({json{{"required", json::array({"run"})}}, json{{"required", json::array({"stages"})}}})},
                  {"additionalProperties", false},
                  {"properties",
                   {{"sudodem", {{"const", 1}, {"description", "scene format version"}}},
