@@ -61,10 +61,12 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
 
   // Which shape types are present, and which pairs can meet (at least one body not fixed).
   std::vector<char> present(static_cast<std::size_t>(nShapes_), 0), movable(static_cast<std::size_t>(nShapes_), 0);
+  std::vector<std::size_t> count(static_cast<std::size_t>(nShapes_), 0);
   std::vector<std::set<int>> materialsOfShape(static_cast<std::size_t>(nShapes_));
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const auto s = static_cast<std::size_t>(bodies.shapeType[i]);
     present[s] = 1;
+    ++count[s];
     if (!bodies.isFixed(static_cast<BodyId>(i))) movable[s] = 1;
     materialsOfShape[s].insert(bodies.material[i]);
   }
@@ -146,7 +148,8 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     for (int b = a; b < nShapes_; ++b) {
       const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
       if (!present[ua] || !present[ub]) continue;
-      const bool canMeet = (movable[ua] && present[ub]) || (movable[ub] && present[ua]);
+      // A shape type meets itself only if there are two bodies of it.
+      const bool canMeet = a == b ? (movable[ua] && count[ua] >= 2) : ((movable[ua] && present[ub]) || (movable[ub] && present[ua]));
       if (!canMeet) continue;
       const auto& na = shapeTypes[ua];
       const auto& nb = shapeTypes[ub];

@@ -39,6 +39,7 @@ const char* paramTypeName(ParamType t) {
 
 void Registry::add(TypeInfo info) {
   if (info.name.empty()) throw RegistryError("plugin '" + currentPlugin_ + "' registers a type without a name");
+  if (info.doc.empty()) throw RegistryError("plugin '" + currentPlugin_ + "': type " + info.name + " has no doc string");
   for (const auto& p : info.schema.params()) {
     if (p.doc.empty()) {
       throw RegistryError("plugin '" + currentPlugin_ + "': parameter '" + p.name + "' of " + info.name +

@@ -30,8 +30,9 @@ class Dispatcher {
   };
   void build(const Registry& registry, Scene& scene, Functors listed, Diagnostics& diag, const Where& where);
 
-  /// Fixes the body order of a new contact and caches its functors. Returns false if the
-  /// pair never interacts (both bodies fixed).
+  /// Fixes the body order of a new contact and caches its functors. Returns false (and
+  /// caches nothing) if the tables have no functors for the pair: such pairs cannot occur
+  /// after a successful build, except pairs of two fixed bodies, which colliders skip.
   bool resolve(const Scene& scene, Contact& c) const {
     const auto& b = scene.bodies;
     const int s1 = b.shapeType[static_cast<std::size_t>(c.id1)], s2 = b.shapeType[static_cast<std::size_t>(c.id2)];
@@ -40,11 +41,14 @@ class Dispatcher {
     if (g.swap) std::swap(c.id1, c.id2);
     const int m1 = b.material[static_cast<std::size_t>(c.id1)], m2 = b.material[static_cast<std::size_t>(c.id2)];
     const PhysSlot& p = phys_[static_cast<std::size_t>(m1 * nMaterials_ + m2)];
+    if (p.functor == nullptr) return false;
+    const LawFunctor* law = law_[static_cast<std::size_t>(g.index * nPhys_ + p.index)];
+    if (law == nullptr) return false;
     c.ig2 = g.functor;
     c.ip2 = p.functor;
     c.ip2Swapped = p.swap;
-    c.law = law_[static_cast<std::size_t>(g.index * nPhys_ + p.index)];
-    return c.ip2 != nullptr && c.law != nullptr;
+    c.law = law;
+    return true;
   }
 
   /// A human-readable account of what was picked (sudodem-run --dispatch).
