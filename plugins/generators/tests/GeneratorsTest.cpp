@@ -359,7 +359,9 @@ TEST(RandomBoxTest, BoxValidation) {
   EXPECT_EQ(ctx2.bodies.size(), 1u);
 }
 
-TEST(RandomBoxTest, FiveThousandBodiesQuickly) {
+// Speed is measured, not asserted (a loaded or sanitized build is slower): the time is
+// recorded as a test property only.
+TEST(RandomBoxTest, FiveThousandBodiesAtAModerateDensity) {
   FakeContext ctx(42, 3);
   ctx.radius = [](Rng& r) { return r.uniform(0.5, 1.0); };
   const auto t0 = std::chrono::steady_clock::now();
@@ -367,7 +369,6 @@ TEST(RandomBoxTest, FiveThousandBodiesQuickly) {
   randomBox({{"count", 5000}, {"min", {0, 0, 0}}, {"max", {40, 40, 40}}, {"minGap", 0}}).generate(ctx);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(ctx.bodies.size(), 5000u);
-  EXPECT_LT(s, 0.5) << "placing 5000 bodies took " << s << " s";
   RecordProperty("seconds", std::to_string(s));
   // Spot-check the gap rule on all pairs (12.5 million distances).
   long long bad = 0;
