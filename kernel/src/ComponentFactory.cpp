@@ -12,15 +12,23 @@ using nlohmann::json;
 
 std::string jsonTypeName(const json& v) {
   switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "a boolean";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::boolean:
+      return "a boolean";
     case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    case json::value_t::number_float: return "a number";
-    default: return "a value";
+    case json::value_t::number_unsigned:
+      return "an integer";
+    case json::value_t::number_float:
+      return "a number";
+    default:
+      return "a value";
   }
 }
 
@@ -87,8 +95,10 @@ std::optional<std::vector<double>> ComponentFactory::numbers(const json& v, cons
   bool ok = true;
   for (std::size_t i = 0; i < n; ++i) {
     auto x = number(v[i], ptr + "/" + std::to_string(i), what + "[" + std::to_string(i) + "]");
-    if (x) out.push_back(*x);
-    else ok = false;
+    if (x)
+      out.push_back(*x);
+    else
+      ok = false;
   }
   if (!ok) return std::nullopt;
   return out;
@@ -106,8 +116,8 @@ const TypeInfo* ComponentFactory::lookup(Kind kind, const std::string& name, con
     return nullptr;
   }
   if (t->kind != kind) {
-    diag_.error(ptr, "'" + name + "' is " + withArticle(kindName(t->kind)) + " (from plugin '" + t->plugin + "'), but " +
-                         withArticle(kindName(kind)) + " is expected here");
+    diag_.error(ptr, "'" + name + "' is " + withArticle(kindName(t->kind)) + " (from plugin '" + t->plugin +
+                         "'), but " + withArticle(kindName(kind)) + " is expected here");
     return nullptr;
   }
   return t;
@@ -156,8 +166,8 @@ std::optional<json> ComponentFactory::checkValue(const ParamSpec& spec, const js
       }
       const auto s = v.get<std::string>();
       if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
-        std::string msg = what + " must be one of " + joinNames(spec.choices) + ", not '" + s + "';" +
-                          didYouMean(s, spec.choices);
+        std::string msg =
+            what + " must be one of " + joinNames(spec.choices) + ", not '" + s + "';" + didYouMean(s, spec.choices);
         if (msg.back() == ';') msg.pop_back();
         diag_.error(ptr, msg);
         return std::nullopt;
@@ -195,14 +205,16 @@ std::optional<json> ComponentFactory::checkValue(const ParamSpec& spec, const js
       bool ok = true;
       for (std::size_t i = 0; i < v.size(); ++i) {
         if (!v[i].is_string()) {
-          diag_.error(ptr + "/" + std::to_string(i), "items of " + what + " must be strings, not " + jsonTypeName(v[i]));
+          diag_.error(ptr + "/" + std::to_string(i),
+                      "items of " + what + " must be strings, not " + jsonTypeName(v[i]));
           ok = false;
         }
       }
       if (!ok) return std::nullopt;
       return v;
     }
-    case ParamType::Json: return v;
+    case ParamType::Json:
+      return v;
     case ParamType::Component: {
       json filled;
       auto c = build(spec.componentKind, v, ptr, &filled);
@@ -271,8 +283,10 @@ std::optional<Params> ComponentFactory::validate(const TypeInfo& type, const jso
       continue;
     }
     auto v = checkValue(spec, *it, p, params);
-    if (v) params.values()[spec.name] = *v;
-    else ok = false;
+    if (v)
+      params.values()[spec.name] = *v;
+    else
+      ok = false;
   }
   if (!ok) return std::nullopt;
   return params;

@@ -105,10 +105,10 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
   }
   const bool autoBound = listed.bound.empty(), autoGeom = listed.geom.empty(), autoPhys = listed.phys.empty(),
              autoLaw = listed.law.empty();
-  autoPick(Kind::BoundFunctor, listed.bound, where.bound, [&](const TypeInfo& t) { return isPresentShape(t.dispatchTypes[0]); });
-  autoPick(Kind::GeomFunctor, listed.geom, where.geom, [&](const TypeInfo& t) {
-    return isPresentShape(t.dispatchTypes[0]) && isPresentShape(t.dispatchTypes[1]);
-  });
+  autoPick(Kind::BoundFunctor, listed.bound, where.bound,
+           [&](const TypeInfo& t) { return isPresentShape(t.dispatchTypes[0]); });
+  autoPick(Kind::GeomFunctor, listed.geom, where.geom,
+           [&](const TypeInfo& t) { return isPresentShape(t.dispatchTypes[0]) && isPresentShape(t.dispatchTypes[1]); });
   autoPick(Kind::PhysFunctor, listed.phys, where.phys, [&](const TypeInfo& t) {
     return presentMaterialTypes.count(t.dispatchTypes[0]) && presentMaterialTypes.count(t.dispatchTypes[1]);
   });
@@ -132,8 +132,8 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     if (best == nullptr) {
       auto names = reg.namesOfKind(Kind::BoundFunctor);
       diag.error(where.bound, "no bound functor (Bo1) for shape " + shapeTypes[static_cast<std::size_t>(s)] +
-                                 (autoBound ? " among the registered ones (" : " in the list given (registered: ") +
-                                 joinNames(names) + ")");
+                                  (autoBound ? " among the registered ones (" : " in the list given (registered: ") +
+                                  joinNames(names) + ")");
       continue;
     }
     scene.boundFunctors[static_cast<std::size_t>(s)] = static_cast<const BoundFunctor*>(best);
@@ -149,7 +149,8 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
       const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
       if (!present[ua] || !present[ub]) continue;
       // A shape type meets itself only if there are two bodies of it.
-      const bool canMeet = a == b ? (movable[ua] && count[ua] >= 2) : ((movable[ua] && present[ub]) || (movable[ub] && present[ua]));
+      const bool canMeet =
+          a == b ? (movable[ua] && count[ua] >= 2) : ((movable[ua] && present[ub]) || (movable[ub] && present[ua]));
       if (!canMeet) continue;
       const auto& na = shapeTypes[ua];
       const auto& nb = shapeTypes[ub];
@@ -157,13 +158,13 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
       if (m.functor == nullptr) {
         auto names = reg.namesOfKind(Kind::GeomFunctor);
         diag.error(where.geom, "no geometry functor (Ig2) for the shape pair (" + na + ", " + nb + ")" +
-                                         (autoGeom ? "; registered Ig2 functors: " : " in the list given; registered: ") +
-                                         joinNames(names));
+                                   (autoGeom ? "; registered Ig2 functors: " : " in the list given; registered: ") +
+                                   joinNames(names));
         continue;
       }
       if (m.ambiguous) {
-        diag.error(where.geom, "two geometry functors fit the shape pair (" + na + ", " + nb + "): " +
-                                         m.functor->typeName + " and " + m.other + "; list only one of them");
+        diag.error(where.geom, "two geometry functors fit the shape pair (" + na + ", " + nb +
+                                   "): " + m.functor->typeName + " and " + m.other + "; list only one of them");
         continue;
       }
       auto [it, added] = geomIndex.try_emplace(m.functor, static_cast<int>(geomUsed_.size()));
@@ -183,7 +184,8 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
   std::set<std::pair<int, int>> materialPairs;
   for (auto [a, b] : geomPairs) {
     for (int ma : materialsOfShape[static_cast<std::size_t>(a)]) {
-      for (int mb : materialsOfShape[static_cast<std::size_t>(b)]) materialPairs.insert({std::min(ma, mb), std::max(ma, mb)});
+      for (int mb : materialsOfShape[static_cast<std::size_t>(b)])
+        materialPairs.insert({std::min(ma, mb), std::max(ma, mb)});
     }
   }
   for (auto [ma, mb] : materialPairs) {
@@ -194,13 +196,13 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     if (m.functor == nullptr) {
       auto names = reg.namesOfKind(Kind::PhysFunctor);
       diag.error(where.phys, "no physics functor (Ip2) for the material pair " + pairName +
-                                       (autoPhys ? "; registered Ip2 functors: " : " in the list given; registered: ") +
-                                       joinNames(names));
+                                 (autoPhys ? "; registered Ip2 functors: " : " in the list given; registered: ") +
+                                 joinNames(names));
       continue;
     }
     if (m.ambiguous) {
-      diag.error(where.phys, "two physics functors fit the material pair " + pairName + ": " +
-                                       m.functor->typeName + " and " + m.other + "; list only one of them");
+      diag.error(where.phys, "two physics functors fit the material pair " + pairName + ": " + m.functor->typeName +
+                                 " and " + m.other + "; list only one of them");
       continue;
     }
     auto [it, added] = physIndex.try_emplace(m.functor, static_cast<int>(physUsed_.size()));
@@ -258,14 +260,14 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
       if (best == nullptr) {
         auto names = reg.namesOfKind(Kind::LawFunctor);
         diag.error(where.law, "no contact law for geometry " + g + " (from " + geomUsed_[gi].functorName +
-                                         ") with physics " + p + " (from " + physUsed_[pi].functorName + ")" +
-                                         (autoLaw ? "; registered laws: " : " in the list given; registered: ") +
-                                         joinNames(names));
+                                  ") with physics " + p + " (from " + physUsed_[pi].functorName + ")" +
+                                  (autoLaw ? "; registered laws: " : " in the list given; registered: ") +
+                                  joinNames(names));
         continue;
       }
       if (ambiguous) {
         diag.error(where.law, "two laws fit (" + g + ", " + p + "): " + best->typeName + " and " + other +
-                                         "; list only one of them");
+                                  "; list only one of them");
         continue;
       }
       law_[gi * physUsed_.size() + pi] = static_cast<const LawFunctor*>(best);

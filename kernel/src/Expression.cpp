@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <numbers>
+#include <unordered_map>
 
 #include "sudodem/kernel/Diagnostics.hpp"
 
@@ -51,9 +51,9 @@ std::vector<std::string> Expression::variableNames() const {
 }
 
 std::vector<std::string> Expression::functionNames() {
-  return {"sin",  "cos",  "tan",   "asin",  "acos", "atan", "atan2", "sinh", "cosh", "tanh",    "exp",    "log",
-          "ln",   "log2", "log10", "sqrt",  "abs",  "sign", "rint",  "min",  "max",  "floor",   "ceil",   "pow",
-          "fmod", "sum",  "avg",   "uniform", "normal"};
+  return {"sin", "cos",   "tan",  "asin", "acos",  "atan", "atan2", "sinh",    "cosh",  "tanh",
+          "exp", "log",   "ln",   "log2", "log10", "sqrt", "abs",   "sign",    "rint",  "min",
+          "max", "floor", "ceil", "pow",  "fmod",  "sum",  "avg",   "uniform", "normal"};
 }
 
 double Expression::evaluate(const std::string& text) {
@@ -67,18 +67,18 @@ double Expression::evaluate(const std::string& text) {
   auto& p = *slot;
   currentRng = rng_;
   try {
-  if (fresh) {
-    p.DefineConst("pi", std::numbers::pi);
-    p.DefineConst("e", std::numbers::e);
-    p.DefineFun("uniform", fnUniform, false);
-    p.DefineFun("normal", fnNormal, false);
-    p.DefineFun("atan2", fnAtan2);
-    p.DefineFun("pow", fnPow);
-    p.DefineFun("floor", fnFloor);
-    p.DefineFun("ceil", fnCeil);
-    p.DefineFun("fmod", fnFmod);
-    for (auto& [k, v] : vars_) p.DefineVar(k, &v);
-  }
+    if (fresh) {
+      p.DefineConst("pi", std::numbers::pi);
+      p.DefineConst("e", std::numbers::e);
+      p.DefineFun("uniform", fnUniform, false);
+      p.DefineFun("normal", fnNormal, false);
+      p.DefineFun("atan2", fnAtan2);
+      p.DefineFun("pow", fnPow);
+      p.DefineFun("floor", fnFloor);
+      p.DefineFun("ceil", fnCeil);
+      p.DefineFun("fmod", fnFmod);
+      for (auto& [k, v] : vars_) p.DefineVar(k, &v);
+    }
     if (fresh) p.SetExpr(text);
     const double v = p.Eval();
     currentRng = nullptr;
@@ -88,8 +88,8 @@ double Expression::evaluate(const std::string& text) {
     impl_->parsers.erase(text);
     const std::string tok = e.GetToken();
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && std::find(broken_.begin(), broken_.end(), tok) != broken_.end()) {
-      throw ExpressionError("\"" + text + "\" uses variable '" + tok + "', which has an error (see /variables/" + tok + ")",
-                            tok);
+      throw ExpressionError(
+          "\"" + text + "\" uses variable '" + tok + "', which has an error (see /variables/" + tok + ")", tok);
     }
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && !tok.empty()) {
       std::vector<std::string> known = variableNames();

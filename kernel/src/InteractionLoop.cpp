@@ -21,9 +21,12 @@ Schema InteractionLoop::schema() {
 }
 
 bool InteractionLoop::attribute(std::string_view name, double& out) const {
-  if (name == "realContacts") out = static_cast<double>(real_);
-  else if (name == "potentialContacts") out = static_cast<double>(potential_);
-  else return false;
+  if (name == "realContacts")
+    out = static_cast<double>(real_);
+  else if (name == "potentialContacts")
+    out = static_cast<double>(potential_);
+  else
+    return false;
   return true;
 }
 
@@ -42,8 +45,10 @@ void InteractionLoop::run(Scene& scene) {
     if (!c.phys) {
       const Material& m1 = scene.materialOf(c.id1);
       const Material& m2 = scene.materialOf(c.id2);
-      if (c.ip2Swapped) c.ip2->go(scene, m2, m1, c);
-      else c.ip2->go(scene, m1, m2, c);
+      if (c.ip2Swapped)
+        c.ip2->go(scene, m2, m1, c);
+      else
+        c.ip2->go(scene, m1, m2, c);
       c.iterMadeReal = scene.iter;
     }
     if (!c.law->go(scene, c)) {

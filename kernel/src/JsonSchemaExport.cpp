@@ -10,7 +10,8 @@ using nlohmann::json;
 namespace {
 
 json numberOrExpression() {
-  return json{{"anyOf", json::array({json{{"type", "number"}}, json{{"type", "string"}, {"description", "expression"}}})}};
+  return json{
+      {"anyOf", json::array({json{{"type", "number"}}, json{{"type", "string"}, {"description", "expression"}}})}};
 }
 
 json paramSchema(const ParamSpec& p) {
@@ -24,7 +25,9 @@ json paramSchema(const ParamSpec& p) {
       s = {{"anyOf", json::array({num, json{{"type", "string"}, {"description", "expression"}}})}};
       break;
     }
-    case ParamType::Bool: s = {{"type", "boolean"}}; break;
+    case ParamType::Bool:
+      s = {{"type", "boolean"}};
+      break;
     case ParamType::String:
       s = {{"type", "string"}};
       if (!p.choices.empty()) s["enum"] = p.choices;
@@ -36,9 +39,15 @@ json paramSchema(const ParamSpec& p) {
       s = {{"type", "array"}, {"items", numberOrExpression()}, {"minItems", n == 3 ? 2 : n}, {"maxItems", n}};
       break;
     }
-    case ParamType::StringList: s = {{"type", "array"}, {"items", {{"type", "string"}}}}; break;
-    case ParamType::Json: s = json::object(); break;
-    case ParamType::Component: s = {{"$ref", std::string("#/$defs/kind.") + kindName(p.componentKind)}}; break;
+    case ParamType::StringList:
+      s = {{"type", "array"}, {"items", {{"type", "string"}}}};
+      break;
+    case ParamType::Json:
+      s = json::object();
+      break;
+    case ParamType::Component:
+      s = {{"$ref", std::string("#/$defs/kind.") + kindName(p.componentKind)}};
+      break;
     case ParamType::ComponentList:
       s = {{"type", "array"}, {"items", {{"$ref", std::string("#/$defs/kind.") + kindName(p.componentKind)}}}};
       break;
@@ -81,8 +90,9 @@ json sceneJsonSchema(const Registry& reg) {
                 {{"shape", {{"$ref", "#/$defs/kind.Shape"}}},
                  {"material", {{"anyOf", json::array({json{{"type", "string"}}, json{{"type", "integer"}}})}}},
                  {"pos", vec},
-                 {"ori", {{"anyOf", json::array({json{{"type", "array"}, {"minItems", 4}, {"maxItems", 4}},
-                                                 json{{"const", "randomOrientation()"}}})}}},
+                 {"ori",
+                  {{"anyOf", json::array({json{{"type", "array"}, {"minItems", 4}, {"maxItems", 4}},
+                                          json{{"const", "randomOrientation()"}}})}}},
                  {"vel", vec},
                  {"angVel", vec},
                  {"fixed", {{"type", "boolean"}}},
@@ -91,25 +101,26 @@ json sceneJsonSchema(const Registry& reg) {
                  {"label", {{"type", "string"}}}}},
                {"additionalProperties", false}};
   defs["body"] = body;
-  json schema = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
-                 {"title", "SudoDEM-NG scene"},
-                 {"type", "object"},
-                 {"required", json::array({"sudodem", "dt"})},
-                 {"oneOf", json::array({json{{"required", json::array({"run"})}}, json{{"required", json::array({"stages"})}}})},
-                 {"additionalProperties", false},
-                 {"properties",
-                  {{"sudodem", {{"const", 1}, {"description", "scene format version"}}},
-                   {"description", {{"type", "string"}}},
-                   {"dimension", {{"enum", json::array({2, 3})}, {"default", 3}}},
-                   {"seed", {{"type", "integer"}, {"minimum", 0}, {"default", 0}}},
-                   {"variables", {{"type", "object"}, {"additionalProperties", numberOrExpression()}}},
-                   {"plugins", {{"type", "array"}, {"items", {{"type", "string"}}}}},
-                   {"dt", numberOrExpression()},
-                   {"materials", {{"type", "array"}, {"items", {{"$ref", "#/$defs/kind.Material"}}}}},
-                   {"bodies", {{"type", "array"}, {"items", {{"type", "object"}}}}},
-                   {"engines", {{"type", "array"}, {"items", {{"$ref", "#/$defs/kind.Engine"}}}}},
-                   {"run", {{"type", "object"}}}}},
-                 {"$defs", defs}};
+  json schema = {
+      {"$schema", "https://json-schema.org/draft/2020-12/schema"},
+      {"title", "SudoDEM-NG scene"},
+      {"type", "object"},
+      {"required", json::array({"sudodem", "dt"})},
+      {"oneOf", json::array({json{{"required", json::array({"run"})}}, json{{"required", json::array({"stages"})}}})},
+      {"additionalProperties", false},
+      {"properties",
+       {{"sudodem", {{"const", 1}, {"description", "scene format version"}}},
+        {"description", {{"type", "string"}}},
+        {"dimension", {{"enum", json::array({2, 3})}, {"default", 3}}},
+        {"seed", {{"type", "integer"}, {"minimum", 0}, {"default", 0}}},
+        {"variables", {{"type", "object"}, {"additionalProperties", numberOrExpression()}}},
+        {"plugins", {{"type", "array"}, {"items", {{"type", "string"}}}}},
+        {"dt", numberOrExpression()},
+        {"materials", {{"type", "array"}, {"items", {{"$ref", "#/$defs/kind.Material"}}}}},
+        {"bodies", {{"type", "array"}, {"items", {{"type", "object"}}}}},
+        {"engines", {{"type", "array"}, {"items", {{"$ref", "#/$defs/kind.Engine"}}}}},
+        {"run", {{"type", "object"}}}}},
+      {"$defs", defs}};
   return schema;
 }
 
@@ -132,8 +143,10 @@ std::string describeType(const TypeInfo& t) {
     o << "  " << p.name << " (" << paramTypeName(p.type);
     if (!p.units.empty()) o << ", " << p.units;
     o << ")";
-    if (p.required) o << " required";
-    else if (!p.defaultValue.is_null()) o << " = " << p.defaultValue.dump();
+    if (p.required)
+      o << " required";
+    else if (!p.defaultValue.is_null())
+      o << " = " << p.defaultValue.dump();
     if (p.min || p.max) {
       auto num = [](double v) {
         std::ostringstream s;

@@ -108,15 +108,15 @@ void PluginLoader::loadFile(const fs::path& file, Registry& registry) {
          ") has plugin ABI " + kernelAbi + "; the major versions must be equal; " + fixHint());
   }
   if (m.abiMinor > kernelAbiMinor()) {
-    fail("needs plugin ABI " + pluginAbi + ", newer than this kernel's " + kernelAbi + " (SudoDEM " +
-         kernelVersion() + "); upgrade SudoDEM or use a plugin built for ABI " + kernelAbi);
+    fail("needs plugin ABI " + pluginAbi + ", newer than this kernel's " + kernelAbi + " (SudoDEM " + kernelVersion() +
+         "); upgrade SudoDEM or use a plugin built for ABI " + kernelAbi);
   }
   if (m.size != sizeof(SudodemPluginManifest)) fail("has a manifest of unexpected size; " + fixHint());
   const std::string name = m.name != nullptr ? m.name : "";
   if (name.empty()) fail("has a manifest without a plugin name; " + fixHint());
   if (std::string(m.buildKey) != kernelBuildKey()) {
-    fail("plugin '" + name + "' was built with incompatible options (" + describeKeyMismatch(m.buildKey, kernelBuildKey()) +
-         "); " + fixHint());
+    fail("plugin '" + name + "' was built with incompatible options (" +
+         describeKeyMismatch(m.buildKey, kernelBuildKey()) + "); " + fixHint());
   }
   if (const PluginRecord* prev = find(name)) {
     log::debug("plugin '" + name + "' in " + where + " is shadowed by " + prev->file.string());

@@ -8,38 +8,58 @@ namespace sudodem {
 
 const char* kindName(Kind k) {
   switch (k) {
-    case Kind::Shape: return "Shape";
-    case Kind::Material: return "Material";
-    case Kind::BoundFunctor: return "BoundFunctor";
-    case Kind::GeomFunctor: return "GeomFunctor";
-    case Kind::PhysFunctor: return "PhysFunctor";
-    case Kind::LawFunctor: return "LawFunctor";
-    case Kind::Engine: return "Engine";
-    case Kind::Generator: return "Generator";
+    case Kind::Shape:
+      return "Shape";
+    case Kind::Material:
+      return "Material";
+    case Kind::BoundFunctor:
+      return "BoundFunctor";
+    case Kind::GeomFunctor:
+      return "GeomFunctor";
+    case Kind::PhysFunctor:
+      return "PhysFunctor";
+    case Kind::LawFunctor:
+      return "LawFunctor";
+    case Kind::Engine:
+      return "Engine";
+    case Kind::Generator:
+      return "Generator";
   }
   return "?";
 }
 
 const char* paramTypeName(ParamType t) {
   switch (t) {
-    case ParamType::Float: return "real";
-    case ParamType::Int: return "integer";
-    case ParamType::Bool: return "boolean";
-    case ParamType::String: return "string";
-    case ParamType::Vector3: return "vector3";
-    case ParamType::Vector2: return "vector2";
-    case ParamType::Quaternion: return "quaternion";
-    case ParamType::StringList: return "list of strings";
-    case ParamType::Json: return "json";
-    case ParamType::Component: return "component";
-    case ParamType::ComponentList: return "list of components";
+    case ParamType::Float:
+      return "real";
+    case ParamType::Int:
+      return "integer";
+    case ParamType::Bool:
+      return "boolean";
+    case ParamType::String:
+      return "string";
+    case ParamType::Vector3:
+      return "vector3";
+    case ParamType::Vector2:
+      return "vector2";
+    case ParamType::Quaternion:
+      return "quaternion";
+    case ParamType::StringList:
+      return "list of strings";
+    case ParamType::Json:
+      return "json";
+    case ParamType::Component:
+      return "component";
+    case ParamType::ComponentList:
+      return "list of components";
   }
   return "?";
 }
 
 void Registry::add(TypeInfo info) {
   if (info.name.empty()) throw RegistryError("plugin '" + currentPlugin_ + "' registers a type without a name");
-  if (info.doc.empty()) throw RegistryError("plugin '" + currentPlugin_ + "': type " + info.name + " has no doc string");
+  if (info.doc.empty())
+    throw RegistryError("plugin '" + currentPlugin_ + "': type " + info.name + " has no doc string");
   for (const auto& p : info.schema.params()) {
     if (p.doc.empty()) {
       throw RegistryError("plugin '" + currentPlugin_ + "': parameter '" + p.name + "' of " + info.name +

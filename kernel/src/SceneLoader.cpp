@@ -23,9 +23,9 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& SceneLoader::topLevelKeys() {
-  static const std::vector<std::string> keys = {"sudodem", "description", "dimension", "seed",   "variables", "plugins",
-                                                "dt",      "materials",   "bodies",    "engines", "run",       "stages",
-                                                "start"};
+  static const std::vector<std::string> keys = {"sudodem", "description", "dimension", "seed",   "variables",
+                                                "plugins", "dt",          "materials", "bodies", "engines",
+                                                "run",     "stages",      "start"};
   return keys;
 }
 
@@ -48,8 +48,9 @@ json SceneLoader::parse(const std::string& text, const std::string& fileName) {
     // nlohmann's message: "[json.exception.parse_error.101] parse error at line 3, column 1: syntax error ..."
     const auto colon = what.find(": ", what.find("parse error"));
     const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw InputError(fileName + ":" + std::to_string(line) + ":" + std::to_string(col), "",
-                     "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + detail);
+    throw InputError(
+        fileName + ":" + std::to_string(line) + ":" + std::to_string(col), "",
+        "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + detail);
   }
 }
 
@@ -81,12 +82,14 @@ class BodyBuilder : public GeneratorContext {
     auto& diag = f_.diagnostics();
     const std::size_t before = diag.problems().size();
     if (!spec.is_object()) {
-      diag.error(ptr, "a body must be an object with 'shape', 'material' and 'pos', or a generator "
-                      "{\"generate\": ...}, not " + jsonTypeName(spec));
+      diag.error(ptr,
+                 "a body must be an object with 'shape', 'material' and 'pos', or a generator "
+                 "{\"generate\": ...}, not " +
+                     jsonTypeName(spec));
       return -1;
     }
-    static const std::vector<std::string> keys = {"shape", "material", "pos",   "ori",   "vel",
-                                                  "angVel", "fixed",   "blockedDOFs", "color", "label"};
+    static const std::vector<std::string> keys = {"shape",  "material", "pos",         "ori",   "vel",
+                                                  "angVel", "fixed",    "blockedDOFs", "color", "label"};
     for (auto it = spec.begin(); it != spec.end(); ++it) {
       if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) {
         std::string msg = "unknown body key '" + it.key() + "';" + didYouMean(it.key(), keys);
@@ -97,8 +100,8 @@ class BodyBuilder : public GeneratorContext {
     auto shapeIt = spec.find("shape");
     std::shared_ptr<Shape> shape;
     if (shapeIt == spec.end()) {
-      diag.error(ptr, "missing required key 'shape' (registered shapes: " +
-                          joinNames(f_.lookupNames(Kind::Shape)) + ")");
+      diag.error(ptr,
+                 "missing required key 'shape' (registered shapes: " + joinNames(f_.lookupNames(Kind::Shape)) + ")");
     } else {
       json filledShape;
       shape = std::dynamic_pointer_cast<Shape>(f_.build(Kind::Shape, *shapeIt, ptr + "/shape", &filledShape));
@@ -117,8 +120,10 @@ class BodyBuilder : public GeneratorContext {
         ori = randomOrientation();
       } else if (auto q = f_.numbers(*o, ptr + "/ori", 4, "'ori' (quaternion w, x, y, z)")) {
         const Quaternionr qq((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
-        if (qq.norm() == 0) diag.error(ptr + "/ori", "'ori' is a zero quaternion");
-        else ori = qq.normalized();
+        if (qq.norm() == 0)
+          diag.error(ptr + "/ori", "'ori' is a zero quaternion");
+        else
+          ori = qq.normalized();
       }
     }
     Vector3r vel = Vector3r::Zero(), angVel = Vector3r::Zero(), color(0.5, 0.5, 0.5);
@@ -133,15 +138,19 @@ class BodyBuilder : public GeneratorContext {
     }
     std::optional<bool> fixed;
     if (auto v = spec.find("fixed"); v != spec.end()) {
-      if (!v->is_boolean()) diag.error(ptr + "/fixed", "'fixed' must be true or false, not " + jsonTypeName(*v));
-      else fixed = v->get<bool>();
+      if (!v->is_boolean())
+        diag.error(ptr + "/fixed", "'fixed' must be true or false, not " + jsonTypeName(*v));
+      else
+        fixed = v->get<bool>();
     }
     std::optional<std::uint8_t> blocked;
     if (auto v = spec.find("blockedDOFs"); v != spec.end()) blocked = parseDofs(*v, ptr + "/blockedDOFs");
     std::string label;
     if (auto v = spec.find("label"); v != spec.end()) {
-      if (!v->is_string()) diag.error(ptr + "/label", "'label' must be a string, not " + jsonTypeName(*v));
-      else label = v->get<std::string>();
+      if (!v->is_string())
+        diag.error(ptr + "/label", "'label' must be a string, not " + jsonTypeName(*v));
+      else
+        label = v->get<std::string>();
     }
     if (diag.problems().size() != before || !shape || material < 0) return -1;
     if (!scene_.materials[static_cast<std::size_t>(material)]) return -1;  // its error is reported already
@@ -164,7 +173,8 @@ class BodyBuilder : public GeneratorContext {
     b.blockedDOFs[i] = dofs;
     if (dofs != DOF_ALL && !(mp.mass > 0)) {
       diag.error(ptr, "the body is not fixed but has no mass (" +
-                          std::string(shape->volume() > 0 ? "its material's density is 0" : "a " + shape->typeName + " has no volume") +
+                          std::string(shape->volume() > 0 ? "its material's density is 0"
+                                                          : "a " + shape->typeName + " has no volume") +
                           "); make it \"fixed\": true" + (shape->volume() > 0 ? " or give it a denser material" : ""));
     }
     // Aspherical bodies start with the angular momentum of their initial spin.
@@ -212,9 +222,24 @@ class BodyBuilder : public GeneratorContext {
     auto& b = scene_.bodies;
     if (b.size() == 0) return;
     auto pop = [](auto& v) { v.pop_back(); };
-    pop(b.pos); pop(b.vel); pop(b.angVel); pop(b.angMom); pop(b.force); pop(b.torque); pop(b.inertia);
-    pop(b.ori); pop(b.mass); pop(b.blockedDOFs); pop(b.aspherical); pop(b.shape); pop(b.shapeType);
-    pop(b.material); pop(b.aabbMin); pop(b.aabbMax); pop(b.label); pop(b.color);
+    pop(b.pos);
+    pop(b.vel);
+    pop(b.angVel);
+    pop(b.angMom);
+    pop(b.force);
+    pop(b.torque);
+    pop(b.inertia);
+    pop(b.ori);
+    pop(b.mass);
+    pop(b.blockedDOFs);
+    pop(b.aspherical);
+    pop(b.shape);
+    pop(b.shapeType);
+    pop(b.material);
+    pop(b.aabbMin);
+    pop(b.aabbMax);
+    pop(b.label);
+    pop(b.color);
     ++scene_.bodiesVersion;
   }
   Rng& rng() override { return rng_; }
@@ -228,8 +253,10 @@ class BodyBuilder : public GeneratorContext {
   void endGenerator() {
     auto& expr = f_.expression();
     for (const auto& [k, old] : shadowed_) {
-      if (old) expr.setVariable(k, *old);
-      else expr.removeVariable(k);
+      if (old)
+        expr.setVariable(k, *old);
+      else
+        expr.removeVariable(k);
     }
     shadowed_.clear();
   }
@@ -264,12 +291,24 @@ class BodyBuilder : public GeneratorContext {
     std::uint8_t bits = 0;
     for (char c : v.get<std::string>()) {
       switch (c) {
-        case 'x': bits |= DOF_X; break;
-        case 'y': bits |= DOF_Y; break;
-        case 'z': bits |= DOF_Z; break;
-        case 'X': bits |= DOF_RX; break;
-        case 'Y': bits |= DOF_RY; break;
-        case 'Z': bits |= DOF_RZ; break;
+        case 'x':
+          bits |= DOF_X;
+          break;
+        case 'y':
+          bits |= DOF_Y;
+          break;
+        case 'z':
+          bits |= DOF_Z;
+          break;
+        case 'X':
+          bits |= DOF_RX;
+          break;
+        case 'Y':
+          bits |= DOF_RY;
+          break;
+        case 'Z':
+          bits |= DOF_RZ;
+          break;
         default:
           f_.diagnostics().error(ptr, std::string("'blockedDOFs' has the letter '") + c +
                                           "'; use x, y, z (translation) and X, Y, Z (rotation)");
@@ -296,9 +335,11 @@ class BodyBuilder : public GeneratorContext {
       if (l != labels_.end()) return l->second;
       std::vector<std::string> names;
       for (const auto& [k, v] : labels_) names.push_back(k);
-      std::string msg = "unknown material label '" + it->get<std::string>() + "';" + didYouMean(it->get<std::string>(), names);
+      std::string msg =
+          "unknown material label '" + it->get<std::string>() + "';" + didYouMean(it->get<std::string>(), names);
       if (msg.back() == ';') msg.pop_back();
-      diag.error(ptr + "/material", msg + (names.empty() ? " (no material has a label)" : " (labels: " + joinNames(names) + ")"));
+      diag.error(ptr + "/material",
+                 msg + (names.empty() ? " (no material has a label)" : " (labels: " + joinNames(names) + ")"));
       return -1;
     }
     if (it->is_number_integer() || it->is_number_unsigned()) {
@@ -336,19 +377,20 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
     bool valid = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_');
     for (char c : name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
     if (!valid) {
-      diag.error("/variables/" + pointerEscape(name), "variable names are letters, digits and '_', starting with a letter");
+      diag.error("/variables/" + pointerEscape(name),
+                 "variable names are letters, digits and '_', starting with a letter");
       continue;
     }
     const auto fns = Expression::functionNames();
     if (name == "pi" || name == "e" || std::find(fns.begin(), fns.end(), name) != fns.end()) {
-      diag.error("/variables/" + pointerEscape(name), "'" + name + "' is a built-in " +
-                                                          std::string(name == "pi" || name == "e" ? "constant" : "function") +
-                                                          " of expressions; choose another variable name");
+      diag.error("/variables/" + pointerEscape(name),
+                 "'" + name + "' is a built-in " + std::string(name == "pi" || name == "e" ? "constant" : "function") +
+                     " of expressions; choose another variable name");
       continue;
     }
     if (!it->is_number() && !it->is_string()) {
-      diag.error("/variables/" + pointerEscape(name), "a variable must be a number or an expression string, not " +
-                                                          jsonTypeName(*it));
+      diag.error("/variables/" + pointerEscape(name),
+                 "a variable must be a number or an expression string, not " + jsonTypeName(*it));
       continue;
     }
     pending.push_back(name);
@@ -386,8 +428,7 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
         // Follow "a needs b" links: a name that leads back to itself is a cycle.
         std::vector<std::string> chain{name};
         std::string next = e.unknownName();
-        while (!next.empty() && lastError.count(next) &&
-               std::find(chain.begin(), chain.end(), next) == chain.end()) {
+        while (!next.empty() && lastError.count(next) && std::find(chain.begin(), chain.end(), next) == chain.end()) {
           chain.push_back(next);
           next = lastError.at(next).unknownName();
         }
@@ -395,8 +436,9 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
         if (!next.empty() && std::find(chain.begin(), chain.end(), next) != chain.end()) {
           std::string path;
           for (const auto& c : chain) path += c + " -> ";
-          diag.error(ptr, "'" + name + "' cannot be evaluated: the variables are defined through each other (a cycle: " +
-                              path + next + ")");
+          diag.error(ptr, "'" + name +
+                              "' cannot be evaluated: the variables are defined through each other (a cycle: " + path +
+                              next + ")");
         } else if (!e.unknownName().empty() && !lastError.count(e.unknownName())) {
           std::string msg = "unknown name '" + e.unknownName() + "' in \"" + vars[name].get<std::string>() + "\";" +
                             didYouMean(e.unknownName(), known);
@@ -448,9 +490,12 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
     }
   }
   if (auto v = doc.find("seed"); v != doc.end()) {
-    if (!v->is_number_integer() && !v->is_number_unsigned()) diag.error("/seed", "'seed' must be a non-negative integer, not " + v->dump());
-    else if (v->is_number_integer() && v->get<long long>() < 0) diag.error("/seed", "'seed' must be a non-negative integer, not " + v->dump());
-    else scene.seed = v->get<std::uint64_t>();
+    if (!v->is_number_integer() && !v->is_number_unsigned())
+      diag.error("/seed", "'seed' must be a non-negative integer, not " + v->dump());
+    else if (v->is_number_integer() && v->get<long long>() < 0)
+      diag.error("/seed", "'seed' must be a non-negative integer, not " + v->dump());
+    else
+      scene.seed = v->get<std::uint64_t>();
   }
   if (auto v = doc.find("stages"); v != doc.end()) {
     diag.error("/stages", "'stages' are not supported by this version of SudoDEM-NG yet; use \"run\"");
@@ -474,8 +519,10 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
   if (auto v = doc.find("dt"); v == doc.end()) {
     diag.error("", "missing required key 'dt' (the time step in s)");
   } else if (auto dt = factory.number(*v, "/dt", "'dt'")) {
-    if (*dt <= 0) diag.error("/dt", "'dt' must be > 0, not " + v->dump());
-    else scene.dt = *dt;
+    if (*dt <= 0)
+      diag.error("/dt", "'dt' must be > 0, not " + v->dump());
+    else
+      scene.dt = *dt;
   }
 
   json resolved = doc;
@@ -606,7 +653,8 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
     for (std::size_t i = 0; i < scene.engines.size(); ++i) {
       const auto& l = scene.engines[i]->label;
       if (l.empty()) continue;
-      if (seen.count(l)) diag.error("/engines/" + std::to_string(i) + "/label", "engine label '" + l + "' is used twice");
+      if (seen.count(l))
+        diag.error("/engines/" + std::to_string(i) + "/label", "engine label '" + l + "' is used twice");
       seen[l] = i;
     }
   }
@@ -617,12 +665,16 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
       diag.error("/run", "'run' must be {\"iterations\": N} or {\"time\": T}, not " + v->dump());
     } else if (v->contains("iterations")) {
       if (auto n = factory.integer((*v)["iterations"], "/run/iterations", "'iterations'")) {
-        if (*n < 0) diag.error("/run/iterations", "'iterations' must be >= 0");
-        else sim->limit.iterations = *n;
+        if (*n < 0)
+          diag.error("/run/iterations", "'iterations' must be >= 0");
+        else
+          sim->limit.iterations = *n;
       }
     } else if (auto t = factory.number((*v)["time"], "/run/time", "'time'")) {
-      if (*t < 0) diag.error("/run/time", "'time' must be >= 0");
-      else sim->limit.time = *t;
+      if (*t < 0)
+        diag.error("/run/time", "'time' must be >= 0");
+      else
+        sim->limit.time = *t;
     }
   } else if (!doc.contains("stages")) {
     diag.error("", "missing key 'run' ({\"iterations\": N} or {\"time\": T}): how long to run");

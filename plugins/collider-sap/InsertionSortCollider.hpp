@@ -3,10 +3,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
-#include <limits>
 #include <vector>
 
 #include "sudodem/Engine.hpp"

@@ -41,7 +41,8 @@ TEST(Example0, FirstSevenRowsMatchTheSeedTable) {
   sim->finish();
   std::string header, refHeader;
   const auto rows = readTable(sim->scene.outputDir / "data.dat", &header);
-  const auto ref = readTable(std::filesystem::path(SUDODEM_TEST_DATA_DIR) / "physics/data/example0-data.dat", &refHeader);
+  const auto ref =
+      readTable(std::filesystem::path(SUDODEM_TEST_DATA_DIR) / "physics/data/example0-data.dat", &refHeader);
   ASSERT_EQ(ref.size(), 7u);
   ASSERT_EQ(rows.size(), 7u);
   EXPECT_EQ(header, refHeader);

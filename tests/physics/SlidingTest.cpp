@@ -29,8 +29,8 @@ TEST(Sliding, ShearForceCappedAtMuN) {
          {"vel", {v0, 0, 0}},
          {"blockedDOFs", "XYZ"}},
         {{"shape", {{"type", "Wall"}, {"axis", 2}, {"sense", 1}}}, {"pos", {0, 0, 0}}}}},
-      {"engines", sphereEngines(0.0, {0, 0, -g},
-                                {{"type", "RollingResistanceLaw"}, {"use_rolling_resistance", false}}, 1e-4)},
+      {"engines",
+       sphereEngines(0.0, {0, 0, -g}, {{"type", "RollingResistanceLaw"}, {"use_rolling_resistance", false}}, 1e-4)},
       {"run", {{"iterations", 1}}}};
   auto sim = loadScene(doc, "sliding");
   sim->setup();

@@ -20,16 +20,16 @@ constexpr double kR = 0.01, kRho = 2650, kKn = 1e5;
 double sphereMass() { return kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR; }
 
 nlohmann::json sphereOnWall(double z0, double vz, double damping, double g, double dt) {
-  return {{"sudodem", 1},
-          {"dt", dt},
-          {"materials",
-           {{{"type", "RolFrictMat"}, {"label", "grain"}, {"Kn", kKn}, {"Ks", 0.7 * kKn}, {"density", kRho}}}},
-          {"bodies",
-           {{{"shape", {{"type", "Sphere"}, {"radius", kR}}}, {"pos", {0, 0, z0}}, {"vel", {0, 0, vz}}},
-            {{"shape", {{"type", "Wall"}, {"axis", 2}, {"sense", 1}}}, {"pos", {0, 0, 0}}}}},
-          {"engines", sphereEngines(damping, {0, 0, -g},
-                                    {{"type", "RollingResistanceLaw"}, {"use_rolling_resistance", false}}, 1e-4)},
-          {"run", {{"iterations", 1}}}};
+  return {
+      {"sudodem", 1},
+      {"dt", dt},
+      {"materials", {{{"type", "RolFrictMat"}, {"label", "grain"}, {"Kn", kKn}, {"Ks", 0.7 * kKn}, {"density", kRho}}}},
+      {"bodies",
+       {{{"shape", {{"type", "Sphere"}, {"radius", kR}}}, {"pos", {0, 0, z0}}, {"vel", {0, 0, vz}}},
+        {{"shape", {{"type", "Wall"}, {"axis", 2}, {"sense", 1}}}, {"pos", {0, 0, 0}}}}},
+      {"engines",
+       sphereEngines(damping, {0, 0, -g}, {{"type", "RollingResistanceLaw"}, {"use_rolling_resistance", false}}, 1e-4)},
+      {"run", {{"iterations", 1}}}};
 }
 
 TEST(SphereOnWall, RestsWithOverlapMgOverKn) {

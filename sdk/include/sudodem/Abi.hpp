@@ -22,7 +22,7 @@
 // What must agree between the kernel and a plugin for objects to cross the boundary:
 // compiler family and major version, the libstdc++ string ABI, the Real type, Eigen's
 // version and static alignment, and OpenMP.
-#define SUDODEM_BUILD_KEY_DEFAULT                                                               \
+#define SUDODEM_BUILD_KEY_DEFAULT \
   "compiler=gcc-" SUDODEM_STR(__GNUC__) ";cxx11abi=" SUDODEM_STR(_GLIBCXX_USE_CXX11_ABI)        \
   ";real=double;eigen=" SUDODEM_STR(EIGEN_WORLD_VERSION) "." SUDODEM_STR(EIGEN_MAJOR_VERSION)    \
   "." SUDODEM_STR(EIGEN_MINOR_VERSION) ";eigen-align=" SUDODEM_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) \

@@ -20,8 +20,8 @@ class BodyStore {
   std::vector<std::uint8_t> blockedDOFs;  ///< Dof bits
   std::vector<std::uint8_t> aspherical;
   std::vector<std::shared_ptr<Shape>> shape;
-  std::vector<int> shapeType;  ///< copy of shape->shapeType, for dispatch without indirection
-  std::vector<int> material;   ///< index into Scene::materials
+  std::vector<int> shapeType;              ///< copy of shape->shapeType, for dispatch without indirection
+  std::vector<int> material;               ///< index into Scene::materials
   std::vector<Vector3r> aabbMin, aabbMax;  ///< exact bounds, written by the Bo1 functors
   std::vector<std::string> label;
   std::vector<Vector3r> color;

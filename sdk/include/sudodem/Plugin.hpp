@@ -27,12 +27,17 @@
 #define SUDODEM_PLUGIN_ABI_MINOR SUDODEM_ABI_MINOR
 #endif
 
-#define SUDODEM_PLUGIN(DESCRIPTION, REGISTER_FN)                                                  \
-  namespace sudodem_plugin_detail {                                                              \
-  const ::SudodemPluginManifest manifest = {                                                     \
-      SUDODEM_MANIFEST_MAGIC,  SUDODEM_PLUGIN_ABI_MAJOR, SUDODEM_PLUGIN_ABI_MINOR,               \
-      static_cast<std::uint32_t>(sizeof(::SudodemPluginManifest)), SUDODEM_BUILD_KEY,             \
-      SUDODEM_PLUGIN_NAME,     SUDODEM_PLUGIN_VERSION,   SUDODEM_PLUGIN_VCS_ID,                  \
-      DESCRIPTION,             &REGISTER_FN};                                                    \
-  }                                                                                              \
+#define SUDODEM_PLUGIN(DESCRIPTION, REGISTER_FN)                                                         \
+  namespace sudodem_plugin_detail {                                                                      \
+  const ::SudodemPluginManifest manifest = {SUDODEM_MANIFEST_MAGIC,                                      \
+                                            SUDODEM_PLUGIN_ABI_MAJOR,                                    \
+                                            SUDODEM_PLUGIN_ABI_MINOR,                                    \
+                                            static_cast<std::uint32_t>(sizeof(::SudodemPluginManifest)), \
+                                            SUDODEM_BUILD_KEY,                                           \
+                                            SUDODEM_PLUGIN_NAME,                                         \
+                                            SUDODEM_PLUGIN_VERSION,                                      \
+                                            SUDODEM_PLUGIN_VCS_ID,                                       \
+                                            DESCRIPTION,                                                 \
+                                            &REGISTER_FN};                                               \
+  }                                                                                                      \
   BOOST_DLL_ALIAS_SECTIONED(sudodem_plugin_detail::manifest, SUDODEM_MANIFEST_SYMBOL, SUDODEM_MANIFEST_SECTION)

@@ -26,4 +26,3 @@ extern "C" struct SudodemPluginManifest {
 #define SUDODEM_MANIFEST_SECTION sudodem
 #define SUDODEM_MANIFEST_SYMBOL_NAME "sudodem_plugin_manifest"
 #define SUDODEM_MANIFEST_SECTION_NAME "sudodem"
-

@@ -49,7 +49,9 @@ class Scene {
   bool stopRequested = false;
 
   Engine* findEngine(const std::string& label) const;
-  const Material& materialOf(BodyId id) const { return *materials[static_cast<std::size_t>(bodies.material[static_cast<std::size_t>(id)])]; }
+  const Material& materialOf(BodyId id) const {
+    return *materials[static_cast<std::size_t>(bodies.material[static_cast<std::size_t>(id)])];
+  }
 };
 
 }  // namespace sudodem

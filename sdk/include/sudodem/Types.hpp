@@ -17,8 +17,14 @@ using BodyId = std::int32_t;
 
 /// Degrees of freedom as bits, spelled "xyzXYZ" in scenes (SudoDEM's convention).
 enum Dof : std::uint8_t {
-  DOF_X = 1, DOF_Y = 2, DOF_Z = 4, DOF_RX = 8, DOF_RY = 16, DOF_RZ = 32,
-  DOF_NONE = 0, DOF_ALL = 63
+  DOF_X = 1,
+  DOF_Y = 2,
+  DOF_Z = 4,
+  DOF_RX = 8,
+  DOF_RY = 16,
+  DOF_RZ = 32,
+  DOF_NONE = 0,
+  DOF_ALL = 63
 };
 
 /// SudoDEM's sign convention: sgn(0) = 0 (local damping relies on it).
