@@ -1,9 +1,17 @@
 cmake_minimum_required(VERSION 3.25)
 project(SudoDEM VERSION 0.1.0 LANGUAGES CXX)
 
-# The plugin ABI: bump the major on any incompatible change of sdk/include.
-set(SUDODEM_ABI_MAJOR 1)
-set(SUDODEM_ABI_MINOR 0)
+# The plugin ABI (bump the major on any incompatible change of sdk/include) is defined once,
+# in sdk/include/sudodem/Abi.hpp; CMake reads it from there (the SOVERSION of the core
+# library and the installed package), so the two can never disagree.
+foreach(_part MAJOR MINOR)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include/sudodem/Abi.hpp _line
+       REGEX "^#define[ \t]+SUDODEM_ABI_${_part}[ \t]+[0-9]+")
+  if(NOT _line MATCHES "^#define[ \t]+SUDODEM_ABI_${_part}[ \t]+([0-9]+)")
+    message(FATAL_ERROR "sdk/include/sudodem/Abi.hpp: no line '#define SUDODEM_ABI_${_part} <n>'")
+  endif()
+  set(SUDODEM_ABI_${_part} ${CMAKE_MATCH_1})
+endforeach()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -50,6 +58,8 @@ if(SUDODEM_BUILD_TESTS)
 endif()
 add_subdirectory(kernel)
 add_subdirectory(plugins)
+# The installed SDK: headers, SudoDEM::core and the CMake package (find_package(SudoDEM)).
+add_subdirectory(sdk)
 if(SUDODEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

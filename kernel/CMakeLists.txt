@@ -3,8 +3,12 @@ add_library(sudodem_core SHARED
   src/Expression.cpp src/InteractionLoop.cpp src/JsonSchemaExport.cpp src/Kernel.cpp src/Log.cpp
   src/PluginLoader.cpp src/Registry.cpp src/SceneLoader.cpp src/Sha256.cpp src/Simulation.cpp)
 add_library(SudoDEM::core ALIAS sudodem_core)
+# The soname follows the plugin ABI major (read from sdk/include/sudodem/Abi.hpp); installed
+# as SudoDEM::core (lib/cmake/SudoDEM/SudoDEMTargets.cmake).
 set_target_properties(sudodem_core PROPERTIES
-  VERSION ${PROJECT_VERSION} SOVERSION ${SUDODEM_ABI_MAJOR} OUTPUT_NAME sudodem_core)
+  VERSION ${PROJECT_VERSION} SOVERSION ${SUDODEM_ABI_MAJOR} OUTPUT_NAME sudodem_core EXPORT_NAME core)
+# Plugins share the C++ standard of the kernel: the SDK headers are C++20.
+target_compile_features(sudodem_core PUBLIC cxx_std_20)
 target_include_directories(sudodem_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -25,6 +29,5 @@ target_link_libraries(sudodem-run PRIVATE sudodem_kernel_internal spdlog::spdlog
 set_target_properties(sudodem-run PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 set_target_properties(sudodem_core PROPERTIES INSTALL_RPATH "$ORIGIN")
 
-install(TARGETS sudodem_core sudodem-run
-  LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/sdk/include/sudodem DESTINATION include)
+install(TARGETS sudodem_core EXPORT SudoDEMTargets LIBRARY DESTINATION lib)
+install(TARGETS sudodem-run RUNTIME DESTINATION bin)

@@ -1,5 +1,5 @@
 # One folder = one plugin = one shared library.
-foreach(plugin dem-basic collider-sap recorder generators)
+foreach(plugin dem-basic collider-sap recorder generators superquadric)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt)
     add_subdirectory(${plugin})
   endif()

@@ -16,7 +16,7 @@ target_compile_definitions(sudodem_test_support PUBLIC
 
 # Every plugin of the tree must be built before tests that load them run.
 set(SUDODEM_ALL_PLUGIN_TARGETS "")
-foreach(p dem-basic collider-sap recorder generators)
+foreach(p dem-basic collider-sap recorder generators superquadric)
   if(TARGET sudodem_plugin_${p})
     list(APPEND SUDODEM_ALL_PLUGIN_TARGETS sudodem_plugin_${p})
   endif()
@@ -33,4 +33,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/errors/CMakeLists.txt)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/threads/CMakeLists.txt)
   add_subdirectory(threads)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sdk_consumer/CMakeLists.txt)
+  add_subdirectory(sdk_consumer)
 endif()

@@ -117,14 +117,20 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "OpenMP threads (results are identical for any count)")->check(CLI::Range(1, 1024));
   app.add_option("--iterations", iterations, "run this many steps instead of the scene's 'run'")->check(CLI::NonNegativeNumber);
   // One value per occurrence: a repeatable option must not swallow the scene file.
-  app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)")->expected(1);
+  app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
   app.add_flag("--check", check, "validate the scene (and its dispatch tables) without running it");
   auto* listOpt = app.add_option("--list", listKind, "list registered components (optionally of one kind)")->expected(0, 1);
   app.add_option("--describe", describe, "describe a component type and its parameters");
   app.add_flag("--schema", schema, "print the JSON Schema of scenes with every registered component");
   app.add_flag("--dispatch", dispatch, "print the functors the dispatch tables picked for the scene");
   app.add_flag("--plugins", plugins, "list loaded plugins with name, version, VCS id and file");
-  app.add_option("--plugin-path", pluginPaths, "directory searched first for plugins (repeatable)")->expected(1);
+  app.add_option("--plugin-path", pluginPaths, "directory searched first for plugins (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
   app.add_option("--dump-final", dumpFile, "write the final state: id pos vel ori angVel per body, 17 digits");
   app.add_flag("--timing", timing, "report the time spent in each engine");
   app.add_flag("-v,--verbose", verbose, "more log output (repeat for debug)");

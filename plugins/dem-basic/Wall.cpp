@@ -3,8 +3,10 @@
 
 namespace sudodem {
 
-Wall::Wall(const Params& p)
-    : Shape(p), axis(static_cast<int>(p.integer("axis"))), sense(static_cast<int>(p.integer("sense"))) {}
+Wall::Wall(const Params& p) : PlaneShape(p) {
+  axis = static_cast<int>(p.integer("axis"));
+  sense = static_cast<int>(p.integer("sense"));
+}
 
 Schema Wall::schema() {
   Schema s = Component::baseSchema();

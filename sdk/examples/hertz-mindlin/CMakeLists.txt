@@ -1,0 +1,32 @@
+# An out-of-tree SudoDEM-NG plugin: a Hertz-Mindlin contact law for spheres, built against
+# an installed SudoDEM:
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<SudoDEM prefix>
+#   cmake --build build
+#   <SudoDEM prefix>/bin/sudodem-run --plugin-path build scenes/hertz-impact.json
+cmake_minimum_required(VERSION 3.25)
+project(sudodem-hertz-mindlin VERSION 1.0.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(SudoDEM 0.1 REQUIRED)
+
+sudodem_add_plugin(hertz-mindlin VERSION 1.0.0
+  SOURCES
+    HertzMindlinMat.cpp
+    HertzGeom.cpp
+    HertzMindlinPhys.cpp
+    Ig2_Sphere_Sphere_HertzGeom.cpp
+    Ig2_Wall_Sphere_HertzGeom.cpp
+    Ip2_HertzMindlinMat_HertzMindlinMat_HertzMindlinPhys.cpp
+    Law2_HertzGeom_HertzMindlinPhys.cpp
+    Plugin.cpp)
+
+# The warnings the SudoDEM tree builds its own plugins with.
+option(HERTZ_MINDLIN_WARNINGS "Build with the SudoDEM tree's warning flags" ON)
+if(HERTZ_MINDLIN_WARNINGS)
+  target_compile_options(sudodem_plugin_hertz-mindlin PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
+    -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+endif()
