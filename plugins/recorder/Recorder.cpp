@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Recorder.hpp"
 
+#include "sudodem/Suggest.hpp"
+
 #include "sudodem/ParamError.hpp"
 
 #include <algorithm>
@@ -29,50 +31,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
   return s;
-}
-
-/// Case-insensitive Levenshtein distance.
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  std::iota(prev.begin(), prev.end(), std::size_t{0});
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const bool same =
-          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
-std::string joinNames(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) {
-    if (!s.empty()) s += ", ";
-    s += n;
-  }
-  return s;
-}
-
-/// " did you mean 'x'?" for the closest candidates that look like a typo of `word`, else "".
-std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
-  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
-  std::vector<std::pair<std::size_t, std::string>> scored;
-  for (const auto& c : candidates) {
-    const std::size_t d = editDistance(word, c);
-    if (d <= limit) scored.emplace_back(d, c);
-  }
-  if (scored.empty()) return "";
-  std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::string s = " did you mean ";
-  const std::size_t n = std::min<std::size_t>(3, scored.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i != 0) s += i + 1 == n ? " or " : ", ";
-    s += "'" + scored[i].second + "'";
-  }
-  return s + "?";
 }
 
 /// A tiny scanner over one column specification.
@@ -281,7 +239,7 @@ std::string Recorder::parseColumn(const std::string& text, std::size_t index) {
     else if (attr == "torque")
       vec = &BodyStore::torque;
     else if (attr != "ori" && attr != "mass") {
-      std::string m = "unknown body attribute '" + std::string(attr) + "';" + didYouMean(attr, names);
+      std::string m = "unknown body attribute '" + std::string(attr) + "';" + didYouMean(std::string(attr), names);
       if (m.back() == ';') m.pop_back();
       return m + " (body attributes: " + joinNames(names) + ")";
     }
@@ -352,7 +310,7 @@ std::string Recorder::parseColumn(const std::string& text, std::size_t index) {
     else if (attr == "fs")
       col.field = ContactField::ShearForce;
     else if (attr != "depth") {
-      std::string m = "unknown contact attribute '" + std::string(attr) + "';" + didYouMean(attr, names);
+      std::string m = "unknown contact attribute '" + std::string(attr) + "';" + didYouMean(std::string(attr), names);
       if (m.back() == ';') m.pop_back();
       return m + " (contact attributes: " + joinNames(names) + ")";
     }
@@ -391,7 +349,7 @@ std::string Recorder::parseColumn(const std::string& text, std::size_t index) {
   const bool brackets = s.find_first_of("[]()") != std::string_view::npos;
   if (dot == std::string_view::npos || dot == 0 || dot + 1 == s.size() || brackets) {
     static const std::vector<std::string> simple = {"iter", "time", "count(bodies)", "count(contacts)"};
-    std::string m = "not a column I know;" + didYouMean(s, simple);
+    std::string m = "not a column I know;" + didYouMean(std::string(s), simple);
     if (m.back() == ';') m.pop_back();
     return m;
   }

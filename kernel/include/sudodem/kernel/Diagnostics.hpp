@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sudodem/Suggest.hpp"
+
 namespace sudodem {
 
 /// One problem in the user's input, located by file and JSON pointer.
@@ -49,14 +51,6 @@ class InputError : public std::runtime_error {
   std::vector<Problem> problems_;
 };
 
-/// Edit distance (Levenshtein), case-insensitive.
-std::size_t editDistance(const std::string& a, const std::string& b);
-/// The candidates closest to `word` (at most `count`), if close enough to be a likely typo.
-std::vector<std::string> nearestNames(const std::string& word, const std::vector<std::string>& candidates,
-                                      std::size_t count = 3);
-/// " did you mean 'x'?" or "" when nothing is close.
-std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
-std::string joinNames(const std::vector<std::string>& names, const std::string& sep = ", ");
 /// Escapes a key for use in a JSON pointer.
 std::string pointerEscape(const std::string& key);
 

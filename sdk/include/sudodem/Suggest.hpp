@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+#include <vector>
+
+/// "Did you mean" for messages: the kernel's own implementation, shared with plugins so that
+/// every message suggests names the same way.
+namespace sudodem {
+
+/// Edit distance (Levenshtein), case-insensitive.
+std::size_t editDistance(const std::string& a, const std::string& b);
+/// The candidates closest to `word` (at most `count`), if close enough to be a likely typo.
+std::vector<std::string> nearestNames(const std::string& word, const std::vector<std::string>& candidates,
+                                      std::size_t count = 3);
+/// " did you mean 'x'?" or "" when nothing is close.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
+std::string joinNames(const std::vector<std::string>& names, const std::string& sep = ", ");
+
+}  // namespace sudodem
