@@ -114,15 +114,18 @@ int main(int argc, char** argv) {
   int verbose = 0;
   app.add_option("scene", sceneArg, "scene file (JSON)");
   app.add_option("--out", outDir, "output directory (default out/<scene-stem>/)");
-  app.add_option("--threads", threads, "OpenMP threads (results are identical for any count)")->check(CLI::Range(1, 1024));
-  app.add_option("--iterations", iterations, "run this many steps instead of the scene's 'run'")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", threads, "OpenMP threads (results are identical for any count)")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--iterations", iterations, "run this many steps instead of the scene's 'run'")
+      ->check(CLI::NonNegativeNumber);
   // One value per occurrence: a repeatable option must not swallow the scene file.
   app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)")
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
   app.add_flag("--check", check, "validate the scene (and its dispatch tables) without running it");
-  auto* listOpt = app.add_option("--list", listKind, "list registered components (optionally of one kind)")->expected(0, 1);
+  auto* listOpt =
+      app.add_option("--list", listKind, "list registered components (optionally of one kind)")->expected(0, 1);
   app.add_option("--describe", describe, "describe a component type and its parameters");
   app.add_flag("--schema", schema, "print the JSON Schema of scenes with every registered component");
   app.add_flag("--dispatch", dispatch, "print the functors the dispatch tables picked for the scene");
@@ -145,8 +148,9 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("sudodem");
   spdlog::set_default_logger(logger);
   spdlog::set_pattern("%^%l%$: %v");
-  spdlog::set_level(quiet ? spdlog::level::err
-                          : (verbose >= 2 ? spdlog::level::trace : (verbose == 1 ? spdlog::level::debug : spdlog::level::info)));
+  spdlog::set_level(
+      quiet ? spdlog::level::err
+            : (verbose >= 2 ? spdlog::level::trace : (verbose == 1 ? spdlog::level::debug : spdlog::level::info)));
 
   try {
     Kernel kernel;
@@ -188,7 +192,8 @@ int main(int argc, char** argv) {
         std::string msg = "no plugin '" + p.get<std::string>() + "' in the plugin path;" +
                           didYouMean(p.get<std::string>(), available);
         if (msg.back() == ';') msg.pop_back();
-        missing.push_back({sceneArg, "/plugins/" + std::to_string(i), msg + " (available: " + joinNames(available) + ")"});
+        missing.push_back(
+            {sceneArg, "/plugins/" + std::to_string(i), msg + " (available: " + joinNames(available) + ")"});
       }
       if (!missing.empty()) throw InputError(missing);
     }
@@ -202,7 +207,7 @@ int main(int argc, char** argv) {
       }
     }
     if (listOpt->count() > 0) {
-      std::vector<Kind> kinds = {Kind::Shape,       Kind::Material,    Kind::BoundFunctor, Kind::GeomFunctor,
+      std::vector<Kind> kinds = {Kind::Shape,       Kind::Material,   Kind::BoundFunctor, Kind::GeomFunctor,
                                  Kind::PhysFunctor, Kind::LawFunctor, Kind::Engine,       Kind::Generator};
       if (!listKind.empty()) {
         std::vector<std::string> names;
@@ -269,8 +274,9 @@ int main(int argc, char** argv) {
         throw InputError(ps);
       }
       fs::remove_all(scratch);
-      if (!quiet) std::printf("%s: OK (%zu bodies, %zu materials, %zu engines)\n", sceneArg.c_str(), sim->scene.bodies.size(),
-                              sim->scene.materials.size(), sim->scene.engines.size());
+      if (!quiet)
+        std::printf("%s: OK (%zu bodies, %zu materials, %zu engines)\n", sceneArg.c_str(), sim->scene.bodies.size(),
+                    sim->scene.materials.size(), sim->scene.engines.size());
       return 0;
     }
     if (dispatch) return 0;
@@ -280,8 +286,9 @@ int main(int argc, char** argv) {
       std::error_code ec;
       fs::create_directories(out, ec);
       if (ec || !fs::is_directory(out)) {
-        throw InputError("--out", "", "cannot create the output directory '" + out.string() + "': " +
-                                          (ec ? ec.message() : "not a directory"));
+        throw InputError(
+            "--out", "",
+            "cannot create the output directory '" + out.string() + "': " + (ec ? ec.message() : "not a directory"));
       }
       if (::access(out.c_str(), W_OK) != 0) {
         throw InputError("--out", "", "the output directory '" + out.string() + "' is not writable");
@@ -322,7 +329,8 @@ int main(int argc, char** argv) {
     const auto particles = sim->movableBodies();
     if (!quiet) {
       std::printf("%s: %lld steps, %zu particles, %.3f s, %s particle-steps/s (%d thread%s)\n", sceneArg.c_str(), steps,
-                  particles, wall, humanRate(wall > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / wall : 0).c_str(),
+                  particles, wall,
+                  humanRate(wall > 0 ? static_cast<double>(steps) * static_cast<double>(particles) / wall : 0).c_str(),
                   threads, threads == 1 ? "" : "s");
     }
     if (timing) printTiming(*sim, wall);

@@ -11,8 +11,9 @@ NewtonIntegrator::NewtonIntegrator(const Params& p)
       gravity(p.vector3("gravity")),
       exactAsphericalRot(p.boolean("exactAsphericalRot")) {
   if (p.integer("isSuperquadrics") != 0) {
-    log::info("NewtonIntegrator: 'isSuperquadrics' is accepted for SudoDEM compatibility but not needed: "
-              "every aspherical shape is integrated through its angular momentum");
+    log::info(
+        "NewtonIntegrator: 'isSuperquadrics' is accepted for SudoDEM compatibility but not needed: "
+        "every aspherical shape is integrated through its angular momentum");
   }
 }
 
@@ -77,8 +78,10 @@ void NewtonIntegrator::integrateAspherical(Scene& scene, std::size_t i) const {
   const Vector3r& w = b.angVel[i];
   Vector3r M = b.torque[i];
   for (int k = 0; k < 3; ++k) {
-    if (blocked & (1u << (k + 3))) M[k] = 0;
-    else M[k] *= 1 - damping * sgn(M[k] * w[k]);
+    if (blocked & (1u << (k + 3)))
+      M[k] = 0;
+    else
+      M[k] *= 1 - damping * sgn(M[k] * w[k]);
   }
   Vector3r& L = b.angMom[i];
   Quaternionr& q = b.ori[i];
@@ -89,7 +92,11 @@ void NewtonIntegrator::integrateAspherical(Scene& scene, std::size_t i) const {
   Quaternionr qHalf = q;
   qHalf.coeffs() += 0.5 * dt * qdot(wn, q).coeffs();
   L += dt * M;
-  const Vector3r wHalf = (toLocal * L).cwiseQuotient(I);
+  // The body-frame angular velocity of the half step, taken in the half-step orientation
+  // (SudoDEM takes it in the orientation at the start of the step, which makes the
+  // orientation update first order and lets the kinetic energy of a torque-free body drift).
+  qHalf.normalize();
+  const Vector3r wHalf = (qHalf.conjugate().toRotationMatrix() * L).cwiseQuotient(I);
   q.coeffs() += dt * qdot(wHalf, qHalf).coeffs();
   q.normalize();
   b.angVel[i] = q * wHalf;

@@ -1,5 +1,5 @@
 add_executable(physics_tests
-  FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp)
+  FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp SuperquadricsTest.cpp)
 target_link_libraries(physics_tests PRIVATE sudodem_test_support GTest::gtest_main sudodem_warnings)
 if(SUDODEM_ALL_PLUGIN_TARGETS)
   add_dependencies(physics_tests ${SUDODEM_ALL_PLUGIN_TARGETS})
@@ -12,3 +12,8 @@ add_test(NAME example0_full_length
           -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/data/example0-data.dat -DOUT=${CMAKE_CURRENT_BINARY_DIR}/example0-full
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_example0.cmake)
 set_tests_properties(example0_full_length PROPERTIES LABELS "slow;physics")
+
+# The seed's example 1 (500 superellipsoids) run to rest: minutes, so label slow.
+add_test(NAME example1_superellipsoids_to_rest
+  COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=SuperquadricsExample1Slow.DISABLED_EndsAtRestInsideTheBox)
+set_tests_properties(example1_superellipsoids_to_rest PROPERTIES LABELS "slow;physics" TIMEOUT 3600)

@@ -3,3 +3,14 @@ add_test(NAME threads_spheres_grid_20_identical
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/bench/spheres-grid-20.json
           -DSTEPS=300 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/grid20 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
 set_tests_properties(threads_spheres_grid_20_identical PROPERTIES LABELS threads)
+
+# Superellipsoids (seed example 1): identical final states with 1 and 2 threads; 1000 steps
+# in the normal suite, the whole run to rest under label slow.
+add_test(NAME threads_example1_superellipsoids_identical
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example1-superellipsoids.json
+          -DSTEPS=1000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example1 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_example1_superellipsoids_identical PROPERTIES LABELS threads)
+add_test(NAME threads_example1_superellipsoids_identical_full
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example1-superellipsoids.json
+          -DSTEPS=120000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example1-full -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_example1_superellipsoids_identical_full PROPERTIES LABELS "slow;threads" TIMEOUT 7200)

@@ -1,0 +1,18 @@
+# Superellipsoids: shape, material, bounds, contact geometry (common-normal search), law.
+set(SUPERQUADRIC_SOURCES
+  Bo1_Superquadrics_Aabb.cpp CommonNormalSolver.cpp Ig2_Sphere_Superquadrics_SuperquadricsGeom.cpp
+  Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.cpp Ig2_Wall_Superquadrics_SuperquadricsGeom.cpp
+  Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys.cpp SuperquadricsGeom.cpp SuperquadricsLaw.cpp
+  SuperquadricsMat.cpp Superquadrics.cpp)
+sudodem_add_plugin(superquadric VERSION 1.0.0 SOURCES ${SUPERQUADRIC_SOURCES} Plugin.cpp)
+
+if(SUDODEM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  # The plugin's sources are compiled into the test itself: no module is loaded.
+  add_executable(test_superquadric tests/SuperquadricTest.cpp tests/ContactTest.cpp ${SUPERQUADRIC_SOURCES})
+  target_include_directories(test_superquadric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_superquadric PRIVATE GTest::gtest_main sudodem_core sudodem_warnings)
+  gtest_discover_tests(test_superquadric TEST_PREFIX superquadric. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()

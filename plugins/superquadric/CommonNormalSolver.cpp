@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "CommonNormalSolver.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace sudodem {
+
+namespace {
+
+struct Eval {
+  Vector3r c = Vector3r::UnitX();
+  Vector3r p1 = Vector3r::Zero(), p2 = Vector3r::Zero();
+  Real f = 0;
+  Matrix3r J1 = Matrix3r::Zero(), J2 = Matrix3r::Zero();  ///< derivatives of p1(c), p2(-c)
+  bool hasH = false;
+};
+
+enum class Outcome { Converged, Separated, Stalled };
+
+/// A and B relative to A's centre (better rounding of f = h_A(c) + h_B(-c)).
+struct Pair {
+  const ConvexBody& A;
+  const ConvexBody& B;
+  Real scale;  ///< a length: the sum of the bounding radii
+  mutable int evaluations = 0;
+
+  void evaluate(const Vector3r& c, Eval& e, bool wantH) const {
+    Real h1, h2;
+    e.c = c;
+    e.p1 = A.support(c, h1, wantH ? &e.J1 : nullptr);
+    e.p2 = B.support(-c, h2, wantH ? &e.J2 : nullptr);
+    e.f = h1 + h2;
+    e.hasH = wantH;
+    ++evaluations;
+  }
+  bool certified(const Eval& e) const {
+    // A point inside both bodies proves that they overlap. p2 lies on B's surface, so p2
+    // inside A is enough (one inside test: the usual case of a shallow contact); then p1
+    // inside B; then the midpoint inside both.
+    constexpr Real kTol = 1e-9;
+    if (A.inside(e.p2) <= 1 + kTol || B.inside(e.p1) <= 1 + kTol) return true;
+    const Vector3r m = 0.5 * (e.p1 + e.p2);
+    return A.inside(m) <= 1 + kTol && B.inside(m) <= 1 + kTol;
+  }
+};
+
+inline void tangentBasis(const Vector3r& c, Vector3r& t1, Vector3r& t2) {
+  const Vector3r a = std::abs(c.x()) < 0.6 ? Vector3r::UnitX() : Vector3r::UnitY();
+  t1 = (a - a.dot(c) * c).normalized();
+  t2 = c.cross(t1);
+}
+
+/// Newton on the sphere from `cur` (evaluated with its Hessian). Returns the outcome; on
+/// Separated, `cur` is the evaluation with f < 0.
+Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterations) {
+  const Real s = P.scale;
+  // A Newton step shorter than this leaves an error of order its square, below angleTol.
+  const Real finalStep = 0.1 * std::sqrt(angleTol);
+  for (int it = 0; it < maxIter; ++it) {
+    ++iterations;
+    if (!cur.hasH) P.evaluate(cur.c, cur, true);
+    Vector3r t1, t2;
+    tangentBasis(cur.c, t1, t2);
+    const Vector3r z = cur.p1 - cur.p2;
+    const Real g1 = t1.dot(z), g2 = t2.dot(z);
+    const Matrix3r H = cur.J1 + cur.J2;  // d(p1(c) - p2(-c))/dc
+    const Vector3r Ht1 = H * t1, Ht2 = H * t2;
+    // Riemannian Hessian of f on the sphere: T^T H T - f I.
+    Real a = t1.dot(Ht1) - cur.f, b = 0.5 * (t1.dot(Ht2) + t2.dot(Ht1)), d = t2.dot(Ht2) - cur.f;
+    const Real mean = 0.5 * (a + d), dev = std::sqrt(0.25 * (a - d) * (a - d) + b * b);
+    const Real lmin = mean - dev;
+    Real mu = 0;
+    if (!(lmin > 1e-9 * s)) mu = -lmin + 1e-3 * s;
+    a += mu;
+    d += mu;
+    const Real det = a * d - b * b;
+    Real x1 = -(d * g1 - b * g2) / det, x2 = -(-b * g1 + a * g2) / det;
+    Real len = std::sqrt(x1 * x1 + x2 * x2);
+    if (!std::isfinite(len)) return Outcome::Stalled;
+    // A tiny damped step is no proof of a minimum (only of a stiff direction).
+    if (len < angleTol) {
+      // Converged only where the gradient vanishes too, up to its rounding (amplified by the
+      // Hessian where the support point moves fast): a tiny step at a nonzero gradient marks
+      // a stiff direction or a kink (extreme exponents), not a minimum.
+      const Real gnorm = std::sqrt(g1 * g1 + g2 * g2);
+      const bool stationary = gnorm <= 1e-9 * s + 1e-14 * (std::abs(mean) + dev);
+      return stationary ? Outcome::Converged : Outcome::Stalled;
+    }
+    if (mu == 0 && len < finalStep) {
+      // Within the quadratic-convergence region: take the last Newton step without a new
+      // evaluation, moving the support points along their derivatives, if they move so
+      // little that the neglected second-order term is below rounding.
+      const Vector3r cn = (cur.c + x1 * t1 + x2 * t2).normalized();
+      const Vector3r dc = cn - cur.c;
+      const Vector3r d1 = cur.J1 * dc, d2 = cur.J2 * dc;
+      if (d1.norm() + d2.norm() < 1e-6 * s) {
+        cur.p1 += d1;
+        cur.p2 -= d2;
+        cur.c = cn;
+        cur.f = cn.dot(cur.p1 - cur.p2);
+        return cur.f < 0 ? Outcome::Separated : Outcome::Converged;
+      }
+    }
+    constexpr Real kMaxStep = 0.5;  // rad
+    if (len > kMaxStep) {
+      x1 *= kMaxStep / len;
+      x2 *= kMaxStep / len;
+      len = kMaxStep;
+    }
+    const Real slope = g1 * x1 + g2 * x2;  // directional derivative, < 0
+    Real step = 1;
+    bool accepted = false;
+    Eval trial;
+    for (int ls = 0; ls < 40; ++ls) {
+      const Vector3r cn = (cur.c + step * (x1 * t1 + x2 * t2)).normalized();
+      P.evaluate(cn, trial, true);
+      if (trial.f < 0) {
+        cur = trial;
+        return Outcome::Separated;
+      }
+      // Armijo, or no change beyond rounding (near the minimum).
+      if (trial.f <= cur.f + 1e-4 * step * slope || trial.f <= cur.f + 1e-15 * s) {
+        accepted = true;
+        break;
+      }
+      step *= 0.5;
+    }
+    if (!accepted) return Outcome::Stalled;
+    cur = trial;
+  }
+  return Outcome::Stalled;
+}
+
+/// Derivative-free last resort: a shrinking pattern search on the sphere (8 tangent
+/// directions, step 0.05 rad down to 1e-12 rad). Slow but it cannot stall on the nearly
+/// flat faces or sharp edges of extreme exponents.
+Outcome patternSearch(const Pair& P, Eval& cur) {
+  // Compass search with step expansion on success (it follows narrow curved valleys).
+  static constexpr Real kC[8] = {1,  0.7071067811865476,  0, -0.7071067811865476,
+                                 -1, -0.7071067811865476, 0, 0.7071067811865476};
+  Eval e;
+  Real step = 0.05;
+  for (int evals = 0; step > 1e-12 && evals < 20000;) {
+    Vector3r t1, t2;
+    tangentBasis(cur.c, t1, t2);
+    bool moved = false;
+    for (int k = 0; k < 8; ++k, ++evals) {
+      const Vector3r cn = (cur.c + step * (kC[k] * t1 + kC[(k + 6) % 8] * t2)).normalized();
+      P.evaluate(cn, e, false);
+      if (e.f < 0) {
+        cur = e;
+        return Outcome::Separated;
+      }
+      if (e.f < cur.f) {
+        cur = e;
+        moved = true;
+        break;
+      }
+    }
+    step = moved ? std::min(2 * step, 0.05) : 0.5 * step;
+  }
+  return Outcome::Converged;
+}
+
+}  // namespace
+
+CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const ConvexBody& Bin, const Vector3r& guess,
+                                             bool warm) const {
+  // Work relative to A's centre.
+  ConvexBody A = Ain, B = Bin;
+  const Vector3r origin = A.pos;
+  A.pos.setZero();
+  B.pos -= origin;
+  const Pair P{A, B, A.reach + B.reach};
+  CommonNormalResult r;
+  auto finish = [&](const Eval& e, bool touching) {
+    r.touching = touching;
+    r.normal = e.c;
+    r.depth = e.f;
+    r.point1 = e.p1 + origin;
+    r.point2 = e.p2 + origin;
+    r.evaluations = P.evaluations;
+    return r;
+  };
+
+  Vector3r centreLine = B.pos;
+  const Real dn = centreLine.norm();
+  centreLine = dn > 0 ? Vector3r(centreLine / dn) : Vector3r::UnitX();
+  Vector3r c0 = guess;
+  const Real gn = c0.norm();
+  c0 = gn > 0 && std::isfinite(gn) ? Vector3r(c0 / gn) : centreLine;
+
+  // 1. Newton from the guess; 2. from the centre line.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 1) {
+      if ((c0 - centreLine).squaredNorm() < 1e-24) break;
+      c0 = centreLine;
+      r.fallback = true;
+    }
+    Eval cur;
+    P.evaluate(c0, cur, warm || attempt > 0);
+    if (cur.f < 0) return finish(cur, false);
+    const Outcome o = newton(P, cur, angleTolerance, maxIterations, r.iterations);
+    if (o == Outcome::Separated) return finish(cur, false);
+    if (o == Outcome::Converged && P.certified(cur)) {
+      r.stage = attempt;
+      return finish(cur, true);
+    }
+  }
+  r.fallback = true;
+
+  // 3. Gilbert's algorithm: the point of A - B nearest the origin. Either some direction
+  // -z/|z| separates the bodies, or z shrinks to the origin (the bodies overlap).
+  Eval e;
+  P.evaluate(centreLine, e, false);
+  if (e.f < 0) return finish(e, false);
+  Vector3r z = e.p1 - e.p2;
+  bool overlap = false;
+  for (int k = 0; k < gilbertIterations; ++k) {
+    const Real zn = z.norm();
+    if (zn < 1e-13 * P.scale) {
+      overlap = true;
+      break;
+    }
+    P.evaluate(-z / zn, e, false);
+    if (e.f < 0) return finish(e, false);
+    const Vector3r s = e.p1 - e.p2;
+    const Vector3r dz = s - z;
+    const Real dd = dz.squaredNorm();
+    if (!(dd > 0)) break;
+    const Real t = std::clamp(-z.dot(dz) / dd, 0.0, 1.0);
+    if (t == 0) break;
+    z += t * dz;
+  }
+  (void)overlap;  // undecided after the cap: treated as overlapping (no separating direction found)
+
+  // 4. The bodies overlap: the smallest overlap over 26 directions, refined by Newton.
+  static const std::array<Vector3r, 26> dirs = [] {
+    std::array<Vector3r, 26> d;
+    std::size_t n = 0;
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k)
+          if (i != 0 || j != 0 || k != 0) d[n++] = Vector3r(i, j, k).normalized();
+    return d;
+  }();
+  Eval best;
+  best.f = std::numeric_limits<Real>::infinity();
+  for (const auto& dl : dirs) {
+    P.evaluate(A.R * dl, e, false);
+    if (e.f < 0) return finish(e, false);
+    if (e.f < best.f) best = e;
+  }
+  Eval cur = best;
+  const Outcome o = newton(P, cur, angleTolerance, 4 * maxIterations, r.iterations);
+  if (o == Outcome::Separated) return finish(cur, false);
+  r.stage = 2;
+  if (o == Outcome::Converged) return finish(cur, true);
+  r.stage = 3;
+  if (cur.f > best.f) cur = best;
+  if (patternSearch(P, cur) == Outcome::Separated) return finish(cur, false);
+  return finish(cur, true);
+}
+
+}  // namespace sudodem

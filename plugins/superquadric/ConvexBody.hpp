@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "Superquadrics.hpp"
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+/// A convex body placed in the scene, seen through its support mapping: a superquadric
+/// (turned by R, centred at pos) or a sphere of given radius (shape == nullptr).
+struct ConvexBody {
+  Vector3r pos = Vector3r::Zero();
+  Matrix3r R = Matrix3r::Identity();  ///< local -> global
+  const Superquadrics* shape = nullptr;
+  Real radius = 0;  ///< sphere radius when shape is null
+  Real reach = 0;   ///< bounding radius
+
+  static ConvexBody superquadric(const Superquadrics& s, const Vector3r& x, const Quaternionr& q) {
+    ConvexBody b;
+    b.pos = x;
+    b.R = q.toRotationMatrix();
+    b.shape = &s;
+    b.reach = s.boundingRadius();
+    return b;
+  }
+  static ConvexBody sphere(Real r, const Vector3r& x) {
+    ConvexBody b;
+    b.pos = x;
+    b.radius = r;
+    b.reach = r;
+    return b;
+  }
+
+  /// Support point (global) in the unit global direction c; h = c . p; J (optional) the
+  /// global derivative of the support point with respect to c.
+  Vector3r support(const Vector3r& c, Real& h, Matrix3r* J) const {
+    if (shape == nullptr) {
+      h = c.dot(pos) + radius;
+      if (J) *J = radius * (Matrix3r::Identity() - c * c.transpose());
+      return pos + radius * c;
+    }
+    const Vector3r nl = R.transpose() * c;
+    Real hl;
+    Matrix3r Jl;
+    const Vector3r sl = shape->supportPoint(nl, hl, J ? &Jl : nullptr);
+    h = c.dot(pos) + hl;
+    if (J) *J = R * Jl * R.transpose();
+    return pos + R * sl;
+  }
+  /// Inside-outside function of a global point (< 1 inside, 1 on the surface).
+  Real inside(const Vector3r& x) const {
+    const Vector3r d = x - pos;
+    if (shape == nullptr) return d.squaredNorm() / (radius * radius);
+    return shape->insideFunction(R.transpose() * d);
+  }
+};
+
+}  // namespace sudodem

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.hpp"
+
+#include <memory>
+
+#include "Superquadrics.hpp"
+#include "SuperquadricsGeom.hpp"
+
+namespace sudodem {
+
+Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::Ig2_Superquadrics_Superquadrics_SuperquadricsGeom(const Params& p)
+    : GeomFunctor(p), solver(solverFrom(p)) {}
+
+void Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::addSolverParams(Schema& s) {
+  s.real("angleTolerance", 1e-10, "the search stops when the Newton step turns the normal by less than this")
+      .range(1e-15, 1e-2)
+      .units("rad");
+  s.integer("maxIterations", 50, "Newton iterations per attempt before the robust fallback").range(1, 1000);
+}
+
+CommonNormalSolver Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::solverFrom(const Params& p) {
+  CommonNormalSolver s;
+  s.angleTolerance = p.real("angleTolerance");
+  s.maxIterations = static_cast<int>(p.integer("maxIterations"));
+  return s;
+}
+
+Schema Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::schema() {
+  Schema s = Component::baseSchema();
+  addSolverParams(s);
+  return s;
+}
+
+bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, Contact& c) const {
+  const auto& b = scene.bodies;
+  const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
+  const auto& s1 = static_cast<const Superquadrics&>(*b.shape[i1]);
+  const auto& s2 = static_cast<const Superquadrics&>(*b.shape[i2]);
+  const Vector3r d = b.pos[i2] - b.pos[i1];
+  const Real reach = s1.boundingRadius() + s2.boundingRadius();
+  if (d.squaredNorm() > reach * reach) return false;
+  Vector3r n;
+  Real depth;
+  Vector3r p1, p2;
+  int iterations = 0;
+  if (s1.isSphere && s2.isSphere) {
+    const Real dist = d.norm();
+    depth = s1.rx + s2.rx - dist;
+    if (!(depth > 0)) return false;
+    n = dist > 0 ? Vector3r(d / dist) : Vector3r::UnitX();
+    p1 = b.pos[i1] + s1.rx * n;
+    p2 = b.pos[i2] - s2.rx * n;
+  } else {
+    const ConvexBody A = ConvexBody::superquadric(s1, b.pos[i1], b.ori[i1]);
+    const ConvexBody B = ConvexBody::superquadric(s2, b.pos[i2], b.ori[i2]);
+    const bool warm = c.geom != nullptr;
+    const Vector3r guess = warm ? c.geom->normal : d;
+    const CommonNormalResult r = solver.solve(A, B, guess, warm);
+    if (!r.touching || !(r.depth > 0)) return false;
+    n = r.normal;
+    depth = r.depth;
+    p1 = r.point1;
+    p2 = r.point2;
+    iterations = r.iterations;
+  }
+  const bool isNew = !c.geom;
+  if (isNew) c.geom = std::make_unique<SuperquadricsGeom>();
+  auto& g = static_cast<SuperquadricsGeom&>(*c.geom);
+  g.point1 = p1;
+  g.point2 = p2;
+  g.contactPoint = 0.5 * (p1 + p2);
+  g.penetrationDepth = depth;
+  g.solverIterations = iterations;
+  g.precompute(scene, c.id1, c.id2, n, isNew);
+  return true;
+}
+
+}  // namespace sudodem

@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "Superquadrics.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "sudodem/ParamError.hpp"
+
+namespace sudodem {
+
+namespace {
+
+/// A 2-vector q-norm with its gradient and Hessian (q > 1, q = inf for the max norm).
+struct Norm2 {
+  Real v = 0;
+  Real g0 = 0, g1 = 0;
+  Real h00 = 0, h01 = 0, h11 = 0;
+};
+
+/// ||(m0, m1)||_q = (|m0|^q + |m1|^q)^(1/q), evaluated relative to the larger component so
+/// that large q neither overflows nor underflows. Gradient g_i = sgn(m_i) (|m_i|/v)^(q-1);
+/// Hessian H_ij = (q-1)/v [ (|m_i|/v)^(q-2) delta_ij - g_i g_j ].
+inline void qnorm2(Real m0, Real m1, Real q, bool wantHessian, Norm2& o) {
+  const Real a0 = std::abs(m0), a1 = std::abs(m1);
+  const Real M = std::max(a0, a1);
+  o = Norm2{};
+  if (!(M > 0)) return;
+  if (std::isinf(q)) {
+    // eps = 2: the max norm; on a tie the support point is the middle of the edge.
+    o.v = M;
+    const bool t0 = a0 == M, t1 = a1 == M;
+    const Real w = (t0 && t1) ? 0.5 : 1.0;
+    o.g0 = t0 ? std::copysign(w, m0) : 0.0;
+    o.g1 = t1 ? std::copysign(w, m1) : 0.0;
+    return;
+  }
+  const Real r0 = a0 / M, r1 = a1 / M;
+  const Real t0 = a0 == M ? 1.0 : std::pow(r0, q - 1);
+  const Real t1 = a1 == M ? 1.0 : std::pow(r1, q - 1);
+  const Real S = r0 * t0 + r1 * t1;  // in [1, 2]
+  const Real u = std::pow(S, 1 / q);
+  const Real k = u / S;
+  o.v = M * u;
+  const Real G0 = t0 * k, G1 = t1 * k;
+  o.g0 = std::copysign(G0, m0);
+  o.g1 = std::copysign(G1, m1);
+  if (wantHessian) {
+    // (|m_i|/v)^(q-2) = G_i u / r_i; for a vanishing component the power itself, bounded
+    // (it is infinite at r = 0 when q < 2: the support point moves infinitely fast there).
+    auto d = [q, u](Real r, Real G) { return r > 1e-8 ? G * u / r : std::pow(std::max(r, 1e-12) / u, q - 2); };
+    const Real c = (q - 1) / o.v;
+    o.h00 = c * (d(r0, G0) - G0 * G0);
+    o.h11 = c * (d(r1, G1) - G1 * G1);
+    o.h01 = -c * o.g0 * o.g1;
+  }
+}
+
+inline Real spow(Real x, Real e) { return std::copysign(std::pow(std::abs(x), e), x); }
+
+inline Real betaFn(Real x, Real y) { return std::exp(std::lgamma(x) + std::lgamma(y) - std::lgamma(x + y)); }
+
+inline Real dualExponent(Real eps) { return eps >= 2 ? std::numeric_limits<Real>::infinity() : 2 / (2 - eps); }
+
+}  // namespace
+
+Superquadrics::Superquadrics(const Params& p)
+    : Shape(p),
+      rx(p.real("rx")),
+      ry(p.real("ry")),
+      rz(p.real("rz")),
+      eps1(p.real("eps1")),
+      eps2(p.real("eps2")),
+      isSphere(p.boolean("isSphere")) {
+  // The schema checks the ranges; these guard direct construction (tests, other plugins).
+  for (auto [v, key] : {std::pair{rx, "/rx"}, std::pair{ry, "/ry"}, std::pair{rz, "/rz"}}) {
+    if (!(v > 0) || !std::isfinite(v)) throw ParamError(key, "semi-axis must be a positive finite length");
+  }
+  for (auto [v, key] : {std::pair{eps1, "/eps1"}, std::pair{eps2, "/eps2"}}) {
+    if (!(v >= 0.1 && v <= 2)) {
+      throw ParamError(key, "shape exponent " + std::to_string(v) +
+                                " is outside [0.1, 2] (below 0.1 the surface is too close to a box for the "
+                                "contact solver, above 2 the shape is no longer convex)");
+    }
+  }
+  if (isSphere && (ry != rx || rz != rx || eps1 != 1 || eps2 != 1)) {
+    throw ParamError("/isSphere", "isSphere needs rx = ry = rz and eps1 = eps2 = 1 (a sphere of radius rx)");
+  }
+  q1_ = dualExponent(eps1);
+  q2_ = dualExponent(eps2);
+  const Real a = rx * ry * rz * eps1 * eps2;
+  if (isSphere) {
+    volume_ = 4.0 / 3.0 * std::numbers::pi * rx * rx * rx;
+    unitInertia_ = Vector3r::Constant(0.4 * volume_ * rx * rx);
+    rMax_ = rx;
+  } else {
+    volume_ = 2 * a * betaFn(eps1 / 2, eps1 / 2) * betaFn(eps2 / 2 + 1, eps2);
+    const Real b1 = betaFn(1.5 * eps1, eps1 / 2) * betaFn(eps2 / 2, 2 * eps2 + 1);
+    const Real b2 = betaFn(eps1 / 2, eps1 / 2 + 1) * betaFn(1.5 * eps2, eps2 + 1);
+    unitInertia_ = Vector3r(0.5 * a * (ry * ry * b1 + 4 * rz * rz * b2), 0.5 * a * (rx * rx * b1 + 4 * rz * rz * b2),
+                            0.5 * a * (rx * rx + ry * ry) * b1);
+    rMax_ = farthestSurfaceDistance(*this);
+  }
+}
+
+Schema Superquadrics::schema() {
+  Schema s = Component::baseSchema();
+  s.real("rx", 0, "semi-axis along the local x axis").required().min(0, true).units("m");
+  s.real("ry", 0, "semi-axis along the local y axis").required().min(0, true).units("m");
+  s.real("rz", 0, "semi-axis along the local z axis").required().min(0, true).units("m");
+  s.real("eps1", 1, "shape exponent of the xy cross-sections (1 ellipse, < 1 boxy, > 1 pointed); in [0.1, 2]")
+      .range(0.1, 2);
+  s.real("eps2", 1, "shape exponent along z (1 ellipse, < 1 boxy, > 1 pointed); in [0.1, 2]").range(0.1, 2);
+  s.boolean("isSphere", false, "treat the body as a sphere of radius rx (needs rx = ry = rz, eps1 = eps2 = 1)");
+  return s;
+}
+
+MassProperties Superquadrics::massProperties(Real density) const {
+  MassProperties mp;
+  mp.mass = density * volume_;
+  mp.inertia = density * unitInertia_;
+  return mp;
+}
+
+Real Superquadrics::supportValue(const Vector3r& n) const {
+  Real h;
+  supportPoint(n, h, nullptr);
+  return h;
+}
+
+Vector3r Superquadrics::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const {
+  if (isSphere) {
+    const Real len = n.norm();
+    h = rx * len;
+    if (!(len > 0)) {
+      if (J) J->setZero();
+      return Vector3r::Zero();
+    }
+    const Vector3r u = n / len;
+    if (J) *J = (rx / len) * (Matrix3r::Identity() - u * u.transpose());
+    return rx * u;
+  }
+  const bool wantH = J != nullptr;
+  Norm2 a, b;
+  qnorm2(rx * n[0], ry * n[1], q1_, wantH, a);
+  qnorm2(a.v, rz * n[2], q2_, wantH, b);
+  h = b.v;
+  const Real gr = b.g0;  // dN / d(inner norm)
+  if (wantH) {
+    // Hessian of N(m) = ||(||(m0, m1)||, m2)|| by the chain rule, then J = L H L with
+    // L = diag(rx, ry, rz) (m = L n).
+    const Real H00 = b.h00 * a.g0 * a.g0 + gr * a.h00;
+    const Real H01 = b.h00 * a.g0 * a.g1 + gr * a.h01;
+    const Real H11 = b.h00 * a.g1 * a.g1 + gr * a.h11;
+    const Real H02 = b.h01 * a.g0, H12 = b.h01 * a.g1, H22 = b.h11;
+    Matrix3r& M = *J;
+    M(0, 0) = rx * rx * H00;
+    M(1, 1) = ry * ry * H11;
+    M(2, 2) = rz * rz * H22;
+    M(0, 1) = M(1, 0) = rx * ry * H01;
+    M(0, 2) = M(2, 0) = rx * rz * H02;
+    M(1, 2) = M(2, 1) = ry * rz * H12;
+  }
+  return {rx * gr * a.g0, ry * gr * a.g1, rz * b.g1};
+}
+
+Real Superquadrics::insideFunction(const Vector3r& x) const {
+  if (isSphere) return x.squaredNorm() / (rx * rx);
+  const Real e1 = 2 / eps1, e2 = 2 / eps2;
+  const Real xy = std::pow(std::abs(x[0] / rx), e1) + std::pow(std::abs(x[1] / ry), e1);
+  return std::pow(xy, eps1 / eps2) + std::pow(std::abs(x[2] / rz), e2);
+}
+
+Vector3r Superquadrics::surfacePoint(Real phi1, Real phi2) const {
+  const Real c2 = std::pow(std::abs(std::cos(phi2)), eps2);
+  return {rx * spow(std::cos(phi1), eps1) * c2, ry * spow(std::sin(phi1), eps1) * c2, rz * spow(std::sin(phi2), eps2)};
+}
+
+Real Superquadrics::farthestSurfaceDistance(const Superquadrics& s) {
+  // The shape is symmetric in every coordinate plane: search one octant.
+  constexpr int kGrid = 24;
+  constexpr Real kHalfPi = std::numbers::pi / 2;
+  auto r2 = [&s](Real p1, Real p2) { return s.surfacePoint(p1, p2).squaredNorm(); };
+  std::array<std::pair<Real, std::pair<Real, Real>>, 3> best{};
+  for (auto& b : best) b.first = -1;
+  for (int i = 0; i <= kGrid; ++i) {
+    for (int j = 0; j <= kGrid; ++j) {
+      const Real p1 = kHalfPi * i / kGrid, p2 = kHalfPi * j / kGrid;
+      const Real v = r2(p1, p2);
+      if (v > best[2].first) {
+        best[2] = {v, {p1, p2}};
+        std::sort(best.begin(), best.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+      }
+    }
+  }
+  Real result = best[0].first;
+  for (const auto& start : best) {
+    Real v = start.first, p1 = start.second.first, p2 = start.second.second;
+    for (Real step = kHalfPi / kGrid; step > 1e-11; step *= 0.5) {
+      bool moved = true;
+      while (moved) {
+        moved = false;
+        for (auto [d1, d2] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+          const Real a = std::clamp(p1 + d1 * step, 0.0, kHalfPi), b = std::clamp(p2 + d2 * step, 0.0, kHalfPi);
+          const Real w = r2(a, b);
+          if (w > v) {
+            v = w;
+            p1 = a;
+            p2 = b;
+            moved = true;
+          }
+        }
+      }
+    }
+    result = std::max(result, v);
+  }
+  // A hair of margin for the rounding of the parametrisation.
+  return std::sqrt(result) * (1 + 1e-12);
+}
+
+}  // namespace sudodem

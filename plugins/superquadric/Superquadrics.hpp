@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sudodem/Shape.hpp"
+
+namespace sudodem {
+
+/// A superellipsoid in its local (principal) frame:
+///   (|x/rx|^(2/eps1) + |y/ry|^(2/eps1))^(eps1/eps2) + |z/rz|^(2/eps2) = 1,
+/// centred on the body's position and turned with its orientation. With isSphere it is a
+/// sphere of radius rx (rx = ry = rz and eps1 = eps2 = 1 are then required).
+///
+/// Everything contact detection needs comes from the support function
+///   h(n) = max over the body of n . x = || ( ||(rx nx, ry ny)||_q1 , rz nz ) ||_q2,
+/// q_i = 2 / (2 - eps_i) (the dual exponents of 2/eps_i), whose gradient is the support point
+/// and whose Hessian is the derivative of the support point with respect to n.
+class Superquadrics : public Shape {
+ public:
+  explicit Superquadrics(const Params& p);
+  static Schema schema();
+
+  Real rx, ry, rz, eps1, eps2;
+  bool isSphere;
+
+  Real volume() const override { return volume_; }
+  MassProperties massProperties(Real density) const override;
+  bool aspherical() const override { return !isSphere; }
+  Real boundingRadius() const override { return rMax_; }
+
+  /// Principal moments of inertia per unit density (closed forms, Jaklic et al. 2000).
+  const Vector3r& unitInertia() const { return unitInertia_; }
+
+  /// Support function in a local direction n (any length; h is positively homogeneous).
+  Real supportValue(const Vector3r& n) const;
+  /// Support point (local) in direction n; writes h(n) and, when J is given, the 3x3
+  /// derivative of the support point with respect to n (symmetric, J n = 0).
+  Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J = nullptr) const;
+  /// The inside-outside function F (F < 1 inside, 1 on the surface) of a local point.
+  Real insideFunction(const Vector3r& x) const;
+  /// Surface point of the parametrisation (phi1 longitude, phi2 latitude).
+  Vector3r surfacePoint(Real phi1, Real phi2) const;
+
+  /// Largest distance of a surface point from the centre, found by a grid search over the
+  /// parametrisation refined by a pattern search (computed once, at construction).
+  static Real farthestSurfaceDistance(const Superquadrics& s);
+
+ private:
+  Real q1_ = 2, q2_ = 2;  ///< dual exponents 2/(2-eps), infinity for eps = 2
+  Real volume_ = 0, rMax_ = 0;
+  Vector3r unitInertia_ = Vector3r::Zero();
+};
+
+}  // namespace sudodem

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sudodem/IGeom.hpp"
+#include "sudodem/Scene.hpp"
+
+namespace sudodem {
+
+/// Geometry of a contact found by the common-normal search (SudoDEM's SuperquadricsGeom):
+/// the two support points, the kinematics of the step and the rotation of the contact
+/// frame. The normal (from body 1 to body 2) is also the warm start of the next search.
+class SuperquadricsGeom : public IGeom {
+ public:
+  Vector3r point1 = Vector3r::Zero();  ///< surface point of body 1 (support in +normal)
+  Vector3r point2 = Vector3r::Zero();  ///< surface point of body 2 (support in -normal)
+  Vector3r shearInc = Vector3r::Zero();
+  Vector3r relativeVn = Vector3r::Zero();  ///< normal part of v2 - v1 at the contact point
+  Vector3r relativeVs = Vector3r::Zero();  ///< tangential part
+  Vector3r orthonormalAxis = Vector3r::Zero();
+  Vector3r twistAxis = Vector3r::Zero();
+  bool isShearNew = true;  ///< first step of this touch: the shear force starts from zero
+  int solverIterations = 0;
+
+  /// Sets the new normal and the kinematics of the step (contactPoint must be set first).
+  void precompute(const Scene& scene, BodyId id1, BodyId id2, const Vector3r& newNormal, bool isNew);
+  /// Turns a force stored in the previous frame into the current one and projects it back
+  /// onto the tangent plane.
+  void rotate(Vector3r& f) const {
+    f -= f.cross(orthonormalAxis);
+    f -= f.cross(twistAxis);
+    f -= normal.dot(f) * normal;
+  }
+};
+
+}  // namespace sudodem

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sudodem/Material.hpp"
+
+namespace sudodem {
+
+/// SudoDEM's material of non-spherical particles: explicit contact stiffnesses, friction
+/// and viscous damping ratios.
+class SuperquadricsMat : public Material {
+ public:
+  explicit SuperquadricsMat(const Params& p);
+  static Schema schema();
+
+  Real Kn, Ks, frictionAngle, betan, betas;
+};
+
+}  // namespace sudodem
