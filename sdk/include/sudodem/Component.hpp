@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "sudodem/Params.hpp"
 #include "sudodem/Schema.hpp"
 
@@ -20,6 +22,18 @@ class Component {
   /// The registered type name (set by the kernel when it builds the component).
   std::string typeName;
   std::string label;
+
+  /// State that changes while the scene runs (counters, gains, reference sizes, open
+  /// stage), for checkpoints. Parameters are not written here: a checkpoint restores them
+  /// from the resolved scene it stores. A component without such state keeps the defaults.
+  virtual void saveState(nlohmann::json& /*out*/) const {}
+  virtual void loadState(const nlohmann::json& /*in*/) {}
+
+  /// A stage's `set` changes parameters of a labelled component while the scene runs. The
+  /// kernel has validated the merged parameters against the schema; a type that can take
+  /// new values copies them and returns true, otherwise the kernel reports that the
+  /// component cannot be changed after construction.
+  virtual bool applyParams(const Params& /*merged*/) { return false; }
 
   /// Parameters every component accepts.
   static Schema baseSchema() {
