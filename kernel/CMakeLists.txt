@@ -1,5 +1,6 @@
 add_library(sudodem_core SHARED
-  src/Abi.cpp src/AtomicFile.cpp src/ComponentFactory.cpp src/Diagnostics.cpp src/Dispatcher.cpp
+  src/Abi.cpp src/ActionRunner.cpp src/AtomicFile.cpp src/CheckpointAction.cpp src/CheckpointFile.cpp
+  src/DeleteOutsideWalls.cpp src/SetFriction.cpp src/ZeroVelocities.cpp src/ComponentFactory.cpp src/Diagnostics.cpp src/Dispatcher.cpp
   src/Expression.cpp src/InteractionLoop.cpp src/JsonSchemaExport.cpp src/Kernel.cpp src/Log.cpp
   src/PluginLoader.cpp src/Registry.cpp src/SceneLoader.cpp src/Sha256.cpp src/Simulation.cpp)
 add_library(SudoDEM::core ALIAS sudodem_core)
@@ -17,7 +18,7 @@ target_compile_definitions(sudodem_core
   PRIVATE SUDODEM_KERNEL_VERSION="${PROJECT_VERSION}" SUDODEM_KERNEL_VCS_ID="${SUDODEM_VCS_ID}")
 target_link_libraries(sudodem_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-  PRIVATE spdlog::spdlog PkgConfig::MUPARSER ${CMAKE_DL_LIBS} sudodem_warnings)
+  PRIVATE spdlog::spdlog PkgConfig::MUPARSER ZLIB::ZLIB ${CMAKE_DL_LIBS} sudodem_warnings)
 
 # Kernel-internal headers for the CLIs and tests (never for plugins).
 add_library(sudodem_kernel_internal INTERFACE)

@@ -17,6 +17,7 @@
 #include "sudodem/Abi.hpp"
 #include "sudodem/Engine.hpp"
 #include "sudodem/kernel/AtomicFile.hpp"
+#include "sudodem/kernel/CheckpointFile.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/JsonSchemaExport.hpp"
 #include "sudodem/kernel/Kernel.hpp"
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sudodem-run ") + kernelVersion() + " (" + kernelVcsId() +
                                         ", plugin ABI " + std::to_string(kernelAbiMajor()) + "." +
                                         std::to_string(kernelAbiMinor()) + ")");
-  std::string sceneArg, outDir, dumpFile, describe;
+  std::string sceneArg, outDir, dumpFile, describe, resumeArg, finalCheckpoint;
   std::string listKind;
   int threads = 1;
   long long iterations = -1;
@@ -113,10 +114,13 @@ int main(int argc, char** argv) {
   bool check = false, schema = false, dispatch = false, plugins = false, timing = false, quiet = false;
   int verbose = 0;
   app.add_option("scene", sceneArg, "scene file (JSON)");
+  app.add_option("--resume", resumeArg,
+                 "continue the run saved in a checkpoint (.sdck); it holds the scene, so none is given");
   app.add_option("--out", outDir, "output directory (default out/<scene-stem>/)");
   app.add_option("--threads", threads, "OpenMP threads (results are identical for any count)")
       ->check(CLI::Range(1, 1024));
-  app.add_option("--iterations", iterations, "run this many steps instead of the scene's 'run'")
+  app.add_option("--iterations", iterations,
+                 "run this many steps instead of the scene's 'run' (with stages or --resume: at most this many steps)")
       ->check(CLI::NonNegativeNumber);
   // One value per occurrence: a repeatable option must not swallow the scene file.
   app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)")
@@ -134,6 +138,8 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
+  app.add_option("--checkpoint-final", finalCheckpoint,
+                 "write a checkpoint of the state at the end of the run (relative to the current directory)");
   app.add_option("--dump-final", dumpFile, "write the final state: id pos vel ori angVel per body, 17 digits");
   app.add_flag("--timing", timing, "report the time spent in each engine");
   app.add_flag("-v,--verbose", verbose, "more log output (repeat for debug)");
@@ -160,9 +166,18 @@ int main(int argc, char** argv) {
     }
 
     // The scene may restrict which plugins load, so read it first.
-    json doc;
+    json doc, ckpt;
+    const bool resuming = !resumeArg.empty();
+    if (resuming) {
+      if (!sceneArg.empty())
+        throw InputError(sceneArg, "", "give either a scene or --resume CHECKPOINT (the checkpoint holds its scene)");
+      if (!sets.empty()) throw InputError(resumeArg, "", "--set cannot change a resumed run");
+      ckpt = CheckpointFile::read(resumeArg);
+      sceneArg = resumeArg;
+      doc = ckpt["scene"];
+    }
     const bool haveScene = !sceneArg.empty();
-    if (haveScene) {
+    if (haveScene && !resuming) {
       doc = SceneLoader::readFile(sceneArg);
       for (const auto& s : sets) applySet(doc, s, sceneArg);
     }
@@ -207,8 +222,9 @@ int main(int argc, char** argv) {
       }
     }
     if (listOpt->count() > 0) {
-      std::vector<Kind> kinds = {Kind::Shape,       Kind::Material,   Kind::BoundFunctor, Kind::GeomFunctor,
-                                 Kind::PhysFunctor, Kind::LawFunctor, Kind::Engine,       Kind::Generator};
+      std::vector<Kind> kinds = {Kind::Shape,       Kind::Material,    Kind::BoundFunctor,
+                                 Kind::GeomFunctor, Kind::PhysFunctor, Kind::LawFunctor,
+                                 Kind::Engine,      Kind::Generator,   Kind::Action};
       if (!listKind.empty()) {
         std::vector<std::string> names;
         std::vector<Kind> match;
@@ -248,12 +264,14 @@ int main(int argc, char** argv) {
       return kExitInput;
     }
 
-    auto sim = kernel.loadScene(doc, sceneArg);
+    auto sim = resuming ? kernel.resume(ckpt, sceneArg) : kernel.loadScene(doc, sceneArg);
     sim->scene.threads = threads;
     sim->timing = timing;
     omp_set_dynamic(0);
     omp_set_num_threads(threads);
-    if (iterations >= 0) {
+    if (iterations >= 0 && (resuming || !sim->stages.empty())) {
+      sim->maxSteps = iterations;
+    } else if (iterations >= 0) {
       sim->limit.iterations = iterations;
       sim->limit.time = -1;
       sim->resolved["run"] = {{"iterations", iterations}};
@@ -282,6 +300,10 @@ int main(int argc, char** argv) {
     if (dispatch) return 0;
 
     fs::path out = outDir.empty() ? fs::path("out") / fs::path(sceneArg).stem() : fs::path(outDir);
+    // A resumed run writes where the original did (its recorders append to those files).
+    if (resuming && outDir.empty() && ckpt.contains("outputDir") && ckpt["outputDir"].is_string() &&
+        !ckpt["outputDir"].get<std::string>().empty())
+      out = ckpt["outputDir"].get<std::string>();
     {
       std::error_code ec;
       fs::create_directories(out, ec);
@@ -302,7 +324,10 @@ int main(int argc, char** argv) {
       for (auto& p : ps) p.file = sceneArg;
       throw InputError(ps);
     }
-    writeFileAtomically(out / "provenance.json", kernel.provenance(*sim).dump(2) + "\n");
+    // A resumed run keeps the original provenance.json and adds its own.
+    const std::string provName =
+        resuming ? "provenance-resumed-" + std::to_string(sim->scene.iter) + ".json" : std::string("provenance.json");
+    writeFileAtomically(out / provName, kernel.provenance(*sim).dump(2) + "\n");
 
     const bool tty = !quiet && ::isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
@@ -324,6 +349,7 @@ int main(int argc, char** argv) {
     }
     const long long steps = sim->run(progress);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!finalCheckpoint.empty()) CheckpointFile::write(finalCheckpoint, *sim);
     sim->finish();
     if (!dumpFile.empty()) writeFileAtomically(dumpFile, dumpFinal(sim->scene));
     const auto particles = sim->movableBodies();

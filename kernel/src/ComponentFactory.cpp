@@ -332,10 +332,9 @@ std::shared_ptr<Component> ComponentFactory::build(Kind kind, const json& spec, 
     return nullptr;
   }
   c->typeName = type->name;
-  if (filled != nullptr) {
-    *filled = params->values();
-    (*filled)["type"] = type->name;
-  }
+  c->parameters = params->values();
+  c->parameters["type"] = type->name;
+  if (filled != nullptr) *filled = c->parameters;
   built_[kind].push_back(c);
   return c;
 }

@@ -8,8 +8,13 @@
 #include <ctime>
 
 #include "sudodem/Abi.hpp"
+#include "sudodem/kernel/ActionRunner.hpp"
+#include "sudodem/kernel/CheckpointAction.hpp"
+#include "sudodem/kernel/DeleteOutsideWalls.hpp"
 #include "sudodem/kernel/InteractionLoop.hpp"
 #include "sudodem/kernel/SceneLoader.hpp"
+#include "sudodem/kernel/SetFriction.hpp"
+#include "sudodem/kernel/ZeroVelocities.hpp"
 
 namespace sudodem {
 
@@ -20,6 +25,21 @@ Kernel::Kernel() {
   registry_.component<InteractionLoop>(Kind::Engine, "InteractionLoop",
                                        "Runs, for every contact, its geometry (Ig2), physics (Ip2) and law functors "
                                        "from the dispatch tables, then sums the contact forces on each body.");
+  registry_.component<ActionRunner>(Kind::Engine, "ActionRunner",
+                                    "Runs a list of actions every iterPeriod steps, virtPeriod seconds of simulated "
+                                    "time or realPeriod seconds of wall time (the seed's PyRunner).");
+  registry_.component<ZeroVelocities>(Kind::Action, "ZeroVelocities",
+                                      "Stops every body that is not fixed: velocity, angular velocity and angular "
+                                      "momentum are set to zero.");
+  registry_.component<DeleteOutsideWalls>(Kind::Action, "DeleteOutsideWalls",
+                                          "Removes the bodies whose centre lies outside the box spanned by the walls "
+                                          "(all plane-shaped bodies, or the labelled ones), with their contacts.");
+  registry_.component<SetFriction>(Kind::Action, "SetFriction",
+                                   "Gives a material a new friction angle and updates the friction of the existing "
+                                   "contacts that involve it.");
+  registry_.component<CheckpointAction>(Kind::Action, "Checkpoint",
+                                        "Writes the complete state to a checkpoint file (atomically), from which "
+                                        "'sudodem-run --resume' continues or a scene starts.");
 }
 
 std::vector<fs::path> Kernel::pluginSearchPath(const std::vector<fs::path>& explicitDirs) {
@@ -45,7 +65,25 @@ void Kernel::loadPlugins(const std::vector<fs::path>& dirs, const std::set<std::
 }
 
 std::unique_ptr<Simulation> Kernel::loadScene(const nlohmann::json& doc, const std::string& fileName) const {
-  return SceneLoader(registry_).load(doc, fileName);
+  auto sim = SceneLoader(registry_).load(doc, fileName);
+  sim->checkpointInfo = checkpointInfo();
+  return sim;
+}
+
+std::unique_ptr<Simulation> Kernel::resume(const nlohmann::json& checkpoint, const std::string& fileName) const {
+  auto sim = SceneLoader(registry_).resume(checkpoint, fileName);
+  sim->checkpointInfo = checkpointInfo();
+  return sim;
+}
+
+nlohmann::json Kernel::checkpointInfo() const {
+  nlohmann::json info;
+  info["kernel"] = {{"version", kernelVersion()}, {"vcsId", kernelVcsId()}};
+  nlohmann::json plugins = nlohmann::json::array();
+  for (const auto& r : loader_.loaded())
+    plugins.push_back({{"name", r.name}, {"version", r.version}, {"vcsId", r.vcsId}});
+  info["plugins"] = plugins;
+  return info;
 }
 
 nlohmann::json Kernel::provenance(const Simulation& sim) const {

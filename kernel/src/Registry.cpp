@@ -24,6 +24,8 @@ const char* kindName(Kind k) {
       return "Engine";
     case Kind::Generator:
       return "Generator";
+    case Kind::Action:
+      return "Action";
   }
   return "?";
 }

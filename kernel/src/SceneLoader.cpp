@@ -12,6 +12,7 @@
 #include "sudodem/Material.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/Shape.hpp"
+#include "sudodem/kernel/CheckpointFile.hpp"
 #include "sudodem/kernel/ComponentFactory.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/Expression.hpp"
@@ -457,6 +458,231 @@ void evaluateVariables(const json& vars, Expression& expr, Diagnostics& diag) {
 }  // namespace
 
 std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string& fileName) const {
+  return build(doc, fileName, nullptr);
+}
+
+std::unique_ptr<Simulation> SceneLoader::resume(const json& ckpt, const std::string& fileName) const {
+  json doc;
+  try {
+    doc = ckpt.at("scene");
+    // The engines and materials as they were when the checkpoint was written (a stage's
+    // `set` or SetFriction may have changed them); the bodies come from the checkpoint.
+    json engines = json::array();
+    for (const auto& e : ckpt.at("engines")) engines.push_back(e.at("parameters"));
+    doc["engines"] = engines;
+    doc["materials"] = ckpt.at("materials");
+  } catch (const json::exception& e) {
+    throw InputError(fileName, "", std::string("the checkpoint is damaged (") + e.what() + ")");
+  }
+  return build(doc, fileName, &ckpt);
+}
+
+namespace {
+
+std::string misspelt(const std::string& what, const std::string& key, const std::vector<std::string>& valid) {
+  std::string msg = "unknown " + what + " '" + key + "';" + didYouMean(key, valid);
+  if (msg.back() == ';') msg.pop_back();
+  return msg + " (valid: " + joinNames(valid) + ")";
+}
+
+}  // namespace
+
+void SceneLoader::parseStages(const json& v, ComponentFactory& factory, Simulation& sim, Diagnostics& diag) const {
+  Scene& scene = sim.scene;
+  if (!v.is_array() || v.empty()) {
+    diag.error("/stages", "'stages' must be a non-empty array of stages, not " +
+                              (v.is_array() ? std::string("an empty array") : jsonTypeName(v)));
+    return;
+  }
+  std::vector<std::string> engineLabels;
+  for (const auto& e : scene.engines) {
+    if (!e->label.empty()) engineLabels.push_back(e->label);
+  }
+  // Each engine's parameters as the stages change them, in stage order.
+  std::map<Engine*, json> current;
+  std::set<Engine*> probed;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string ptr = "/stages/" + std::to_string(i);
+    const json& st = v[i];
+    Stage stage;
+    if (!st.is_object()) {
+      diag.error(ptr, "a stage must be an object with 'until' (and optionally 'label', 'set', 'actions'), not " +
+                          jsonTypeName(st));
+      continue;
+    }
+    static const std::vector<std::string> keys = {"label", "description", "set", "actions", "until"};
+    for (auto it = st.begin(); it != st.end(); ++it) {
+      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
+        diag.error(ptr + "/" + pointerEscape(it.key()), misspelt("stage key", it.key(), keys));
+    }
+    if (auto l = st.find("label"); l != st.end()) {
+      if (!l->is_string())
+        diag.error(ptr + "/label", "'label' must be a string, not " + jsonTypeName(*l));
+      else
+        stage.label = l->get<std::string>();
+    }
+    if (auto d = st.find("description"); d != st.end() && !d->is_string())
+      diag.error(ptr + "/description", "'description' must be a string, not " + jsonTypeName(*d));
+
+    // until
+    auto u = st.find("until");
+    if (u == st.end()) {
+      diag.error(ptr,
+                 "missing required key 'until' ({\"iterations\": N}, {\"time\": T} or {\"event\": \"label.name\"}; "
+                 "several end the stage at the first that holds)");
+    } else if (!u->is_object() || u->empty()) {
+      diag.error(ptr + "/until",
+                 "'until' must be an object with 'iterations', 'time' and/or 'event', not " + u->dump());
+    } else {
+      static const std::vector<std::string> ukeys = {"iterations", "time", "event"};
+      for (auto it = u->begin(); it != u->end(); ++it) {
+        const std::string up = ptr + "/until/" + pointerEscape(it.key());
+        if (it.key() == "iterations") {
+          if (auto n = factory.integer(*it, up, "'iterations'")) {
+            if (*n < 0)
+              diag.error(up, "'iterations' must be >= 0");
+            else
+              stage.iterations = *n;
+          }
+        } else if (it.key() == "time") {
+          if (auto t = factory.number(*it, up, "'time'")) {
+            if (*t < 0)
+              diag.error(up, "'time' must be >= 0");
+            else
+              stage.time = *t;
+          }
+        } else if (it.key() == "event") {
+          std::vector<json> evs;
+          if (it->is_array())
+            evs.assign(it->begin(), it->end());
+          else
+            evs.push_back(*it);
+          for (std::size_t k = 0; k < evs.size(); ++k) {
+            if (!evs[k].is_string() || evs[k].get<std::string>().empty()) {
+              diag.error(it->is_array() ? up + "/" + std::to_string(k) : up,
+                         "an event is a non-empty string such as \"triax.consolidated\", not " + evs[k].dump());
+            } else {
+              stage.events.push_back(evs[k].get<std::string>());
+            }
+          }
+        } else {
+          diag.error(up, misspelt("'until' condition", it.key(), ukeys));
+        }
+      }
+    }
+
+    // set
+    if (auto sv = st.find("set"); sv != st.end()) {
+      if (!sv->is_object()) {
+        diag.error(ptr + "/set",
+                   "'set' must be an object of \"<engine label>.<parameter>\": value, not " + jsonTypeName(*sv));
+      } else {
+        for (auto it = sv->begin(); it != sv->end(); ++it) {
+          const std::string sp = ptr + "/set/" + pointerEscape(it.key());
+          const std::string& key = it.key();
+          const auto dot = key.rfind('.');
+          if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) {
+            diag.error(sp, "'set' keys are \"<engine label>.<parameter>\" (e.g. \"triax.dead\"), not '" + key + "'");
+            continue;
+          }
+          const std::string label = key.substr(0, dot), param = key.substr(dot + 1);
+          Engine* e = scene.findEngine(label);
+          if (e == nullptr) {
+            std::string msg = "no engine has the label '" + label + "';" + didYouMean(label, engineLabels);
+            if (msg.back() == ';') msg.pop_back();
+            diag.error(sp, msg + (engineLabels.empty() ? " (no engine has a label)"
+                                                       : " (engine labels: " + joinNames(engineLabels) + ")"));
+            continue;
+          }
+          const TypeInfo* type = registry_.find(e->typeName);
+          if (type == nullptr) continue;
+          const ParamSpec* spec = type->schema.find(param);
+          if (spec == nullptr) {
+            std::vector<std::string> names;
+            for (const auto& ps : type->schema.params()) names.push_back(ps.name);
+            diag.error(sp, misspelt("parameter of " + e->typeName + " '" + label + "':", param, names));
+            continue;
+          }
+          if (spec->type == ParamType::Component || spec->type == ParamType::ComponentList || param == "label") {
+            diag.error(sp, "'" + param + "' of " + e->typeName +
+                               " cannot be changed by a stage (only values, not components or labels)");
+            continue;
+          }
+          Stage::Set set;
+          set.engine = e;
+          set.key = param;
+          set.pointer = sp;
+          if (param == "dead") {
+            if (!it->is_boolean()) {
+              diag.error(sp, "'dead' must be true or false, not " + jsonTypeName(*it));
+              continue;
+            }
+            set.value = *it;
+            if (!current.count(e)) current[e] = e->parameters;
+            current[e]["dead"] = *it;
+            stage.sets.push_back(std::move(set));
+            continue;
+          }
+          // Validate the engine's parameters with this value, values only.
+          TypeInfo valuesOnly = *type;
+          valuesOnly.schema = type->schema.withoutComponents();
+          if (!current.count(e)) current[e] = e->parameters;
+          json obj = current[e];
+          std::set<std::string> componentKeys;
+          for (const auto& ps : type->schema.params()) {
+            if (ps.type == ParamType::Component || ps.type == ParamType::ComponentList) componentKeys.insert(ps.name);
+          }
+          if (!probed.count(e)) {
+            probed.insert(e);
+            // A type that takes new parameters re-applies unchanged ones as a no-op: this
+            // learns, before the run, whether it takes them at all.
+            const std::size_t before = diag.problems().size();
+            auto now = factory.validate(valuesOnly, obj, sp, componentKeys);
+            if (diag.problems().size() == before && now && !e->applyParams(*now)) {
+              diag.error(sp, e->typeName + " '" + label + "': '" + param +
+                                 "' cannot be changed after construction (the type takes no new parameters while the "
+                                 "scene runs; only 'dead' can be set)");
+              continue;
+            }
+          }
+          obj[param] = *it;
+          const std::size_t before = diag.problems().size();
+          auto merged = factory.validate(valuesOnly, obj, ptr + "/set", componentKeys);
+          diag.repoint(before, ptr + "/set/" + pointerEscape(param), sp);
+          if (!merged) continue;
+          set.value = merged->values()[param];
+          set.merged = *merged;
+          json mj = merged->values();
+          for (const auto& k : componentKeys) {
+            if (obj.contains(k)) mj[k] = obj[k];
+          }
+          mj["type"] = e->typeName;
+          if (obj.contains("label")) mj["label"] = obj["label"];
+          set.mergedJson = mj;
+          current[e] = mj;
+          stage.sets.push_back(std::move(set));
+        }
+      }
+    }
+
+    // actions
+    if (auto av = st.find("actions"); av != st.end()) {
+      if (!av->is_array()) {
+        diag.error(ptr + "/actions", "'actions' must be an array of actions, not " + jsonTypeName(*av));
+      } else {
+        for (std::size_t j = 0; j < av->size(); ++j) {
+          auto a = std::dynamic_pointer_cast<Action>(
+              factory.build(Kind::Action, (*av)[j], ptr + "/actions/" + std::to_string(j)));
+          if (a) stage.actions.push_back(a);
+        }
+      }
+    }
+    sim.stages.push_back(std::move(stage));
+  }
+}
+
+std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::string& fileName,
+                                               const json* resumeFrom) const {
   Diagnostics diag(fileName);
   if (!doc.is_object()) {
     diag.error("", "a scene must be a JSON object, not " + jsonTypeName(doc));
@@ -497,11 +723,39 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
     else
       scene.seed = v->get<std::uint64_t>();
   }
-  if (auto v = doc.find("stages"); v != doc.end()) {
-    diag.error("/stages", "'stages' are not supported by this version of SudoDEM-NG yet; use \"run\"");
+  // Where the bodies come from: the scene, or a checkpoint (resumed, or "start").
+  const json* ckpt = resumeFrom;
+  const bool resuming = resumeFrom != nullptr;
+  json startCkpt;
+  std::string ckptPtr = "";
+  if (auto v = doc.find("start"); v != doc.end() && !resuming) {
+    ckptPtr = "/start/checkpoint";
+    if (!v->is_object()) {
+      diag.error("/start", "'start' must be {\"checkpoint\": \"file.sdck\"}, not " + jsonTypeName(*v));
+    } else {
+      static const std::vector<std::string> skeys = {"checkpoint"};
+      for (auto it = v->begin(); it != v->end(); ++it) {
+        if (it.key() != "checkpoint")
+          diag.error("/start/" + pointerEscape(it.key()), misspelt("'start' key", it.key(), skeys));
+      }
+      auto c = v->find("checkpoint");
+      if (c == v->end()) {
+        diag.error("/start", "missing required key 'checkpoint' (the checkpoint file to start from)");
+      } else if (!c->is_string() || c->get<std::string>().empty()) {
+        diag.error("/start/checkpoint", "'checkpoint' must be a file name, not " + c->dump());
+      } else {
+        try {
+          startCkpt = CheckpointFile::read(c->get<std::string>());
+          ckpt = &startCkpt;
+        } catch (const InputError& e) {
+          for (const auto& p : e.problems()) diag.error("/start/checkpoint", p.file + ": " + p.message);
+        }
+      }
+    }
   }
-  if (auto v = doc.find("start"); v != doc.end()) {
-    diag.error("/start", "'start' (starting from a checkpoint) is not supported by this version of SudoDEM-NG yet");
+  if (resuming) ckptPtr = "";
+  if (doc.contains("stages") && doc.contains("run")) {
+    diag.error("/run", "a scene has either 'run' or 'stages', not both (a stage has its own 'until')");
   }
   if (auto v = doc.find("plugins"); v != doc.end()) {
     if (!v->is_array() || !std::all_of(v->begin(), v->end(), [](const json& x) { return x.is_string(); })) {
@@ -529,12 +783,58 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
 
   // Materials.
   std::map<std::string, int> labels;
-  if (auto v = doc.find("materials"); v != doc.end()) {
+  // Starting from a checkpoint: its materials keep their indices; a scene material with
+  // the label of one of them replaces its parameters (same type), the others are appended.
+  json mergedMaterials;
+  std::vector<std::string> materialPtrs;
+  const json* materialList = nullptr;
+  if (auto v = doc.find("materials"); v != doc.end()) materialList = &*v;
+  if (ckpt != nullptr && !resuming) {
+    mergedMaterials = json::array();
+    try {
+      for (const auto& m : ckpt->at("materials")) {
+        mergedMaterials.push_back(m);
+        materialPtrs.push_back(ckptPtr);
+      }
+    } catch (const json::exception&) {
+      diag.error(ckptPtr, "the checkpoint's materials cannot be read");
+    }
+    if (materialList != nullptr && materialList->is_array()) {
+      for (std::size_t i = 0; i < materialList->size(); ++i) {
+        const json& m = (*materialList)[i];
+        const std::string mp = "/materials/" + std::to_string(i);
+        bool replaced = false;
+        if (m.is_object() && m.contains("label") && m["label"].is_string() && !m["label"].get<std::string>().empty()) {
+          for (std::size_t k = 0; k < mergedMaterials.size(); ++k) {
+            const json& old = mergedMaterials[k];
+            if (!old.is_object() || old.value("label", std::string()) != m["label"].get<std::string>()) continue;
+            if (m.value("type", std::string()) != old.value("type", std::string())) {
+              diag.error(mp + "/type",
+                         "material '" + m["label"].get<std::string>() + "' is a " +
+                             old.value("type", std::string("?")) +
+                             " in the checkpoint; a scene that starts from it may change its parameters, not its type");
+            }
+            mergedMaterials[k] = m;
+            materialPtrs[k] = mp;
+            replaced = true;
+            break;
+          }
+        }
+        if (!replaced) {
+          mergedMaterials.push_back(m);
+          materialPtrs.push_back(mp);
+        }
+      }
+    }
+    materialList = &mergedMaterials;
+  }
+  if (materialList != nullptr) {
+    const json* v = materialList;
     if (!v->is_array()) {
       diag.error("/materials", "'materials' must be an array of materials, not " + jsonTypeName(*v));
     } else {
       for (std::size_t i = 0; i < v->size(); ++i) {
-        const std::string ptr = "/materials/" + std::to_string(i);
+        const std::string ptr = i < materialPtrs.size() ? materialPtrs[i] : "/materials/" + std::to_string(i);
         json filled;
         auto m = std::dynamic_pointer_cast<Material>(factory.build(Kind::Material, (*v)[i], ptr, &filled));
         if (!m) {
@@ -545,7 +845,7 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
             labels.emplace(spec["label"].get<std::string>(), static_cast<int>(i));
           }
         } else {
-          resolved["materials"][i] = filled;
+          if (ckpt == nullptr || resuming) resolved["materials"][i] = filled;
           if (!m->label.empty()) {
             if (labels.count(m->label)) diag.error(ptr + "/label", "material label '" + m->label + "' is used twice");
             labels[m->label] = static_cast<int>(i);
@@ -562,8 +862,21 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
   // Shapes get their dispatch index from the registry's order.
   const auto shapeNames = registry_.namesOfKind(Kind::Shape);
 
-  // Bodies.
-  if (auto v = doc.find("bodies"); v != doc.end()) {
+  // Bodies: the checkpoint's first (with their ids), then the scene's (not when resuming:
+  // the checkpoint holds them all).
+  if (ckpt != nullptr) {
+    std::vector<std::uint8_t> none;
+    if (diag.ok()) CheckpointFile::restoreBodies(*ckpt, scene, factory, ckptPtr);
+    try {
+      const int d = ckpt->at("header").at("dimension").get<int>();
+      if (d != scene.dimension)
+        diag.error(resuming ? "" : "/dimension", "the checkpoint is a " + std::to_string(d) + "D scene, this one is " +
+                                                     std::to_string(scene.dimension) + "D");
+    } catch (const json::exception&) {
+      diag.error(ckptPtr, "the checkpoint has no header");
+    }
+  }
+  if (auto v = doc.find("bodies"); v != doc.end() && !resuming) {
     if (!v->is_array()) {
       diag.error("/bodies", "'bodies' must be an array, not " + jsonTypeName(*v));
     } else {
@@ -677,8 +990,9 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
         sim->limit.time = *t;
     }
   } else if (!doc.contains("stages")) {
-    diag.error("", "missing key 'run' ({\"iterations\": N} or {\"time\": T}): how long to run");
+    diag.error("", "missing key 'run' ({\"iterations\": N} or {\"time\": T}) or 'stages': how long to run");
   }
+  if (auto v = doc.find("stages"); v != doc.end()) parseStages(*v, factory, *sim, diag);
 
   diag.throwIfAny();
 
@@ -692,6 +1006,50 @@ std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string
   diag.throwIfAny();
   for (auto& e : scene.engines) {
     if (auto* il = dynamic_cast<InteractionLoop*>(e.get())) il->setDispatcher(&sim->dispatcher);
+  }
+  if (ckpt != nullptr) {
+    CheckpointFile::restoreContacts(*ckpt, *sim, diag, ckptPtr);
+    try {
+      const json& h = ckpt->at("header");
+      // SudoDEM's O.load keeps the step count and time; a scene that starts from a
+      // checkpoint continues them with its own dt.
+      scene.iter = h.at("iter").get<long long>();
+      scene.time = h.at("time").get<Real>();
+      scene.bodiesVersion = h.at("bodiesVersion").get<std::uint64_t>() + (resuming ? 0 : 1);
+      if (resuming) {
+        if (ckpt->contains("sceneFile") && (*ckpt)["sceneFile"].is_string())
+          scene.sceneFile = (*ckpt)["sceneFile"].get<std::string>();
+        scene.dt = h.at("dt").get<Real>();
+        scene.seed = h.at("seed").get<std::uint64_t>();
+        scene.events = h.at("events").get<std::set<std::string>>();
+        const json& pr = ckpt->at("progress");
+        sim->position.stage = pr.at("stage").get<std::size_t>();
+        sim->position.stageStarted = pr.at("stageStarted").get<bool>();
+        sim->position.actionsDone = pr.at("actionsDone").get<std::size_t>();
+        sim->position.stageSteps = pr.at("stageSteps").get<long long>();
+        sim->position.runSteps = pr.at("runSteps").get<long long>();
+        if (!sim->stages.empty() && sim->position.stage > sim->stages.size())
+          diag.error("", "the checkpoint's stage index is beyond the scene's stages");
+        const json& es = ckpt->at("engines");
+        if (es.size() != scene.engines.size()) {
+          diag.error("", "the checkpoint has " + std::to_string(es.size()) + " engines, the scene " +
+                             std::to_string(scene.engines.size()));
+        } else {
+          for (std::size_t i = 0; i < es.size(); ++i) {
+            try {
+              scene.engines[i]->dead = es[i].at("dead").get<bool>();
+              scene.engines[i]->loadState(es[i].at("state"));
+            } catch (const std::exception& e) {
+              diag.error("/engines/" + std::to_string(i),
+                         "the checkpoint's state of " + scene.engines[i]->typeName + " cannot be loaded: " + e.what());
+            }
+          }
+        }
+      }
+    } catch (const json::exception& e) {
+      diag.error(ckptPtr, std::string("the checkpoint is damaged (") + e.what() + ")");
+    }
+    diag.throwIfAny();
   }
   resolved["seed"] = scene.seed;
   resolved["dimension"] = scene.dimension;

@@ -10,6 +10,7 @@
 #include "sudodem/Functors.hpp"
 #include "sudodem/Log.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/StateIO.hpp"
 
 namespace sudodem {
 
@@ -60,6 +61,37 @@ Schema InsertionSortCollider::schema() {
 void InsertionSortCollider::setup(Scene& scene) {
   // Resolve the effective Verlet distance early, so recorders can read it before step 0.
   rebuild(scene);
+  if (pendingState_.is_null()) return;
+  const std::size_t n = scene.bodies.size();
+  if (pendingState_.at("bodies").get<std::size_t>() != n) {
+    throw std::runtime_error("InsertionSortCollider: the checkpoint's collider state is for " +
+                             pendingState_.at("bodies").dump() + " bodies, the scene has " + std::to_string(n));
+  }
+  state::unpackReals(pendingState_, "refPos", refPos_, n);
+  state::unpackReals(pendingState_, "refOri", refOri_, n);
+  state::get(pendingState_, "numRuns", numRuns_);
+  state::get(pendingState_, "verletDist", verletDist_);
+  bool built = false;
+  state::get(pendingState_, "built", built);
+  if (!built) numRuns_ = 0;
+  for (std::size_t k = 0; k < aspherical_.size(); ++k) {
+    asphRadius_[k] = scene.bodies.shape[static_cast<std::size_t>(aspherical_[k])]->boundingRadius();
+  }
+  pendingState_ = nullptr;
+}
+
+void InsertionSortCollider::saveState(nlohmann::json& out) const {
+  out["bodies"] = refPos_.size();
+  out["refPos"] = state::packReals(refPos_);
+  out["refOri"] = state::packReals(refOri_);
+  out["numRuns"] = numRuns_;
+  out["verletDist"] = verletDist_;
+  out["built"] = built_;
+}
+
+void InsertionSortCollider::loadState(const nlohmann::json& in) {
+  for (const char* k : {"bodies", "refPos", "refOri", "numRuns", "verletDist", "built"}) (void)state::at(in, k);
+  pendingState_ = in;
 }
 
 bool InsertionSortCollider::attribute(std::string_view name, double& out) const {

@@ -34,6 +34,11 @@ class InsertionSortCollider : public Engine {
   void setup(Scene& scene) override;
   void run(Scene& scene) override;
   void finish(Scene& scene) override;
+  /// The Verlet references (positions and orientations at the last bound update) and the
+  /// run count: with them a resumed run triggers the broad phase at the same steps. The
+  /// sorted array needs no saving: its order is total, so a re-sort gives the same array.
+  void saveState(nlohmann::json& out) const override;
+  void loadState(const nlohmann::json& in) override;
 
   bool attribute(std::string_view name, double& out) const override;
   std::vector<std::string> attributeNames() const override;
@@ -82,6 +87,7 @@ class InsertionSortCollider : public Engine {
   bool warnedNoRadius_ = false;
   bool fullSort_ = true;  ///< sort the next run with std::sort (fresh array)
   std::uint64_t bodiesVersion_ = 0;
+  nlohmann::json pendingState_;  ///< from loadState(), applied in setup() after rebuild()
 
   std::vector<Vector3r> lo_, hi_;    ///< enlarged boxes, by body id
   std::vector<Vector3r> refPos_;     ///< position at the last bound update, by body id

@@ -10,6 +10,10 @@ class FrictMat : public Material {
  public:
   explicit FrictMat(const Params& p);
   static Schema schema();
+  bool setFrictionAngle(Real radians) override {
+    frictionAngle = radians;
+    return true;
+  }
 
   Real young, poisson, frictionAngle;
 };

@@ -10,6 +10,25 @@ namespace sudodem {
 class FrictPhys : public IPhys {
  public:
   Real tangensOfFrictionAngle = std::numeric_limits<Real>::quiet_NaN();
+
+  void saveState(nlohmann::json& out) const override {
+    IPhys::saveState(out);
+    state::put(out, "tangensOfFrictionAngle", tangensOfFrictionAngle);
+  }
+  void loadState(const nlohmann::json& in) override {
+    IPhys::loadState(in);
+    state::get(in, "tangensOfFrictionAngle", tangensOfFrictionAngle);
+  }
+  bool frictionTangent(Real& out) const override {
+    out = tangensOfFrictionAngle;
+    return true;
+  }
+  bool adoptFriction(const IPhys& fresh) override {
+    const auto* f = dynamic_cast<const FrictPhys*>(&fresh);
+    if (f == nullptr) return false;
+    tangensOfFrictionAngle = f->tangensOfFrictionAngle;
+    return true;
+  }
 };
 
 }  // namespace sudodem

@@ -10,6 +10,10 @@ class RolFrictMat : public Material {
  public:
   explicit RolFrictMat(const Params& p);
   static Schema schema();
+  bool setFrictionAngle(Real radians) override {
+    frictionAngle = radians;
+    return true;
+  }
 
   Real Kn, Ks, frictionAngle, alphaKr, alphaKtw, etaRoll, etaTwist;
 };

@@ -360,7 +360,7 @@ std::string Recorder::parseColumn(const std::string& text, std::size_t index) {
 
 void Recorder::setup(Scene& scene) {
   out_.reset();
-  rows_ = 0;
+  rows_ = resumeBytes_ >= 0 ? rows_ : 0;  // a resumed recorder counts on
 
   // Check everything the scene decides before touching the file, so a bad scene does not
   // truncate the data of an earlier run.
@@ -439,6 +439,27 @@ void Recorder::setup(Scene& scene) {
     std::error_code ec;
     fs::create_directories(path_.parent_path(), ec);  // a failure shows up as fopen's error below
   }
+  if (resumeBytes_ >= 0) {
+    std::error_code ec;
+    const auto size = fs::file_size(path_, ec);
+    if (ec || static_cast<long long>(size) < resumeBytes_) {
+      throw std::runtime_error("Recorder: cannot resume '" + path_.string() + "': the checkpoint expects " +
+                               std::to_string(resumeBytes_) + " bytes of earlier output, the file " +
+                               (ec ? std::string("is missing") : "has " + std::to_string(size)));
+    }
+    fs::resize_file(path_, static_cast<std::uintmax_t>(resumeBytes_), ec);
+    if (ec) throw std::runtime_error("Recorder: cannot cut '" + path_.string() + "' back: " + ec.message());
+    errno = 0;
+    out_.reset(std::fopen(path_.c_str(), "a"));
+    if (!out_) {
+      const int err = errno;
+      throw std::runtime_error("Recorder: cannot open '" + path_.string() +
+                               "' for appending: " + (err != 0 ? std::strerror(err) : "unknown error"));
+    }
+    bytes_ = resumeBytes_;
+    row_.reserve(columns_.size() * 24 + 1);
+    return;
+  }
   errno = 0;
   out_.reset(std::fopen(path_.c_str(), append_ ? "a" : "w"));
   if (!out_) {
@@ -447,7 +468,11 @@ void Recorder::setup(Scene& scene) {
                              "' for writing: " + (err != 0 ? std::strerror(err) : "unknown error"));
   }
   bool empty = true;
-  if (append_ && std::fseek(out_.get(), 0, SEEK_END) == 0) empty = std::ftell(out_.get()) <= 0;
+  if (append_ && std::fseek(out_.get(), 0, SEEK_END) == 0) {
+    const long at = std::ftell(out_.get());
+    empty = at <= 0;
+    bytes_ = at > 0 ? at : 0;
+  }
   if (!header_.empty() && empty) writeOrThrow(header_ + "\n");
   row_.reserve(columns_.size() * 24 + 1);
 }
@@ -543,6 +568,19 @@ void Recorder::writeOrThrow(const std::string& text) {
     throw std::runtime_error("Recorder: cannot write to '" + path_.string() +
                              "': " + (err != 0 ? std::strerror(err) : "write error"));
   }
+  bytes_ += static_cast<long long>(text.size());
+}
+
+void Recorder::saveState(nlohmann::json& out) const {
+  PeriodicEngine::saveState(out);
+  out["rows"] = rows_;
+  out["bytes"] = bytes_;
+}
+
+void Recorder::loadState(const nlohmann::json& in) {
+  PeriodicEngine::loadState(in);
+  rows_ = in.at("rows").get<long long>();
+  resumeBytes_ = in.at("bytes").get<long long>();
 }
 
 bool Recorder::attribute(std::string_view name, double& value) const {

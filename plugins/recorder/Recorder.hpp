@@ -27,6 +27,10 @@ class Recorder : public PeriodicEngine {
   void setup(Scene& scene) override;
   void run(Scene& scene) override;
   void finish(Scene& scene) override;
+  /// The periodic counters, the rows written and the file's length: on resume the file is
+  /// cut back to that length and appended to, so no row is lost or written twice.
+  void saveState(nlohmann::json& out) const override;
+  void loadState(const nlohmann::json& in) override;
 
   bool attribute(std::string_view name, double& value) const override;
   std::vector<std::string> attributeNames() const override;
@@ -87,6 +91,8 @@ class Recorder : public PeriodicEngine {
   std::unique_ptr<std::FILE, FileCloser> out_;
   std::string row_;
   long long rows_ = 0;
+  long long bytes_ = 0;         ///< length of the file written so far
+  long long resumeBytes_ = -1;  ///< from loadState(): the length to cut the file back to
 };
 
 }  // namespace sudodem

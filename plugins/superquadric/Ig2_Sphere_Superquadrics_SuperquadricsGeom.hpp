@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
+#include "SuperquadricsGeom.hpp"
+
 #include "CommonNormalSolver.hpp"
 #include "sudodem/Functors.hpp"
 
@@ -14,6 +18,7 @@ class Ig2_Sphere_Superquadrics_SuperquadricsGeom : public GeomFunctor {
   explicit Ig2_Sphere_Superquadrics_SuperquadricsGeom(const Params& p);
   static Schema schema();
   bool go(const Scene& scene, Contact& c) const override;
+  std::unique_ptr<IGeom> newGeom() const override { return std::make_unique<SuperquadricsGeom>(); }
 
   CommonNormalSolver solver;
 };

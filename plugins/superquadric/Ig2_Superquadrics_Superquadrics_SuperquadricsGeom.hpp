@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
+#include "SuperquadricsGeom.hpp"
+
 #include "CommonNormalSolver.hpp"
 #include "sudodem/Functors.hpp"
 
@@ -13,6 +17,7 @@ class Ig2_Superquadrics_Superquadrics_SuperquadricsGeom : public GeomFunctor {
   explicit Ig2_Superquadrics_Superquadrics_SuperquadricsGeom(const Params& p);
   static Schema schema();
   bool go(const Scene& scene, Contact& c) const override;
+  std::unique_ptr<IGeom> newGeom() const override { return std::make_unique<SuperquadricsGeom>(); }
 
   /// Shared by the functors of this plugin: the search parameters from a schema.
   static void addSolverParams(Schema& s);

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
+#include "SuperquadricsGeom.hpp"
+
 #include "sudodem/Functors.hpp"
 
 namespace sudodem {
@@ -13,6 +17,7 @@ class Ig2_Wall_Superquadrics_SuperquadricsGeom : public GeomFunctor {
   explicit Ig2_Wall_Superquadrics_SuperquadricsGeom(const Params& p) : GeomFunctor(p) {}
   static Schema schema() { return Component::baseSchema(); }
   bool go(const Scene& scene, Contact& c) const override;
+  std::unique_ptr<IGeom> newGeom() const override { return std::make_unique<SuperquadricsGeom>(); }
 };
 
 }  // namespace sudodem

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
+#include "SuperquadricsPhys.hpp"
+
 #include "sudodem/Functors.hpp"
 
 namespace sudodem {
@@ -13,6 +17,7 @@ class Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys : public PhysFunct
   explicit Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys(const Params& p) : PhysFunctor(p) {}
   static Schema schema() { return Component::baseSchema(); }
   void go(const Scene& scene, const Material& m1, const Material& m2, Contact& c) const override;
+  std::unique_ptr<IPhys> newPhys() const override { return std::make_unique<SuperquadricsPhys>(); }
 };
 
 }  // namespace sudodem

@@ -25,6 +25,31 @@ class SuperquadricsGeom : public IGeom {
   void precompute(const Scene& scene, BodyId id1, BodyId id2, const Vector3r& newNormal, bool isNew);
   /// Turns a force stored in the previous frame into the current one and projects it back
   /// onto the tangent plane.
+  void saveState(nlohmann::json& out) const override {
+    IGeom::saveState(out);
+    state::put(out, "point1", point1);
+    state::put(out, "point2", point2);
+    state::put(out, "shearInc", shearInc);
+    state::put(out, "relativeVn", relativeVn);
+    state::put(out, "relativeVs", relativeVs);
+    state::put(out, "orthonormalAxis", orthonormalAxis);
+    state::put(out, "twistAxis", twistAxis);
+    state::put(out, "isShearNew", isShearNew);
+    state::put(out, "solverIterations", solverIterations);
+  }
+  void loadState(const nlohmann::json& in) override {
+    IGeom::loadState(in);
+    state::get(in, "point1", point1);
+    state::get(in, "point2", point2);
+    state::get(in, "shearInc", shearInc);
+    state::get(in, "relativeVn", relativeVn);
+    state::get(in, "relativeVs", relativeVs);
+    state::get(in, "orthonormalAxis", orthonormalAxis);
+    state::get(in, "twistAxis", twistAxis);
+    state::get(in, "isShearNew", isShearNew);
+    state::get(in, "solverIterations", solverIterations);
+  }
+
   void rotate(Vector3r& f) const {
     f -= f.cross(orthonormalAxis);
     f -= f.cross(twistAxis);

@@ -11,6 +11,10 @@ class SuperquadricsMat : public Material {
  public:
   explicit SuperquadricsMat(const Params& p);
   static Schema schema();
+  bool setFrictionAngle(Real radians) override {
+    frictionAngle = radians;
+    return true;
+  }
 
   Real Kn, Ks, frictionAngle, betan, betas;
 };

@@ -125,7 +125,7 @@ TEST(PluginLoader, MajorAbiMismatchIsRefused) {
   const Problem& p = e.problems()[0];
   EXPECT_EQ(fs::path(p.file), file);
   EXPECT_TRUE(contains(e.what(), file.string())) << e.what();
-  EXPECT_TRUE(contains(p.message, "plugin ABI 2.0")) << p.message;
+  EXPECT_TRUE(contains(p.message, "plugin ABI 99.0")) << p.message;
   EXPECT_TRUE(contains(p.message, "plugin ABI " + kernelAbi())) << p.message;
   EXPECT_TRUE(contains(p.message, "rebuild")) << p.message;
   // Refused before its register function ran.
@@ -139,7 +139,7 @@ TEST(PluginLoader, NewerMinorAbiIsRefused) {
   ASSERT_EQ(e.problems().size(), 1u);
   const Problem& p = e.problems()[0];
   EXPECT_EQ(fs::path(p.file), fixtureDir("abi-minor") / "libsudodem_fixture-abiminor.so");
-  EXPECT_TRUE(contains(p.message, "1.99")) << p.message;
+  EXPECT_TRUE(contains(p.message, std::to_string(kernelAbiMajor()) + ".99")) << p.message;
   EXPECT_TRUE(contains(p.message, kernelAbi())) << p.message;
   EXPECT_TRUE(contains(p.message, "upgrade")) << p.message;
   EXPECT_EQ(k.registry().find("FixtureShape"), nullptr);

@@ -220,12 +220,13 @@ TEST_F(SceneLoaderFixture, Seed) {
   EXPECT_EQ(sim->resolved["seed"], 17);
 }
 
-TEST_F(SceneLoaderFixture, UnsupportedStagesAndStartAreErrors) {
+TEST_F(SceneLoaderFixture, MalformedStagesAndStartAreErrors) {
   doc["stages"] = json::array();
   doc["start"] = "checkpoint.json";
   const auto ps = problems();
-  EXPECT_TRUE(hasProblem(ps, "/stages", {"not supported"}));
-  EXPECT_TRUE(hasProblem(ps, "/start", {"not supported"}));
+  EXPECT_TRUE(hasProblem(ps, "/stages", {"non-empty array of stages"}));
+  EXPECT_TRUE(hasProblem(ps, "/start", {"{\"checkpoint\": \"file.sdck\"}"}));
+  EXPECT_TRUE(hasProblem(ps, "/run", {"either 'run' or 'stages'"}));
 }
 
 TEST_F(SceneLoaderFixture, PluginsMustBeAListOfNames) {

@@ -27,6 +27,23 @@ class HertzGeom : public sudodem::IGeom {
   /// projection onto the plane that removes what the small-angle rotation leaves out.
   void rotateIntoPlane(sudodem::Vector3r& v) const;
 
+  void saveState(nlohmann::json& out) const override {
+    IGeom::saveState(out);
+    sudodem::state::put(out, "effectiveRadius", effectiveRadius);
+    sudodem::state::put(out, "normalVelocity", normalVelocity);
+    sudodem::state::put(out, "shearIncrement", shearIncrement);
+    sudodem::state::put(out, "previousNormal", previousNormal_);
+    sudodem::state::put(out, "twistAngle", twistAngle_);
+  }
+  void loadState(const nlohmann::json& in) override {
+    IGeom::loadState(in);
+    sudodem::state::get(in, "effectiveRadius", effectiveRadius);
+    sudodem::state::get(in, "normalVelocity", normalVelocity);
+    sudodem::state::get(in, "shearIncrement", shearIncrement);
+    sudodem::state::get(in, "previousNormal", previousNormal_);
+    sudodem::state::get(in, "twistAngle", twistAngle_);
+  }
+
  private:
   sudodem::Vector3r previousNormal_ = sudodem::Vector3r::Zero();
   sudodem::Real twistAngle_ = 0;  ///< rotation about the normal over the step [rad]

@@ -11,6 +11,10 @@ class HertzMindlinMat : public sudodem::Material {
  public:
   explicit HertzMindlinMat(const sudodem::Params& p);
   static sudodem::Schema schema();
+  bool setFrictionAngle(sudodem::Real radians) override {
+    frictionAngle = radians;
+    return true;
+  }
 
   sudodem::Real young;          ///< Young's modulus [Pa]
   sudodem::Real poisson;        ///< Poisson's ratio

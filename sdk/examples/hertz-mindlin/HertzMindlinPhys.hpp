@@ -21,6 +21,35 @@ class HertzMindlinPhys : public sudodem::IPhys {
   sudodem::Real normalElasticForce(sudodem::Real depth) const;
   /// Sets kn = 2 E* sqrt(R* depth) (dFn/ddepth) and ks = 8 G* sqrt(R* depth) for this overlap.
   void updateStiffness(sudodem::Real depth);
+
+  void saveState(nlohmann::json& out) const override {
+    IPhys::saveState(out);
+    sudodem::state::put(out, "effectiveYoung", effectiveYoung);
+    sudodem::state::put(out, "effectiveShear", effectiveShear);
+    sudodem::state::put(out, "effectiveRadius", effectiveRadius);
+    sudodem::state::put(out, "effectiveMass", effectiveMass);
+    sudodem::state::put(out, "tangensOfFrictionAngle", tangensOfFrictionAngle);
+    sudodem::state::put(out, "dampingRatio", dampingRatio);
+  }
+  void loadState(const nlohmann::json& in) override {
+    IPhys::loadState(in);
+    sudodem::state::get(in, "effectiveYoung", effectiveYoung);
+    sudodem::state::get(in, "effectiveShear", effectiveShear);
+    sudodem::state::get(in, "effectiveRadius", effectiveRadius);
+    sudodem::state::get(in, "effectiveMass", effectiveMass);
+    sudodem::state::get(in, "tangensOfFrictionAngle", tangensOfFrictionAngle);
+    sudodem::state::get(in, "dampingRatio", dampingRatio);
+  }
+  bool frictionTangent(sudodem::Real& out) const override {
+    out = tangensOfFrictionAngle;
+    return true;
+  }
+  bool adoptFriction(const IPhys& fresh) override {
+    const auto* f = dynamic_cast<const HertzMindlinPhys*>(&fresh);
+    if (f == nullptr) return false;
+    tangensOfFrictionAngle = f->tangensOfFrictionAngle;
+    return true;
+  }
 };
 
 }  // namespace hertzmindlin

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
+#include "HertzGeom.hpp"
+
 #include "sudodem/Functors.hpp"
 
 namespace hertzmindlin {
@@ -14,6 +18,7 @@ class Ig2_Wall_Sphere_HertzGeom : public sudodem::GeomFunctor {
   explicit Ig2_Wall_Sphere_HertzGeom(const sudodem::Params& p) : GeomFunctor(p) {}
   static sudodem::Schema schema() { return Component::baseSchema(); }
   bool go(const sudodem::Scene& scene, sudodem::Contact& c) const override;
+  std::unique_ptr<sudodem::IGeom> newGeom() const override { return std::make_unique<HertzGeom>(); }
 };
 
 }  // namespace hertzmindlin

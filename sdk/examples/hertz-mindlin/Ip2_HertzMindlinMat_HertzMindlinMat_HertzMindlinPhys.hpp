@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
+#include "HertzMindlinPhys.hpp"
+
 #include "sudodem/Functors.hpp"
 
 namespace hertzmindlin {
@@ -14,6 +18,7 @@ class Ip2_HertzMindlinMat_HertzMindlinMat_HertzMindlinPhys : public sudodem::Phy
   static sudodem::Schema schema();
   void go(const sudodem::Scene& scene, const sudodem::Material& m1, const sudodem::Material& m2,
           sudodem::Contact& c) const override;
+  std::unique_ptr<sudodem::IPhys> newPhys() const override { return std::make_unique<HertzMindlinPhys>(); }
 
   sudodem::Real restitution;
 };

@@ -52,6 +52,35 @@ class BodyStore {
     color.push_back(Vector3r(0.5, 0.5, 0.5));
     return id;
   }
+
+  /// Removes the bodies with remove[i] != 0; the others keep their order and are
+  /// renumbered. Returns the new id of each old one (-1: removed). The caller also drops
+  /// their contacts (ContactContainer::renumber) and bumps Scene::bodiesVersion.
+  std::vector<BodyId> removeIf(const std::vector<std::uint8_t>& remove) {
+    std::vector<BodyId> newId(size(), -1);
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < size(); ++i) {
+      if (i < remove.size() && remove[i] != 0) continue;
+      newId[i] = static_cast<BodyId>(out);
+      if (out != i) moveBody(i, out);
+      ++out;
+    }
+    resizeAll(out);
+    return newId;
+  }
+
+ private:
+  template <class F>
+  void forEachArray(F&& f) {
+    f(pos), f(vel), f(angVel), f(angMom), f(force), f(torque), f(inertia), f(ori), f(mass), f(blockedDOFs);
+    f(aspherical), f(shape), f(shapeType), f(material), f(aabbMin), f(aabbMax), f(label), f(color);
+  }
+  void moveBody(std::size_t from, std::size_t to) {
+    forEachArray([&](auto& v) { v[to] = std::move(v[from]); });
+  }
+  void resizeAll(std::size_t n) {
+    forEachArray([&](auto& v) { v.resize(n); });
+  }
 };
 
 }  // namespace sudodem

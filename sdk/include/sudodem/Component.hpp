@@ -22,6 +22,10 @@ class Component {
   /// The registered type name (set by the kernel when it builds the component).
   std::string typeName;
   std::string label;
+  /// The parameters the component was built with: type, every default filled in,
+  /// expressions evaluated (set by the kernel; a stage's `set` and SetFriction update it).
+  /// Checkpoints rebuild the component from these and then call loadState().
+  nlohmann::json parameters;
 
   /// State that changes while the scene runs (counters, gains, reference sizes, open
   /// stage), for checkpoints. Parameters are not written here: a checkpoint restores them

@@ -68,6 +68,20 @@ class ContactContainer {
     return removed;
   }
 
+  /// After BodyStore::removeIf: drops the contacts of removed bodies (newId -1) and
+  /// renumbers the others; the survivors keep their order.
+  void renumber(const std::vector<BodyId>& newId) {
+    auto gone = [&](BodyId id) {
+      return id < 0 || static_cast<std::size_t>(id) >= newId.size() || newId[static_cast<std::size_t>(id)] < 0;
+    };
+    eraseIf([&](const Contact& c) { return gone(c.id1) || gone(c.id2); });
+    for (auto& c : contacts_) {
+      c.id1 = newId[static_cast<std::size_t>(c.id1)];
+      c.id2 = newId[static_cast<std::size_t>(c.id2)];
+    }
+    rebuildIndex();
+  }
+
   void clear() {
     contacts_.clear();
     index_.clear();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
 #include "sudodem/Component.hpp"
 #include "sudodem/Contact.hpp"
 #include "sudodem/Material.hpp"
@@ -21,6 +23,9 @@ class GeomFunctor : public Component {
  public:
   using Component::Component;
   virtual bool go(const Scene& scene, Contact& contact) const = 0;
+  /// An empty geometry of the type go() creates, for restoring contacts from checkpoints
+  /// (the kernel then calls its loadState). Null: this functor's contacts cannot be restored.
+  virtual std::unique_ptr<IGeom> newGeom() const { return nullptr; }
 };
 
 /// Ip2: builds contact.phys from the two materials (in the functor's order) once per contact.
@@ -28,6 +33,8 @@ class PhysFunctor : public Component {
  public:
   using Component::Component;
   virtual void go(const Scene& scene, const Material& m1, const Material& m2, Contact& contact) const = 0;
+  /// An empty physics object of the type go() creates (see GeomFunctor::newGeom).
+  virtual std::unique_ptr<IPhys> newPhys() const { return nullptr; }
 };
 
 /// Law: computes forces from geometry and physics, writing contact.phys->force, torque1, torque2.

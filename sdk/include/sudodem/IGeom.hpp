@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <nlohmann/json.hpp>
+
+#include "sudodem/StateIO.hpp"
 #include "sudodem/Types.hpp"
 
 namespace sudodem {
@@ -17,6 +20,20 @@ class IGeom {
   Vector3r normal = Vector3r::Zero();
   Vector3r contactPoint = Vector3r::Zero();
   Real penetrationDepth = 0;
+
+  /// Contact history for checkpoints: a derived type calls the base and adds every member
+  /// the next step reads (warm starts, shear increments, frames), so a resumed run is
+  /// bit-identical. loadState throws std::runtime_error on a missing key.
+  virtual void saveState(nlohmann::json& out) const {
+    state::put(out, "normal", normal);
+    state::put(out, "contactPoint", contactPoint);
+    state::put(out, "penetrationDepth", penetrationDepth);
+  }
+  virtual void loadState(const nlohmann::json& in) {
+    state::get(in, "normal", normal);
+    state::get(in, "contactPoint", contactPoint);
+    state::get(in, "penetrationDepth", penetrationDepth);
+  }
 };
 
 }  // namespace sudodem

@@ -16,6 +16,10 @@ class Material : public Component {
   int index = -1;
   Real density;
 
+  /// SetFriction: changes the friction angle [rad] of a material that has one (its
+  /// `parameters` are updated by the kernel). False: the type has no friction angle.
+  virtual bool setFrictionAngle(Real /*radians*/) { return false; }
+
   static Schema baseSchema(double defaultDensity = 1000.0) {
     Schema s = Component::baseSchema();
     s.real("density", defaultDensity, "mass density").min(0, true).units("kg/m^3");

@@ -52,6 +52,29 @@ class PeriodicEngine : public Engine {
     return false;
   }
 
+  /// For applyParams of derived engines: takes new periods (the counters continue).
+  void setPeriods(const Params& p) {
+    iterPeriod = p.integer("iterPeriod");
+    virtPeriod = p.real("virtPeriod");
+    realPeriod = p.real("realPeriod");
+    nDo = p.integer("nDo");
+    initRun = p.boolean("initRun");
+  }
+
+  /// The counters; the wall-clock reference restarts at load (realPeriod counts wall time
+  /// of this process). Derived engines call these first.
+  void saveState(nlohmann::json& out) const override {
+    out["iterLast"] = iterLast;
+    out["virtLast"] = virtLast;
+    out["nDone"] = nDone;
+  }
+  void loadState(const nlohmann::json& in) override {
+    iterLast = in.at("iterLast").get<long long>();
+    virtLast = in.at("virtLast").get<Real>();
+    nDone = in.at("nDone").get<long long>();
+    realLast = wallClock();
+  }
+
   static Schema baseSchema() {
     Schema s = Engine::baseSchema();
     s.integer("iterPeriod", 0, "run every this many steps (0: not by steps)").min(0);

@@ -10,7 +10,7 @@
 namespace sudodem {
 
 /// What a component is; a scene key names the kind it expects ("shape", "engines", ...).
-enum class Kind { Shape, Material, BoundFunctor, GeomFunctor, PhysFunctor, LawFunctor, Engine, Generator };
+enum class Kind { Shape, Material, BoundFunctor, GeomFunctor, PhysFunctor, LawFunctor, Engine, Generator, Action };
 
 const char* kindName(Kind k);
 
@@ -138,6 +138,15 @@ class Schema {
     return nullptr;
   }
   const std::vector<ParamSpec>& params() const { return params_; }
+  /// The same schema without component-valued parameters (a stage's `set` re-validates
+  /// values only: nested components are never rebuilt while the scene runs).
+  Schema withoutComponents() const {
+    Schema s;
+    for (const auto& p : params_) {
+      if (p.type != ParamType::Component && p.type != ParamType::ComponentList) s.params_.push_back(p);
+    }
+    return s;
+  }
 
  private:
   std::vector<ParamSpec> params_;

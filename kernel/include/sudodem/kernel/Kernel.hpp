@@ -32,6 +32,10 @@ class Kernel {
 
   /// Loads and checks a scene document (InputError on any problem).
   std::unique_ptr<Simulation> loadScene(const nlohmann::json& doc, const std::string& fileName) const;
+  /// Rebuilds a simulation from a decoded checkpoint (sudodem-run --resume), ready to continue.
+  std::unique_ptr<Simulation> resume(const nlohmann::json& checkpoint, const std::string& fileName) const;
+  /// Kernel and plugin versions, recorded in checkpoints.
+  nlohmann::json checkpointInfo() const;
 
   /// provenance.json: versions, plugin fingerprints, threads, seed, the resolved scene.
   nlohmann::json provenance(const Simulation& sim) const;

@@ -12,6 +12,9 @@
 
 namespace sudodem {
 
+class ComponentFactory;
+class Diagnostics;
+
 /// Reads a scene document (SCENES.md, "Normative") into a Simulation. Every problem is
 /// collected with its JSON pointer and thrown together as one InputError.
 class SceneLoader {
@@ -19,6 +22,8 @@ class SceneLoader {
   explicit SceneLoader(const Registry& registry) : registry_(registry) {}
 
   std::unique_ptr<Simulation> load(const nlohmann::json& doc, const std::string& fileName) const;
+  /// Rebuilds the simulation a decoded checkpoint holds, ready to continue (--resume).
+  std::unique_ptr<Simulation> resume(const nlohmann::json& checkpoint, const std::string& fileName) const;
 
   /// Parses JSON text; a syntax error becomes an InputError with line and column.
   static nlohmann::json parse(const std::string& text, const std::string& fileName);
@@ -29,6 +34,9 @@ class SceneLoader {
   static const std::vector<std::string>& topLevelKeys();
 
  private:
+  std::unique_ptr<Simulation> build(const nlohmann::json& doc, const std::string& fileName,
+                                    const nlohmann::json* resumeFrom) const;
+  void parseStages(const nlohmann::json& stages, ComponentFactory& factory, Simulation& sim, Diagnostics& diag) const;
   const Registry& registry_;
 };
 

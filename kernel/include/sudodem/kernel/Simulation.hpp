@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -8,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sudodem/Action.hpp"
+#include "sudodem/Params.hpp"
 #include "sudodem/Scene.hpp"
 #include "sudodem/kernel/Dispatcher.hpp"
 
@@ -19,14 +22,50 @@ struct RunLimit {
   double time = -1;
 };
 
+/// One entry of the scene's `stages`: parameter changes and actions at its start, then
+/// steps until any of its `until` conditions holds.
+struct Stage {
+  struct Set {
+    Engine* engine = nullptr;
+    std::string key;      ///< the parameter
+    std::string pointer;  ///< /stages/i/set/<label.key>, for messages
+    nlohmann::json value;
+    /// The engine's parameters as they are once this stage's sets are applied (sets of
+    /// earlier stages included), validated at load time.
+    Params merged;
+    nlohmann::json mergedJson;
+  };
+  std::string label;
+  std::vector<Set> sets;
+  std::vector<std::shared_ptr<Action>> actions;
+  long long iterations = -1;        ///< steps in this stage
+  double time = -1;                 ///< simulated time spent in this stage
+  std::vector<std::string> events;  ///< raised during this stage
+};
+
+/// Where a run is, for checkpoints: resumed runs continue from here.
+struct RunPosition {
+  std::size_t stage = 0;
+  bool stageStarted = false;    ///< the stage's sets are applied
+  std::size_t actionsDone = 0;  ///< of the stage's start actions
+  long long stageSteps = 0;
+  long long runSteps = 0;  ///< steps since the scene started (a `run` limit counts these)
+};
+
 /// A loaded scene ready to step: the state, the dispatch tables and the engine list.
 class Simulation {
  public:
   Scene scene;
   Dispatcher dispatcher;
   RunLimit limit;
-  /// The scene document with every default filled in (for provenance.json).
+  std::vector<Stage> stages;
+  RunPosition position;
+  /// At most this many steps in this invocation (-1: no cap; sudodem-run --iterations).
+  long long maxSteps = -1;
+  /// The scene document with every default filled in (for provenance.json and checkpoints).
   nlohmann::json resolved;
+  /// Kernel and plugin versions, stored in checkpoints for the record.
+  nlohmann::json checkpointInfo;
 
   /// Measure the wall time of each engine (sudodem-run --timing).
   bool timing = false;
@@ -38,18 +77,28 @@ class Simulation {
   /// One step: every live, activated engine in list order, then iter and time advance.
   void step();
   using Progress = std::function<void(const Simulation&, long long done, long long total)>;
-  /// Runs until the limit (or an engine asks to stop); `progress` is called every step it
-  /// chooses to, cheaply. Returns the number of steps run.
+  /// Runs until the limit or the end of the last stage (or an engine asks to stop);
+  /// `progress` is called every step it chooses to, cheaply. Returns the number of steps run.
   long long run(const Progress& progress = {});
   /// Calls every engine's finish() (flushes outputs).
   void finish();
+
+  /// Writes a checkpoint of the current state: at once between steps, at the end of the
+  /// step when asked from inside one (an ActionRunner), so the file holds a whole step.
+  void requestCheckpoint(const std::filesystem::path& file);
+  /// Writes the checkpoints requested during the last step.
+  void flushCheckpoints();
 
   /// Bodies that are not fixed (the "particles" of particle-steps per second).
   std::size_t movableBodies() const;
 
  private:
+  void startStage(Stage& st);
+  bool stageDone(const Stage& st) const;
   bool setUp_ = false;
   bool finished_ = false;
+  bool inStep_ = false;
+  std::vector<std::filesystem::path> pending_;
 };
 
 }  // namespace sudodem

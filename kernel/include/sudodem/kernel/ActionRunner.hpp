@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "sudodem/Action.hpp"
+#include "sudodem/PeriodicEngine.hpp"
+
+namespace sudodem {
+
+/// Runs a list of actions periodically (SudoDEM's PyRunner for what scripts did with it:
+/// quieting the packing every few steps, saving the state every 2500 steps).
+class ActionRunner : public PeriodicEngine {
+ public:
+  explicit ActionRunner(const Params& p);
+  static Schema schema();
+  void run(Scene& scene) override;
+  /// New periods from a stage's `set`; the counters continue.
+  bool applyParams(const Params& merged) override;
+  const std::vector<std::shared_ptr<Action>>& actions() const { return actions_; }
+
+ private:
+  std::vector<std::shared_ptr<Action>> actions_;
+};
+
+}  // namespace sudodem
