@@ -4,6 +4,8 @@
 #include <zlib.h>
 
 #include <bit>
+#include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include "sudodem/Abi.hpp"
 #include "sudodem/Engine.hpp"
 #include "sudodem/Functors.hpp"
+#include "sudodem/Log.hpp"
 #include "sudodem/Shape.hpp"
 #include "sudodem/StateIO.hpp"
 #include "sudodem/kernel/AtomicFile.hpp"
@@ -135,7 +138,14 @@ void CheckpointFile::write(const fs::path& file, const Simulation& sim) {
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
   }
-  writeFileAtomically(file, encode(capture(sim)));
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string bytes = encode(capture(sim));
+  writeFileAtomically(file, bytes);
+  const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f", ms);
+  log::info("checkpoint " + file.string() + ": " + std::to_string(bytes.size()) + " bytes in " + buf + " ms (step " +
+            std::to_string(sim.scene.iter) + ")");
 }
 
 json CheckpointFile::read(const fs::path& file) {
