@@ -302,9 +302,11 @@ void CheckpointFile::restoreBodies(const json& ckpt, Scene& scene, ComponentFact
       b.label[id] = labels[i];
     }
   } catch (const std::exception& e) {
-    scene.bodies.removeIf(std::vector<std::uint8_t>(scene.bodies.size(), 0));
+    // No half-restored body list: drop what this call added.
+    std::vector<std::uint8_t> added(scene.bodies.size(), 0);
+    for (std::size_t i = first; i < added.size(); ++i) added[i] = 1;
+    scene.bodies.removeIf(added);
     diag.error(pointer, std::string("the checkpoint's bodies cannot be read: ") + e.what());
-    (void)first;
   }
 }
 

@@ -865,7 +865,6 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
   // Bodies: the checkpoint's first (with their ids), then the scene's (not when resuming:
   // the checkpoint holds them all).
   if (ckpt != nullptr) {
-    std::vector<std::uint8_t> none;
     if (diag.ok()) CheckpointFile::restoreBodies(*ckpt, scene, factory, ckptPtr);
     try {
       const int d = ckpt->at("header").at("dimension").get<int>();
