@@ -50,6 +50,7 @@ set(SUDODEM_PLUGIN_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/sudodem/plugins)
 set(SUDODEM_PLUGIN_INSTALL_DIR lib/sudodem/plugins)
 
 include(SudoDEMPlugin)
+include(SudoDEMConformance)
 
 if(SUDODEM_BUILD_TESTS)
   # Before the plugins: their folders register unit tests too.

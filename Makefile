@@ -15,7 +15,7 @@ ifeq ($(CI),true)
   CMAKE_ARGS += -DSUDODEM_WERROR=ON
 endif
 
-.PHONY: all deps configure build run test test-all test-sanitize bench clean format
+.PHONY: all deps configure build run test test-all test-sanitize bench clean format regression-update
 
 all: build
 
@@ -51,6 +51,11 @@ test: build
 
 test-all: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+# Regenerate the regression references (tests/regression/references) on purpose: they are
+# the recorded output of this build, not ground truth; review the diff before committing.
+regression-update: build
+	cmake --build $(BUILD) --target regression-update
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the unit tests.
 test-sanitize: deps

@@ -24,10 +24,23 @@ add_library(sudodem_kernel_internal INTERFACE)
 target_include_directories(sudodem_kernel_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sudodem_kernel_internal INTERFACE sudodem_core)
 
+# What sudodem-run samples (--dump-observables) and sudodem-compare compares.
+add_library(sudodem_observables STATIC app/ObservablesRecorder.cpp app/ObservableComparison.cpp)
+target_include_directories(sudodem_observables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
+target_link_libraries(sudodem_observables PUBLIC sudodem_kernel_internal PRIVATE sudodem_warnings)
+
 add_executable(sudodem-run app/sudodem-run.cpp)
-target_link_libraries(sudodem-run PRIVATE sudodem_kernel_internal spdlog::spdlog CLI11::CLI11 sudodem_warnings)
+target_link_libraries(sudodem-run PRIVATE sudodem_kernel_internal sudodem_observables spdlog::spdlog CLI11::CLI11
+  sudodem_warnings)
 set_target_properties(sudodem-run PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+
+# Runs sudodem-run in child processes: two builds of one plugin never share a process.
+add_executable(sudodem-compare app/sudodem-compare.cpp)
+target_link_libraries(sudodem-compare PRIVATE sudodem_kernel_internal sudodem_observables CLI11::CLI11
+  sudodem_warnings)
+set_target_properties(sudodem-compare PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+add_dependencies(sudodem-compare sudodem-run)
 set_target_properties(sudodem_core PROPERTIES INSTALL_RPATH "$ORIGIN")
 
 install(TARGETS sudodem_core EXPORT SudoDEMTargets LIBRARY DESTINATION lib)
-install(TARGETS sudodem-run RUNTIME DESTINATION bin)
+install(TARGETS sudodem-run sudodem-compare RUNTIME DESTINATION bin)

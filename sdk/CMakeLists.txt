@@ -27,4 +27,10 @@ install(FILES
   ${CMAKE_CURRENT_BINARY_DIR}/SudoDEMConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/SudoDEMConfigVersion.cmake
   ${CMAKE_CURRENT_SOURCE_DIR}/cmake/SudoDEMPlugin.cmake
+  ${CMAKE_CURRENT_SOURCE_DIR}/cmake/SudoDEMConformance.cmake
   DESTINATION ${SUDODEM_PACKAGE_INSTALL_DIR})
+
+# The conformance tests plugins get for free (needs GoogleTest, as the test suite does).
+if(SUDODEM_BUILD_TESTS)
+  add_subdirectory(testing)
+endif()

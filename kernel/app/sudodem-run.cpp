@@ -22,6 +22,8 @@
 #include "sudodem/kernel/Kernel.hpp"
 #include "sudodem/kernel/SceneLoader.hpp"
 
+#include "ObservablesRecorder.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace sudodem;
@@ -84,6 +86,47 @@ std::string humanRate(double v) {
   return buf;
 }
 
+/// Every component type a resolved scene names, and what the dispatch picked: what a
+/// regression scene covers (tests/regression checks that every registered type is covered).
+void collectTypes(const json& v, std::set<std::string>& out) {
+  if (v.is_object()) {
+    for (const auto& [k, x] : v.items()) {
+      if ((k == "type" || k == "generate") && x.is_string()) out.insert(x.get<std::string>());
+      collectTypes(x, out);
+    }
+  } else if (v.is_array()) {
+    for (const auto& x : v) collectTypes(x, out);
+  } else if (v.is_string()) {
+    // Functor lists may name types as plain strings; only registered names are kept later.
+    out.insert(v.get<std::string>());
+  }
+}
+
+json observablesDocument(const Kernel& kernel, const Simulation& sim, const ObservablesRecorder& rec,
+                         const std::string& sceneArg, long long steps) {
+  json doc = rec.document();
+  json prov = kernel.provenance(sim);
+  prov.erase("scene");
+  std::set<std::string> names;
+  collectTypes(sim.resolved, names);
+  const auto& f = sim.dispatcher.functors();
+  for (const auto* list : {&f.bound, &f.geom, &f.phys, &f.law}) {
+    for (const auto& c : *list) names.insert(c->typeName);
+  }
+  json components = json::array();
+  for (const auto& n : names) {
+    if (kernel.registry().find(n) != nullptr) components.push_back(n);
+  }
+  json out = {{"sudodem-observables", 1},
+              {"scene", sceneArg},
+              {"steps", steps},
+              {"provenance", prov},
+              {"components", components}};
+  out["fields"] = doc["fields"];
+  out["samples"] = doc["samples"];
+  return out;
+}
+
 void printTiming(const Simulation& sim, double wall) {
   std::printf("%-4s %-28s %10s %12s %10s %6s\n", "#", "engine", "runs", "total [s]", "per step", "share");
   double sum = 0;
@@ -105,7 +148,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sudodem-run ") + kernelVersion() + " (" + kernelVcsId() +
                                         ", plugin ABI " + std::to_string(kernelAbiMajor()) + "." +
                                         std::to_string(kernelAbiMinor()) + ")");
-  std::string sceneArg, outDir, dumpFile, describe;
+  std::string sceneArg, outDir, dumpFile, describe, observablesFile;
+  long long observeEvery = 1;
   std::string listKind;
   int threads = 1;
   long long iterations = -1;
@@ -135,6 +179,11 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false)
       ->take_all();
   app.add_option("--dump-final", dumpFile, "write the final state: id pos vel ori angVel per body, 17 digits");
+  app.add_option("--dump-observables", observablesFile,
+                 "write per-body state and forces, contact count, kinetic energy and contact stress as JSON "
+                 "(what sudodem-compare compares)");
+  app.add_option("--observe-every", observeEvery, "with --dump-observables: sample every this many steps (default 1)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--timing", timing, "report the time spent in each engine");
   app.add_flag("-v,--verbose", verbose, "more log output (repeat for debug)");
   app.add_flag("-q,--quiet", quiet, "only errors");
@@ -295,6 +344,12 @@ int main(int argc, char** argv) {
       }
     }
     sim->scene.outputDir = out;
+    std::shared_ptr<ObservablesRecorder> observer;
+    if (!observablesFile.empty()) {
+      // Last in the list: it sees the state after every engine of the step ran.
+      observer = std::make_shared<ObservablesRecorder>(observeEvery);
+      sim->scene.engines.push_back(observer);
+    }
     try {
       sim->setup();
     } catch (const InputError& e) {
@@ -326,6 +381,10 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sim->finish();
     if (!dumpFile.empty()) writeFileAtomically(dumpFile, dumpFinal(sim->scene));
+    if (observer) {
+      writeFileAtomically(observablesFile,
+                          observablesDocument(kernel, *sim, *observer, sceneArg, steps).dump(1) + "\n");
+    }
     const auto particles = sim->movableBodies();
     if (!quiet) {
       std::printf("%s: %lld steps, %zu particles, %.3f s, %s particle-steps/s (%d thread%s)\n", sceneArg.c_str(), steps,

@@ -5,6 +5,7 @@
 # 2. configure and build EXAMPLE_DIR (sdk/examples/hertz-mindlin) out of tree against the
 #    prefix, run its scene with the installed sudodem-run and compare the impact with
 #    Hertz's closed form (contact duration, largest overlap and force, elastic rebound);
+#    run the example's conformance tests (ctest) and the installed sudodem-compare;
 # 3. build the example again for plugin ABI 99: the installed sudodem-run must refuse it
 #    with exit status 2, naming the file and "plugin ABI 99".
 cmake_minimum_required(VERSION 3.25)
@@ -73,7 +74,7 @@ file(GLOB versioned ${prefix}/lib/libsudodem_core.so.*.*.*)
 if(NOT versioned)
   fail("lib/libsudodem_core.so.<version> is missing")
 endif()
-foreach(f bin/sudodem-run lib/cmake/SudoDEM/SudoDEMConfig.cmake lib/cmake/SudoDEM/SudoDEMConfigVersion.cmake
+foreach(f bin/sudodem-run bin/sudodem-compare bin/sudodem-conformance lib/cmake/SudoDEM/SudoDEMConformance.cmake lib/cmake/SudoDEM/SudoDEMConfig.cmake lib/cmake/SudoDEM/SudoDEMConfigVersion.cmake
           lib/cmake/SudoDEM/SudoDEMTargets.cmake lib/cmake/SudoDEM/SudoDEMPlugin.cmake)
   if(NOT EXISTS ${prefix}/${f})
     fail("${f} is not installed")
@@ -186,6 +187,28 @@ execute_process(COMMAND ${AWK} -v E=${young} -v nu=${poisson} -v R=${radius} -v 
 message(STATUS "hertz-impact:\n${out}${err}")
 if(NOT rc EQUAL 0)
   fail("the impact does not match Hertz's closed form (see above)")
+endif()
+
+# The SDK's conformance tests, as the example's own ctest (sudodem_add_conformance_tests).
+execute_process(COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${hm} --output-on-failure
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(WRITE ${WORK_DIR}/conformance.log "${out}${err}")
+if(NOT rc EQUAL 0)
+  fail("the conformance tests of the example failed (status ${rc}):\n${out}${err}")
+elseif(NOT out MATCHES "conformance_hertz-mindlin")
+  fail("the example's ctest has no conformance_hertz-mindlin test:\n${out}")
+else()
+  message(STATUS "ok: conformance")
+endif()
+
+# The installed sudodem-compare: the plugin against itself gives no difference.
+execute_process(COMMAND ${prefix}/bin/sudodem-compare --a ${hm} --b ${hm} --scene ${scene} --steps 400
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(WRITE ${WORK_DIR}/compare.log "${out}${err}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "no difference beyond tolerance")
+  fail("installed sudodem-compare --a/--b with the same plugin exited with ${rc}:\n${out}${err}")
+else()
+  message(STATUS "ok: compare")
 endif()
 
 # --- 3. a plugin for another ABI major is refused --------------------------------------

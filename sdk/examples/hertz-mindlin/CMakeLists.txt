@@ -30,3 +30,12 @@ if(HERTZ_MINDLIN_WARNINGS)
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
     -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 endif()
+
+# The conformance tests the SDK gives every plugin (ctest in the build directory): schema,
+# body-order symmetry, no force without overlap, no energy from a closed elastic cycle.
+# Sphere and Wall come from the installed dem-basic plugin.
+option(HERTZ_MINDLIN_TESTS "Add the SDK's conformance tests" ON)
+if(HERTZ_MINDLIN_TESTS AND SudoDEM_CONFORMANCE_EXECUTABLE)
+  enable_testing()
+  sudodem_add_conformance_tests(sudodem_plugin_hertz-mindlin SAMPLES tests/conformance-samples.json)
+endif()

@@ -10,6 +10,12 @@
 #include "HertzMindlinMat.hpp"
 #include "HertzMindlinPhys.hpp"
 
+// A build of the plugin with another stiffness, for regression tools to find (sudodem-compare
+// --a/--b is tested on a build with 1.01): scales E*, hence kn and the normal force.
+#ifndef HERTZ_MINDLIN_STIFFNESS_SCALE
+#define HERTZ_MINDLIN_STIFFNESS_SCALE 1.0
+#endif
+
 namespace hertzmindlin {
 
 using namespace sudodem;
@@ -33,7 +39,8 @@ void Ip2_HertzMindlinMat_HertzMindlinMat_HertzMindlinPhys::go(const Scene& scene
   const auto& b = static_cast<const HertzMindlinMat&>(m2);
   const auto& g = static_cast<const HertzGeom&>(*c.geom);
   auto phys = std::make_unique<HertzMindlinPhys>();
-  phys->effectiveYoung = 1.0 / ((1 - a.poisson * a.poisson) / a.young + (1 - b.poisson * b.poisson) / b.young);
+  phys->effectiveYoung =
+      HERTZ_MINDLIN_STIFFNESS_SCALE / ((1 - a.poisson * a.poisson) / a.young + (1 - b.poisson * b.poisson) / b.young);
   phys->effectiveShear =
       1.0 / (2 * (2 - a.poisson) * (1 + a.poisson) / a.young + 2 * (2 - b.poisson) * (1 + b.poisson) / b.young);
   phys->effectiveRadius = g.effectiveRadius;
