@@ -128,7 +128,8 @@ json observe(const Options& o, const RunSpec& spec) {
   if (rc == kExitInput) {
     // sudodem-run has already named the file, the JSON pointer and the nearest names.
     std::fputs(text.c_str(), stderr);
-    throw InputError(o.scene, "", "sudodem-run refused the input of run " + spec.name + " (messages above)");
+    const std::string which = spec.name == "run" ? "" : " of run " + spec.name;
+    throw InputError(o.scene, "", "sudodem-run refused the input" + which + " (messages above)");
   }
   if (rc != 0) {
     std::fputs(text.c_str(), stderr);

@@ -61,3 +61,7 @@ add_test(NAME compare_bad_tolerance_field
 set_tests_properties(compare_same_plugins compare_stiffness_one_percent compare_stiffness_loose_force_tolerance
   compare_reference_round_trip compare_bad_input compare_bad_tolerance_field
   PROPERTIES LABELS compare TIMEOUT 120)
+
+add_executable(observable_comparison_tests ObservableComparisonTest.cpp)
+target_link_libraries(observable_comparison_tests PRIVATE sudodem_observables GTest::gtest_main sudodem_warnings)
+gtest_discover_tests(observable_comparison_tests PROPERTIES LABELS "compare;unit" DISCOVERY_TIMEOUT 60)
