@@ -52,10 +52,17 @@ bool NewtonIntegrator::attribute(std::string_view name, double& out) const {
     out = damping;
     return true;
   }
+  // Engines that balance forces (the triaxial servo's unbalanced force) need the gravity.
+  if (name == "gravity.x" || name == "gravity.y" || name == "gravity.z") {
+    out = gravity[name.back() - 'x'];
+    return true;
+  }
   return false;
 }
 
-std::vector<std::string> NewtonIntegrator::attributeNames() const { return {"kineticEnergy", "damping"}; }
+std::vector<std::string> NewtonIntegrator::attributeNames() const {
+  return {"kineticEnergy", "damping", "gravity.x", "gravity.y", "gravity.z"};
+}
 
 namespace {
 

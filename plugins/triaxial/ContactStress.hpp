@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <utility>
+
+#include "sudodem/Scene.hpp"
+
+/// Averages over the contact network shared by CompressionEngine and Micromechanics.
+namespace sudodem::triaxial {
+
+/// Whether body i is a particle (a shape of finite extent), not a wall.
+bool isParticle(const Scene& scene, std::size_t i);
+
+/// Whether a contact carries force (SudoDEM's |F_n| != 0 rule for stress averages).
+bool carriesForce(const Contact& c);
+
+/// Love–Weber sum  Σ_c f_c ⊗ l_c  [N m] over force-carrying contacts, wall contacts
+/// included: f is the force on body 2, l the branch vector from body 1 to body 2. For a
+/// particle–wall contact the wall end of l is the contact point projected onto the wall's
+/// plane (where the wall force acts), so the sum does not depend on where in its plane the
+/// wall body happens to sit; `wallContacts` false leaves them out. Divide by the volume to get the stress (compression
+/// positive).
+Matrix3r loveWeberSum(const Scene& scene, bool wallContacts = true);
+
+/// Mean stress p = tr(s)/3 and deviatoric stress q = sqrt(3/2 s':s'), s' = s - p I.
+std::pair<Real, Real> meanAndDeviatoric(const Matrix3r& s);
+
+/// SudoDEM's unbalanced force ratio: Σ over movable bodies |F_b + m_b g| divided by
+/// 2 Σ over force-carrying contacts |F_n + F_s|. Infinite when no contact carries force.
+Real unbalancedForce(const Scene& scene, const Vector3r& gravity);
+
+/// Σ Shape::volume() over the particles (every shape family, not only SudoDEM's list).
+Real solidVolume(const Scene& scene);
+
+/// Gravity of the scene, read from the attributes gravity.x/.y/.z of the first engine that
+/// has them (NewtonIntegrator); zero if none has.
+Vector3r sceneGravity(const Scene& scene);
+
+}  // namespace sudodem::triaxial
