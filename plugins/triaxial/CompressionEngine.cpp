@@ -393,7 +393,7 @@ void CompressionEngine::constantVolume(Scene& scene) {
 
 const Matrix3r& CompressionEngine::stressSum() const {
   if (scene_ != nullptr && (cachedIter_ != scene_->iter || cachedVersion_ != scene_->bodiesVersion)) {
-    cachedSum_ = loveWeberSum(*scene_);
+    cachedSum_ = loveWeberSum(*scene_, true, WallBranch::BodyPosition);
     cachedIter_ = scene_->iter;
     cachedVersion_ = scene_->bodiesVersion;
   }

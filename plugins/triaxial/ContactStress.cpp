@@ -15,11 +15,12 @@ bool carriesForce(const Contact& c) { return c.isReal() && c.phys->normalForce.s
 
 namespace {
 
-/// Where a contact acts on body `id`'s side: its centre for a particle, the contact point
-/// projected onto the plane for a wall, the contact point for any other unbounded shape.
-Vector3r branchEnd(const Scene& scene, BodyId id, const Contact& c) {
+/// Where a contact acts on body `id`'s side: its centre for a particle; for a wall its
+/// position, or the contact point projected onto its plane (the contact point for any other
+/// unbounded shape).
+Vector3r branchEnd(const Scene& scene, BodyId id, const Contact& c, WallBranch branch) {
   const auto i = static_cast<std::size_t>(id);
-  if (isParticle(scene, i)) return scene.bodies.pos[i];
+  if (isParticle(scene, i) || branch == WallBranch::BodyPosition) return scene.bodies.pos[i];
   Vector3r x = c.geom->contactPoint;
   if (const auto* p = dynamic_cast<const PlaneShape*>(scene.bodies.shape[i].get()); p != nullptr && p->axis >= 0) {
     x[p->axis] = scene.bodies.pos[i][p->axis];
@@ -29,7 +30,7 @@ Vector3r branchEnd(const Scene& scene, BodyId id, const Contact& c) {
 
 }  // namespace
 
-Matrix3r loveWeberSum(const Scene& scene, bool wallContacts) {
+Matrix3r loveWeberSum(const Scene& scene, bool wallContacts, WallBranch branch) {
   Matrix3r sum = Matrix3r::Zero();
   for (const Contact& c : scene.contacts) {
     if (!carriesForce(c)) continue;
@@ -38,7 +39,7 @@ Matrix3r loveWeberSum(const Scene& scene, bool wallContacts) {
     if (!(p1 && p2) && !(wallContacts && (p1 || p2))) continue;
     // The force the law applied to body 2 (the kernel applies phys.force to body 1).
     const Vector3r f = -c.phys->force;
-    const Vector3r l = branchEnd(scene, c.id2, c) - branchEnd(scene, c.id1, c);
+    const Vector3r l = branchEnd(scene, c.id2, c, branch) - branchEnd(scene, c.id1, c, branch);
     sum += f * l.transpose();
   }
   return sum;

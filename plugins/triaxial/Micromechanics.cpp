@@ -18,6 +18,7 @@ void Micromechanics::readParams(const Params& p) {
   walls_ = p.strings("walls");
   volume_ = p.real("volume");
   wallContacts_ = p.boolean("wallContacts");
+  contactPlane_ = p.string("wallBranch") == "contactPoint";
 }
 
 bool Micromechanics::applyParams(const Params& merged) {
@@ -39,6 +40,11 @@ Schema Micromechanics::schema() {
   s.boolean("wallContacts", true,
             "include particle-wall contacts in the stress tensor (their branch vector ends at the wall's plane); the "
             "fabric tensor and coordination numbers always count particle-particle contacts only");
+  s.string("wallBranch", "contactPoint",
+           "where the branch vector of a particle-wall contact ends: 'contactPoint' (the contact point projected onto "
+           "the wall plane: the exact boundary average, couples of uneven wall pressure included) or 'wallPosition' "
+           "(the wall body's position, as SudoDEM and the CompressionEngine)")
+      .choices({"contactPoint", "wallPosition"});
   return s;
 }
 
@@ -85,7 +91,7 @@ void Micromechanics::update() const {
     }
   }
   if (v.contacts > 0) v.fabric /= static_cast<Real>(v.contacts);
-  v.stressSum = loveWeberSum(s, wallContacts_);
+  v.stressSum = loveWeberSum(s, wallContacts_, contactPlane_ ? WallBranch::ContactPlane : WallBranch::BodyPosition);
   long long n0 = 0, n1 = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!isParticle(s, i)) continue;

@@ -34,6 +34,7 @@ class Micromechanics : public Engine {
   std::vector<std::string> walls_;
   Real volume_ = 0;
   bool wallContacts_ = true;
+  bool contactPlane_ = true;  ///< wall branch ends at the contact point, else at the wall body
   const Scene* scene_ = nullptr;
   BoxWalls box_;
 

@@ -17,3 +17,8 @@ set_tests_properties(example0_full_length PROPERTIES LABELS "slow;physics")
 add_test(NAME example1_superellipsoids_to_rest
   COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=SuperquadricsExample1Slow.DISABLED_EndsAtRestInsideTheBox)
 set_tests_properties(example1_superellipsoids_to_rest PROPERTIES LABELS "slow;physics" TIMEOUT 3600)
+
+# The small triaxial sample sheared to 10 % axial strain: minutes, so label slow.
+add_test(NAME triaxial_small_shear_10pct
+  COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=TriaxialSmallSlow.DISABLED_ShearTo10Percent)
+set_tests_properties(triaxial_small_shear_10pct PROPERTIES LABELS "slow;physics" TIMEOUT 3600)

@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -131,6 +133,111 @@ TEST(TriaxialLattice, ServoConvergesToTheAnalyticOverlapAndWallStressEqualsConta
   const double L = 2 * kN * kR - (kN + 1) * delta;
   EXPECT_NEAR(attr(*sim, "triax", "width"), L, 1e-3 * delta);
   EXPECT_NEAR(attr(*sim, "triax", "height"), L, 1e-3 * delta);
+}
+
+// ---- the small sample (scenes/triaxial-small) -------------------------------------------
+
+struct Row {
+  double strain, volStrain, p, q;
+};
+
+std::vector<Row> readData(const std::filesystem::path& file, std::string& header) {
+  std::ifstream in(file);
+  std::getline(in, header);
+  std::vector<Row> rows;
+  Row r{};
+  while (in >> r.strain >> r.volStrain >> r.p >> r.q) rows.push_back(r);
+  return rows;
+}
+
+/// The shear stage as the example-2 shear script sets it (a stage's `set`), applied to the
+/// running engine: drained, 100 kPa confinement, ramp 10 steps in 2 chunks.
+void startShear(Simulation& sim, double goalz, double target, long long savedata) {
+  nlohmann::json p;
+  for (const auto& e : sim.resolved["engines"]) {
+    if (e.value("label", "") == "triax") p = e;
+  }
+  ASSERT_FALSE(p.is_null());
+  p.erase("type");
+  p["z_servo"] = false;
+  p["goalx"] = 1e5;
+  p["goaly"] = 1e5;
+  p["goalz"] = goalz;
+  p["ramp_interval"] = 10;
+  p["ramp_chunks"] = 2;
+  p["file"] = "sheardata";
+  p["savedata_interval"] = savedata;
+  p["target_strain"] = target;
+  Engine* e = sim.scene.findEngine("triax");
+  ASSERT_NE(e, nullptr);
+  ASSERT_TRUE(e->applyParams(Params(p)));
+  sim.scene.stopRequested = false;
+}
+
+void consolidateSmallSample(Simulation& sim) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(sim.scene.events.count("triax.consolidated")) << "not consolidated after " << sim.scene.iter;
+  const double p = attr(sim, "triax", "p"), q = attr(sim, "triax", "q"), u = attr(sim, "triax", "unbalanced");
+  std::printf("small sample: consolidated at step %lld in %.1f s: p = %.6g Pa, q/p = %.3g, unbalanced %.3g, e = %.5g\n",
+              sim.scene.iter, secs, p, q / p, u, attr(sim, "triax", "e"));
+  // The engine's own criteria (f_threshold, fmin_threshold, unbf_tol of the scene = 0.01),
+  // checked again from its attributes. The velocities were zeroed, the forces not changed.
+  EXPECT_LT(std::abs(p - 1e5), 0.01 * 1e5);
+  EXPECT_LT(q / p, 0.01);
+  EXPECT_LT(u, 0.01);
+}
+
+TEST(TriaxialSmall, ConsolidatesTo100kPaThenShearCurveRisesFromZero) {
+  auto sim = loadScene(readSourceScene("scenes/triaxial-small/consolidate.json"), "triax-small");
+  consolidateSmallSample(*sim);
+  const double p0 = attr(*sim, "triax", "p"), q0 = attr(*sim, "triax", "q");
+  // A short shear (2 % axial strain at the scene's strain rate 2 goalz = 0.02 /s, dt 1e-4:
+  // 10^4 steps); the full 10 % curve is the slow test below.
+  startShear(*sim, 0.01, 0.02, 500);
+  sim->limit.iterations = sim->scene.iter + 20000;
+  sim->run();
+  sim->finish();
+  ASSERT_TRUE(sim->scene.events.count("triax.targetStrainReached"));
+  std::string header;
+  const auto rows = readData(sim->scene.outputDir / "sheardata", header);
+  EXPECT_EQ(header, "AxialStrain VolStrain meanStress deviatorStress");
+  ASSERT_GE(rows.size(), 15u);
+  std::printf("small sample shear: start q/p = %.3g;", q0 / p0);
+  for (std::size_t i = 0; i < rows.size(); i += 4) std::printf(" [%.4f %.3g]", rows[i].strain, rows[i].q / rows[i].p);
+  std::printf("\n");
+  // q starts at ~0 (consolidated: q/p < 0.01), rises: above 0.2 p by 2 % strain, with the
+  // confinement held (drained: lateral walls at 100 kPa, so p = 1e5 + q/3 within 5 %).
+  EXPECT_LT(q0 / p0, 0.01);
+  EXPECT_GT(rows.back().q, 0.2 * rows.back().p);
+  EXPECT_GT(rows.back().q, rows.front().q);
+  EXPECT_NEAR(rows.back().p, 1e5 + rows.back().q / 3, 0.05 * rows.back().p);
+  EXPECT_NEAR(attr(*sim, "triax", "sxx"), 1e5, 0.05e5);
+  EXPECT_GT(attr(*sim, "triax", "strain"), 0.02);
+}
+
+// Disabled in the normal suite (minutes); run by the ctest entry triaxial_small_shear_10pct (label slow).
+TEST(TriaxialSmallSlow, DISABLED_ShearTo10Percent) {
+  auto sim = loadScene(readSourceScene("scenes/triaxial-small/consolidate.json"), "triax-small-10");
+  consolidateSmallSample(*sim);
+  startShear(*sim, 0.01, 0.1, 2500);
+  sim->limit.iterations = sim->scene.iter + 100000;
+  const auto t0 = std::chrono::steady_clock::now();
+  sim->run();
+  sim->finish();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(sim->scene.events.count("triax.targetStrainReached"));
+  std::string header;
+  const auto rows = readData(sim->scene.outputDir / "sheardata", header);
+  std::printf("small sample: sheared to 10 %% in %.1f s (%lld steps); AxialStrain VolStrain p q q/p:\n", secs,
+              sim->scene.iter);
+  for (const Row& r : rows) std::printf("%.4f %.5f %.0f %.0f %.3f\n", r.strain, r.volStrain, r.p, r.q, r.q / r.p);
+  ASSERT_GE(rows.size(), 10u);
+  double peak = 0;
+  for (const Row& r : rows) peak = std::max(peak, r.q / r.p);
+  EXPECT_GT(peak, 0.3);
+  EXPECT_LT(rows.front().q / rows.front().p, peak);
 }
 
 }  // namespace

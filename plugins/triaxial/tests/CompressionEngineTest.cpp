@@ -119,11 +119,13 @@ TEST(ContactStress, UnbalancedForceRatio) {
   EXPECT_TRUE(std::isinf(sudodem::triaxial::unbalancedForce(empty, Vector3r::Zero())));
 }
 
-TEST(ContactStress, WallBranchVectorIgnoresWhereTheWallBodySitsInItsPlane) {
+TEST(ContactStress, WallBranchConventions) {
   Scene s;
   const Real r = 0.5, F = 3;
   buildBox(s, r, F);
-  const Matrix3r a = sudodem::triaxial::loveWeberSum(s);
+  using sudodem::triaxial::WallBranch;
+  const Matrix3r a = sudodem::triaxial::loveWeberSum(s, true, WallBranch::ContactPlane);
+  EXPECT_NEAR((sudodem::triaxial::loveWeberSum(s, true, WallBranch::BodyPosition) - a).norm(), 0, 1e-14);
   // Every wall stress is F / (2r)^2 over the volume (2r)^3: the sum is 2 F r on the diagonal.
   EXPECT_NEAR((a - Matrix3r(Vector3r::Constant(2 * F * r).asDiagonal())).norm(), 0, 1e-14);
   // Slide every wall body within its own plane: the sum must not change.
@@ -133,7 +135,21 @@ TEST(ContactStress, WallBranchVectorIgnoresWhereTheWallBodySitsInItsPlane) {
     shift[axis] = 0;
     s.bodies.pos[i] += shift;
   }
-  EXPECT_NEAR((sudodem::triaxial::loveWeberSum(s) - a).norm(), 0, 1e-13);
+  EXPECT_NEAR((sudodem::triaxial::loveWeberSum(s, true, WallBranch::ContactPlane) - a).norm(), 0, 1e-13);
+  // With balanced walls SudoDEM's convention does not see the shift either.
+  EXPECT_NEAR((sudodem::triaxial::loveWeberSum(s, true, WallBranch::BodyPosition) - a).norm(), 0, 1e-13);
+  // A couple of wall pressure: the left wall pushes at y = +0.3, the right at y = -0.3.
+  // At the contact points it is a shear stress; at the wall bodies it is not seen.
+  Scene c;
+  addBall(c, 0.5, Vector3r(0.5, 0.3, 0.5));
+  addBall(c, 0.5, Vector3r(1.5, -0.3, 0.5));
+  const BodyId wl = addWall(c, 0, 1, Vector3r(0, 0, 0)), wr = addWall(c, 0, -1, Vector3r(2, 0, 0));
+  addContact(c, wl, 0, Vector3r::UnitX(), Vector3r(0, 0.3, 0.5), 1);
+  addContact(c, wr, 1, -Vector3r::UnitX(), Vector3r(2, -0.3, 0.5), 1);
+  addContact(c, 0, 1, Vector3r(1, -0.6, 0).normalized(), Vector3r(1, 0, 0.5), 1);
+  EXPECT_NEAR(sudodem::triaxial::loveWeberSum(c, true, WallBranch::ContactPlane)(0, 1), -0.6 / std::sqrt(1.36), 1e-12);
+  EXPECT_NEAR(sudodem::triaxial::loveWeberSum(c, true, WallBranch::BodyPosition)(0, 1),
+              -0.6 / std::sqrt(1.36) + (0.3 - (-0.3)) * 1, 1e-12);
 }
 
 TEST(BoxWalls, FoundByAxisAndPositionNotById) {
