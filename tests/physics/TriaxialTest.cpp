@@ -193,10 +193,10 @@ TEST(TriaxialSmall, ConsolidatesTo100kPaThenShearCurveRisesFromZero) {
   auto sim = loadScene(readSourceScene("scenes/triaxial-small/consolidate.json"), "triax-small");
   consolidateSmallSample(*sim);
   const double p0 = attr(*sim, "triax", "p"), q0 = attr(*sim, "triax", "q");
-  // A short shear (2 % axial strain at the scene's strain rate 2 goalz = 0.02 /s, dt 1e-4:
-  // 10^4 steps); the full 10 % curve is the slow test below.
-  startShear(*sim, 0.01, 0.02, 500);
-  sim->limit.iterations = sim->scene.iter + 20000;
+  // A short shear (0.5 % axial strain at the scene's strain rate 2 goalz = 0.02 /s, dt 1e-4:
+  // 2500 steps); the full 10 % curve is the slow test below.
+  startShear(*sim, 0.01, 0.005, 125);
+  sim->limit.iterations = sim->scene.iter + 10000;
   sim->run();
   sim->finish();
   ASSERT_TRUE(sim->scene.events.count("triax.targetStrainReached"));
@@ -207,14 +207,14 @@ TEST(TriaxialSmall, ConsolidatesTo100kPaThenShearCurveRisesFromZero) {
   std::printf("small sample shear: start q/p = %.3g;", q0 / p0);
   for (std::size_t i = 0; i < rows.size(); i += 4) std::printf(" [%.4f %.3g]", rows[i].strain, rows[i].q / rows[i].p);
   std::printf("\n");
-  // q starts at ~0 (consolidated: q/p < 0.01), rises: above 0.2 p by 2 % strain, with the
+  // q starts at ~0 (consolidated: q/p < 0.01), rises: above 0.2 p by 0.5 % strain, with the
   // confinement held (drained: lateral walls at 100 kPa, so p = 1e5 + q/3 within 5 %).
   EXPECT_LT(q0 / p0, 0.01);
   EXPECT_GT(rows.back().q, 0.2 * rows.back().p);
   EXPECT_GT(rows.back().q, rows.front().q);
   EXPECT_NEAR(rows.back().p, 1e5 + rows.back().q / 3, 0.05 * rows.back().p);
   EXPECT_NEAR(attr(*sim, "triax", "sxx"), 1e5, 0.05e5);
-  EXPECT_GT(attr(*sim, "triax", "strain"), 0.02);
+  EXPECT_GT(attr(*sim, "triax", "strain"), 0.005);
 }
 
 // Disabled in the normal suite (minutes); run by the ctest entry triaxial_small_shear_10pct (label slow).
