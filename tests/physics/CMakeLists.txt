@@ -1,5 +1,5 @@
 add_executable(physics_tests
-  FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp SuperquadricsTest.cpp StagesTest.cpp)
+  FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp SuperquadricsTest.cpp StagesTest.cpp TriaxialTest.cpp)
 target_link_libraries(physics_tests PRIVATE sudodem_test_support GTest::gtest_main sudodem_warnings)
 if(SUDODEM_ALL_PLUGIN_TARGETS)
   add_dependencies(physics_tests ${SUDODEM_ALL_PLUGIN_TARGETS})
@@ -17,3 +17,8 @@ set_tests_properties(example0_full_length PROPERTIES LABELS "slow;physics")
 add_test(NAME example1_superellipsoids_to_rest
   COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=SuperquadricsExample1Slow.DISABLED_EndsAtRestInsideTheBox)
 set_tests_properties(example1_superellipsoids_to_rest PROPERTIES LABELS "slow;physics" TIMEOUT 3600)
+
+# The small triaxial sample sheared to 10 % axial strain: minutes, so label slow.
+add_test(NAME triaxial_small_shear_10pct
+  COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=TriaxialSmallSlow.DISABLED_ShearTo10Percent)
+set_tests_properties(triaxial_small_shear_10pct PROPERTIES LABELS "slow;physics" TIMEOUT 3600)
