@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "FastMath.hpp"
 #include "sudodem/ParamError.hpp"
 
 namespace sudodem {
@@ -38,10 +39,10 @@ inline void qnorm2(Real m0, Real m1, Real q, bool wantHessian, Norm2& o) {
     return;
   }
   const Real r0 = a0 / M, r1 = a1 / M;
-  const Real t0 = a0 == M ? 1.0 : std::pow(r0, q - 1);
-  const Real t1 = a1 == M ? 1.0 : std::pow(r1, q - 1);
+  const Real t0 = a0 == M ? 1.0 : fastmath::pow(r0, q - 1);
+  const Real t1 = a1 == M ? 1.0 : fastmath::pow(r1, q - 1);
   const Real S = r0 * t0 + r1 * t1;  // in [1, 2]
-  const Real u = std::pow(S, 1 / q);
+  const Real u = fastmath::pow(S, 1 / q);
   const Real k = u / S;
   o.v = M * u;
   const Real G0 = t0 * k, G1 = t1 * k;
@@ -50,7 +51,7 @@ inline void qnorm2(Real m0, Real m1, Real q, bool wantHessian, Norm2& o) {
   if (wantHessian) {
     // (|m_i|/v)^(q-2) = G_i u / r_i; for a vanishing component the power itself, bounded
     // (it is infinite at r = 0 when q < 2: the support point moves infinitely fast there).
-    auto d = [q, u](Real r, Real G) { return r > 1e-8 ? G * u / r : std::pow(std::max(r, 1e-12) / u, q - 2); };
+    auto d = [q, u](Real r, Real G) { return r > 1e-8 ? G * u / r : fastmath::pow(std::max(r, 1e-12) / u, q - 2); };
     const Real c = (q - 1) / o.v;
     o.h00 = c * (d(r0, G0) - G0 * G0);
     o.h11 = c * (d(r1, G1) - G1 * G1);
