@@ -39,6 +39,17 @@ class CommonNormalSolver {
   int maxIterations = 50;       ///< per Newton attempt
   int gilbertIterations = 200;
 
+  /// Whether the unit direction c (from A towards B) separates the bodies, proved with the
+  /// pow-free upper bounds of both support functions (no false positives; misses
+  /// separations closer than the looseness of the bounds).
+  static bool separatedByBound(const ConvexBody& A, const ConvexBody& B, const Vector3r& c) {
+    return A.supportBoundRelative(c) + B.supportBoundRelative(-c) < c.dot(B.pos - A.pos);
+  }
+  /// The exact test: f(c) < 0 (one support-pair evaluation, no derivatives).
+  static bool separatedAlong(const ConvexBody& A, const ConvexBody& B, const Vector3r& c) {
+    return A.supportRelative(c) + B.supportRelative(-c) < c.dot(B.pos - A.pos);
+  }
+
   /// guess: initial direction (unit); warm: the guess comes from the previous step (the
   /// bodies probably touch, so the Hessian is computed at once).
   CommonNormalResult solve(const ConvexBody& A, const ConvexBody& B, const Vector3r& guess, bool warm) const;

@@ -47,6 +47,17 @@ struct ConvexBody {
     if (J) *J = R * Jl * R.transpose();
     return pos + R * sl;
   }
+  /// An upper bound of h(c) - c . pos for the unit global direction c, without real powers
+  /// (Superquadrics::supportBound); exact for a sphere.
+  Real supportBoundRelative(const Vector3r& c) const {
+    if (shape == nullptr) return radius;
+    return shape->supportBound(R.transpose() * c);
+  }
+  /// h(c) - c . pos, exact.
+  Real supportRelative(const Vector3r& c) const {
+    if (shape == nullptr) return radius;
+    return shape->supportValue(R.transpose() * c);
+  }
   /// Inside-outside function of a global point (< 1 inside, 1 on the surface).
   Real inside(const Vector3r& x) const {
     const Vector3r d = x - pos;

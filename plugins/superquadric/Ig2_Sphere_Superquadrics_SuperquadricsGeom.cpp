@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.hpp"
+#include "SeparationHint.hpp"
 #include "Superquadrics.hpp"
 #include "SuperquadricsGeom.hpp"
 
@@ -29,7 +30,10 @@ bool Ig2_Sphere_Superquadrics_SuperquadricsGeom::go(const Scene& scene, Contact&
   const ConvexBody A = ConvexBody::sphere(r, b.pos[i1]);
   const ConvexBody B = ConvexBody::superquadric(s2, b.pos[i2], b.ori[i2]);
   const bool warm = c.geom != nullptr;
-  const CommonNormalResult res = solver.solve(A, B, warm ? c.geom->normal : d, warm);
+  if (!warm && separation_hint::provesSeparation(c, A, B)) return false;
+  const CommonNormalResult res =
+      solver.solve(A, B, warm ? predictedNormal(static_cast<const SuperquadricsGeom&>(*c.geom)) : d, warm);
+  if (!res.touching) separation_hint::store(c, res.normal);
   if (!res.touching || !(res.depth > 0)) return false;
   const bool isNew = !c.geom;
   if (isNew) c.geom = std::make_unique<SuperquadricsGeom>();

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "SeparationHint.hpp"
 #include "Superquadrics.hpp"
 #include "SuperquadricsGeom.hpp"
 
@@ -54,8 +55,10 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, C
     const ConvexBody A = ConvexBody::superquadric(s1, b.pos[i1], b.ori[i1]);
     const ConvexBody B = ConvexBody::superquadric(s2, b.pos[i2], b.ori[i2]);
     const bool warm = c.geom != nullptr;
-    const Vector3r guess = warm ? c.geom->normal : d;
+    if (!warm && separation_hint::provesSeparation(c, A, B)) return false;
+    const Vector3r guess = warm ? predictedNormal(static_cast<const SuperquadricsGeom&>(*c.geom)) : d;
     const CommonNormalResult r = solver.solve(A, B, guess, warm);
+    if (!r.touching) separation_hint::store(c, r.normal);
     if (!r.touching || !(r.depth > 0)) return false;
     n = r.normal;
     depth = r.depth;

@@ -24,12 +24,13 @@ struct Norm2 {
 /// ||(m0, m1)||_q = (|m0|^q + |m1|^q)^(1/q), evaluated relative to the larger component so
 /// that large q neither overflows nor underflows. Gradient g_i = sgn(m_i) (|m_i|/v)^(q-1);
 /// Hessian H_ij = (q-1)/v [ (|m_i|/v)^(q-2) delta_ij - g_i g_j ].
-inline void qnorm2(Real m0, Real m1, Real q, bool wantHessian, Norm2& o) {
+inline void qnorm2(Real m0, Real m1, const Superquadrics::Exponent& e, bool wantHessian, Norm2& o) {
   const Real a0 = std::abs(m0), a1 = std::abs(m1);
-  const Real M = std::max(a0, a1);
+  const bool first = a0 >= a1;
+  const Real M = first ? a0 : a1, small = first ? a1 : a0;
   o = Norm2{};
   if (!(M > 0)) return;
-  if (std::isinf(q)) {
+  if (e.maxNorm) {
     // eps = 2: the max norm; on a tie the support point is the middle of the edge.
     o.v = M;
     const bool t0 = a0 == M, t1 = a1 == M;
@@ -38,25 +39,61 @@ inline void qnorm2(Real m0, Real m1, Real q, bool wantHessian, Norm2& o) {
     o.g1 = t1 ? std::copysign(w, m1) : 0.0;
     return;
   }
-  const Real r0 = a0 / M, r1 = a1 / M;
-  const Real t0 = a0 == M ? 1.0 : fastmath::pow(r0, q - 1);
-  const Real t1 = a1 == M ? 1.0 : fastmath::pow(r1, q - 1);
-  const Real S = r0 * t0 + r1 * t1;  // in [1, 2]
-  const Real u = fastmath::pow(S, 1 / q);
-  const Real k = u / S;
+  // With r = small / M: S = 1 + r^q in [1, 2], v = M S^(1/q), and the gradient components
+  // are S^(1/q - 1) (larger) and r^(q-1) S^(1/q - 1) (smaller).
+  const Real r = small / M;
+  Real t, S, k;
+  if (e.q == 2) {
+    t = r;
+    S = 1 + r * r;
+    k = 1 / std::sqrt(S);
+  } else {
+    t = r > 0 ? fastmath::exp(e.qm1 * fastmath::log(r)) : 0.0;
+    S = 1 + r * t;
+    k = fastmath::exp(e.invqm1 * fastmath::log(S));
+  }
+  const Real u = k * S;
   o.v = M * u;
-  const Real G0 = t0 * k, G1 = t1 * k;
+  const Real Gbig = k, Gsmall = t * k;
+  const Real r0 = first ? 1.0 : r, r1 = first ? r : 1.0;
+  const Real G0 = first ? Gbig : Gsmall, G1 = first ? Gsmall : Gbig;
   o.g0 = std::copysign(G0, m0);
   o.g1 = std::copysign(G1, m1);
   if (wantHessian) {
     // (|m_i|/v)^(q-2) = G_i u / r_i; for a vanishing component the power itself, bounded
     // (it is infinite at r = 0 when q < 2: the support point moves infinitely fast there).
-    auto d = [q, u](Real r, Real G) { return r > 1e-8 ? G * u / r : fastmath::pow(std::max(r, 1e-12) / u, q - 2); };
-    const Real c = (q - 1) / o.v;
+    auto d = [&e, u](Real ri, Real G) {
+      return ri > 1e-8 ? G * u / ri : fastmath::pow(std::max(ri, 1e-12) / u, e.q - 2);
+    };
+    const Real c = e.qm1 / o.v;
     o.h00 = c * (d(r0, G0) - G0 * G0);
     o.h11 = c * (d(r1, G1) - G1 * G1);
     o.h01 = -c * o.g0 * o.g1;
   }
+}
+
+/// Which cheap norm bounds the q-norm from above (q-norms decrease with q) and, for q < 2,
+/// the constant of ||v||_q <= 2^(1/q - 1/2) ||v||_2 for 2-vectors (Hoelder).
+inline void boundLevel(Real q, int& mode, Real& K) {
+  if (q >= 4) {
+    mode = 4;
+    K = 1;
+  } else if (q >= 2) {
+    mode = 2;
+    K = 1;
+  } else {
+    mode = 1;
+    K = std::pow(2.0, 1 / q - 0.5);
+  }
+}
+
+inline Real boundNorm(Real a, Real b, int mode, Real K) {
+  if (mode == 2) return std::sqrt(a * a + b * b);
+  if (mode == 4) {
+    const Real a2 = a * a, b2 = b * b;
+    return std::sqrt(std::sqrt(a2 * a2 + b2 * b2));
+  }
+  return std::min(a + b, K * std::sqrt(a * a + b * b));
 }
 
 inline Real spow(Real x, Real e) { return std::copysign(std::pow(std::abs(x), e), x); }
@@ -91,6 +128,14 @@ Superquadrics::Superquadrics(const Params& p)
   }
   q1_ = dualExponent(eps1);
   q2_ = dualExponent(eps2);
+  for (auto [q, ex] : {std::pair{q1_, &exp1_}, std::pair{q2_, &exp2_}}) {
+    ex->q = q;
+    ex->maxNorm = std::isinf(q);
+    ex->qm1 = q - 1;
+    ex->invqm1 = 1 / q - 1;
+  }
+  boundLevel(q1_, bound1_, boundK1_);
+  boundLevel(q2_, bound2_, boundK2_);
   const Real a = rx * ry * rz * eps1 * eps2;
   if (isSphere) {
     volume_ = 4.0 / 3.0 * std::numbers::pi * rx * rx * rx;
@@ -145,8 +190,8 @@ Vector3r Superquadrics::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) co
   }
   const bool wantH = J != nullptr;
   Norm2 a, b;
-  qnorm2(rx * n[0], ry * n[1], q1_, wantH, a);
-  qnorm2(a.v, rz * n[2], q2_, wantH, b);
+  qnorm2(rx * n[0], ry * n[1], exp1_, wantH, a);
+  qnorm2(a.v, rz * n[2], exp2_, wantH, b);
   h = b.v;
   const Real gr = b.g0;  // dN / d(inner norm)
   if (wantH) {
@@ -165,6 +210,15 @@ Vector3r Superquadrics::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) co
     M(1, 2) = M(2, 1) = ry * rz * H12;
   }
   return {rx * gr * a.g0, ry * gr * a.g1, rz * b.g1};
+}
+
+Real Superquadrics::supportBound(const Vector3r& n) const {
+  if (isSphere) return rx * n.norm();
+  const Real a = std::abs(rx * n[0]), b = std::abs(ry * n[1]), c = std::abs(rz * n[2]);
+  // The outer norm is monotone in the inner one, so bounding the inner one first is valid.
+  // The relative margin covers the rounding of the cheap norms where they are tight (on
+  // the axes they equal h, which libm-free powers may round the other way).
+  return boundNorm(boundNorm(a, b, bound1_, boundK1_), c, bound2_, boundK2_) * (1 + 1e-12);
 }
 
 Real Superquadrics::insideFunction(const Vector3r& x) const {

@@ -35,6 +35,12 @@ class Superquadrics : public Shape {
   /// Support point (local) in direction n; writes h(n) and, when J is given, the 3x3
   /// derivative of the support point with respect to n (symmetric, J n = 0).
   Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J = nullptr) const;
+  /// An upper bound of h(n) without real powers (local n, any length): each q-norm of
+  /// the support function bounded by the 1-, 2- or 4-norm it cannot exceed, times the norm
+  /// equivalence constant 2^(1/q - 1/2) for q < 2. Exact along the local axes, at most
+  /// 2^(1/2 - 1/q) times too large elsewhere; lets the contact search prove separation
+  /// cheaply.
+  Real supportBound(const Vector3r& n) const;
   /// The inside-outside function F (F < 1 inside, 1 on the surface) of a local point.
   Real insideFunction(const Vector3r& x) const;
   /// Surface point of the parametrisation (phi1 longitude, phi2 latitude).
@@ -44,8 +50,20 @@ class Superquadrics : public Shape {
   /// parametrisation refined by a pattern search (computed once, at construction).
   static Real farthestSurfaceDistance(const Superquadrics& s);
 
+  /// A dual exponent q with the constants its q-norm needs (precomputed: a division is
+  /// as costly as the rest of a power).
+  struct Exponent {
+    Real q = 2, qm1 = 1, invqm1 = -0.5;  ///< q, q - 1, 1/q - 1
+    bool maxNorm = false;                ///< q = infinity (eps = 2)
+  };
+
  private:
   Real q1_ = 2, q2_ = 2;  ///< dual exponents 2/(2-eps), infinity for eps = 2
+  Exponent exp1_, exp2_;
+  /// Per level of supportBound (xy, then with z): which norm bounds the q-norm (1: 1-norm
+  /// and K times the 2-norm, 2: 2-norm, 4: 4-norm) and K = 2^(1/q - 1/2) >= 1.
+  int bound1_ = 2, bound2_ = 2;
+  Real boundK1_ = 1, boundK2_ = 1;
   Real volume_ = 0, rMax_ = 0;
   Vector3r unitInertia_ = Vector3r::Zero();
 };

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "sudodem/IGeom.hpp"
@@ -29,6 +30,11 @@ struct Contact {
   const PhysFunctor* ip2 = nullptr;
   const LawFunctor* law = nullptr;
   bool ip2Swapped = false;  ///< the Ip2 functor takes the materials in the other order
+  /// Scratch of the geometry functor for a pair that does not touch, kept across steps (the
+  /// kernel never reads or resets it): the superquadric functors keep a separating
+  /// direction there, quantised, and re-check it exactly the next step, which is cheaper
+  /// than a new search. It sits in padding: the record stays one cache line.
+  std::int16_t narrowPhaseHint[3] = {0, 0, 0};
 
   long long iterMadeReal = -1;
 
