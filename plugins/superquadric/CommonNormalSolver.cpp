@@ -134,21 +134,29 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
   return Outcome::Stalled;
 }
 
-/// Derivative-free last resort: a shrinking pattern search on the sphere (8 tangent
+/// Derivative-free last resort: a shrinking pattern search on the sphere (16 tangent
 /// directions, step 0.05 rad down to 1e-12 rad). Slow but it cannot stall on the nearly
 /// flat faces or sharp edges of extreme exponents.
 Outcome patternSearch(const Pair& P, Eval& cur) {
-  // Compass search with step expansion on success (it follows narrow curved valleys).
-  static constexpr Real kC[8] = {1,  0.7071067811865476,  0, -0.7071067811865476,
-                                 -1, -0.7071067811865476, 0, 0.7071067811865476};
+  // Compass search with step expansion on success (it follows narrow curved valleys; 16
+  // directions, as valleys along the rounded edges of box-like bodies are narrow).
+  static const std::array<std::pair<Real, Real>, 16> kDir = [] {
+    std::array<std::pair<Real, Real>, 16> d;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const Real a = 2 * 3.14159265358979323846 * static_cast<Real>(k) / 16;
+      d[k] = {std::cos(a), std::sin(a)};
+    }
+    return d;
+  }();
   Eval e;
   Real step = 0.05;
-  for (int evals = 0; step > 1e-12 && evals < 20000;) {
+  for (int evals = 0; step > 1e-12 && evals < 40000;) {
     Vector3r t1, t2;
     tangentBasis(cur.c, t1, t2);
     bool moved = false;
-    for (int k = 0; k < 8; ++k, ++evals) {
-      const Vector3r cn = (cur.c + step * (kC[k] * t1 + kC[(k + 6) % 8] * t2)).normalized();
+    for (const auto& [ca, sa] : kDir) {
+      ++evals;
+      const Vector3r cn = (cur.c + step * (ca * t1 + sa * t2)).normalized();
       P.evaluate(cn, e, false);
       if (e.f < 0) {
         cur = e;
@@ -163,6 +171,83 @@ Outcome patternSearch(const Pair& P, Eval& cur) {
     step = moved ? std::min(2 * step, 0.05) : 0.5 * step;
   }
   return Outcome::Converged;
+}
+
+/// The 26 directions of a cube's faces (the first 6), edges and corners.
+const std::array<Vector3r, 26>& latticeDirections() {
+  static const std::array<Vector3r, 26> dirs = [] {
+    std::array<Vector3r, 26> d;
+    std::size_t n = 0;
+    for (int k = 0; k < 3; ++k) {
+      d[n++] = Vector3r::Unit(k);
+      d[n++] = -Vector3r::Unit(k);
+    }
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k)
+          if (std::abs(i) + std::abs(j) + std::abs(k) > 1) d[n++] = Vector3r(i, j, k).normalized();
+    return d;
+  }();
+  return dirs;
+}
+
+/// Box-like: both exponents below 0.5, so the faces are nearly flat and each pair of faces
+/// makes a separate local minimum of f. (Not pointed shapes: for two tips touching along
+/// an axis the symmetric normal is the physical one, though tilting it over an edge of
+/// the tip gives a slightly smaller projection.)
+bool isBlocky(const ConvexBody& b) {
+  return b.shape != nullptr && !b.shape->isSphere && std::max(b.shape->eps1, b.shape->eps2) < 0.5;
+}
+
+/// For a new contact with a box-like body: f has a local minimum near each face normal
+/// (and near edge directions), and Newton from the centre line reaches the nearest one,
+/// which may be deeper than another. f along the face normals of both bodies (for box-like
+/// ones also their edge and corner directions) shows where a shallower one may be; Newton from
+/// the two lowest such directions (the pattern search where it stalls), and the smallest
+/// minimum wins (the bodies are known to overlap). Returns false
+/// if a direction separates the bodies (then `best` is that evaluation).
+bool keepShallowestMinimum(const Pair& P, Eval& best, Real angleTol, int maxIter, int& iterations) {
+  const Real tol = 1e-12 * P.scale;
+  std::array<Eval, 2> lowest;
+  lowest[0].f = lowest[1].f = std::numeric_limits<Real>::infinity();
+  Eval e;
+  if (!isBlocky(P.A) && !isBlocky(P.B)) return true;
+  for (const ConvexBody* body : {&P.A, &P.B}) {
+    const std::size_t count = isBlocky(*body) ? 26 : 6;
+    if (body->shape == nullptr) continue;  // a sphere has no preferred directions
+    for (std::size_t k = 0; k < count; ++k) {
+      P.evaluate(body->R * latticeDirections()[k], e, false);
+      if (e.f < 0) {
+        best = e;
+        return false;
+      }
+      if (e.f < lowest[1].f) {
+        lowest[1] = e;
+        if (lowest[1].f < lowest[0].f) std::swap(lowest[0], lowest[1]);
+      }
+    }
+  }
+  for (Eval& start : lowest) {
+    if (!(start.f < best.f - tol)) break;
+    Eval cur = start;
+    P.evaluate(cur.c, cur, true);
+    const Outcome o = newton(P, cur, angleTol, maxIter, iterations);
+    if (o == Outcome::Separated) {
+      best = cur;
+      return false;
+    }
+    if (o != Outcome::Converged) {
+      // Stalled on a kink: the derivative-free search from the better point.
+      if (cur.f > start.f) cur = start;
+      if (patternSearch(P, cur) == Outcome::Separated) {
+        best = cur;
+        return false;
+      }
+    }
+    // The bodies overlap, so every value of f bounds the depth from above: lower is better.
+    if (cur.f < best.f - tol) best = cur;
+  }
+  return true;
 }
 
 }  // namespace
@@ -207,6 +292,8 @@ CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const Convex
     if (o == Outcome::Separated) return finish(cur, false);
     if (o == Outcome::Converged && P.certified(cur)) {
       r.stage = attempt;
+      if (!warm && checkOtherMinima && !keepShallowestMinimum(P, cur, angleTolerance, maxIterations, r.iterations))
+        return finish(cur, false);
       return finish(cur, true);
     }
   }
@@ -238,15 +325,7 @@ CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const Convex
   (void)overlap;  // undecided after the cap: treated as overlapping (no separating direction found)
 
   // 4. The bodies overlap: the smallest overlap over 26 directions, refined by Newton.
-  static const std::array<Vector3r, 26> dirs = [] {
-    std::array<Vector3r, 26> d;
-    std::size_t n = 0;
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k)
-          if (i != 0 || j != 0 || k != 0) d[n++] = Vector3r(i, j, k).normalized();
-    return d;
-  }();
+  const auto& dirs = latticeDirections();
   Eval best;
   best.f = std::numeric_limits<Real>::infinity();
   for (const auto& dl : dirs) {
@@ -258,10 +337,13 @@ CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const Convex
   const Outcome o = newton(P, cur, angleTolerance, 4 * maxIterations, r.iterations);
   if (o == Outcome::Separated) return finish(cur, false);
   r.stage = 2;
-  if (o == Outcome::Converged) return finish(cur, true);
-  r.stage = 3;
-  if (cur.f > best.f) cur = best;
-  if (patternSearch(P, cur) == Outcome::Separated) return finish(cur, false);
+  if (o != Outcome::Converged) {
+    r.stage = 3;
+    if (cur.f > best.f) cur = best;
+    if (patternSearch(P, cur) == Outcome::Separated) return finish(cur, false);
+  }
+  if (!warm && checkOtherMinima && !keepShallowestMinimum(P, cur, angleTolerance, maxIterations, r.iterations))
+    return finish(cur, false);
   return finish(cur, true);
 }
 

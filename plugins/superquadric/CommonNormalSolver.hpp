@@ -38,6 +38,11 @@ class CommonNormalSolver {
   Real angleTolerance = 1e-10;  ///< stop when the Newton step is below this [rad]
   int maxIterations = 50;       ///< per Newton attempt
   int gilbertIterations = 200;
+  /// A new contact (no warm start) compares its minimum with f along the bodies' face
+  /// (and, below eps 0.5, edge and corner) directions and restarts from lower ones: f has
+  /// several local minima for elongated or blocky bodies and the penetration depth is the
+  /// smallest. A warm-started contact follows its own minimum continuously.
+  bool checkOtherMinima = true;
 
   /// Whether the unit direction c (from A towards B) separates the bodies, proved with the
   /// pow-free upper bounds of both support functions (no false positives; misses

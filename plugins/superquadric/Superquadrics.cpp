@@ -223,9 +223,10 @@ Real Superquadrics::supportBound(const Vector3r& n) const {
 
 Real Superquadrics::insideFunction(const Vector3r& x) const {
   if (isSphere) return x.squaredNorm() / (rx * rx);
+  // Called by the overlap certificate of every contact search: the fast powers.
   const Real e1 = 2 / eps1, e2 = 2 / eps2;
-  const Real xy = std::pow(std::abs(x[0] / rx), e1) + std::pow(std::abs(x[1] / ry), e1);
-  return std::pow(xy, eps1 / eps2) + std::pow(std::abs(x[2] / rz), e2);
+  const Real xy = fastmath::pow(std::abs(x[0] / rx), e1) + fastmath::pow(std::abs(x[1] / ry), e1);
+  return fastmath::pow(xy, eps1 / eps2) + fastmath::pow(std::abs(x[2] / rz), e2);
 }
 
 Vector3r Superquadrics::surfacePoint(Real phi1, Real phi2) const {

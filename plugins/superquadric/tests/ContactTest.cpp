@@ -198,6 +198,45 @@ TEST(CommonNormal, NeitherMissesNorInventsContacts) {
   EXPECT_LE(deeperLocal, std::max(1, touching / 20));
 }
 
+TEST(CommonNormal, BlockyPairsFindTheShallowestCommonNormal) {
+  // Exponents below 0.3 make nearly flat faces: f has a local minimum near every face
+  // normal, and a search from the centre line alone can settle on a deeper one (the depth
+  // then overstates the overlap, by 16 % in one case; here by 0.45 % and 2 % in 2 of 118
+  // pairs before the check of other minima). A new contact must find the smallest overlap:
+  // the brute-force minimum to 1e-3 of it (where Newton stalls on the near-kinks of these
+  // exponents the derivative-free search ends within a few 1e-4; another local minimum
+  // differs by more) plus the brute force's resolution (1e-7 of sizes ~1).
+  const CommonNormalSolver solver;
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> ue(0.1, 0.3), ur(0.2, 1), un(-1, 1), uf(0.75, 1.0);
+  int touching = 0, deeper = 0;
+  const int pairs = kRandomPairs / 2;
+  for (int trial = 0; trial < pairs; ++trial) {
+    const auto s1 = make(1, ur(rng), ur(rng), ue(rng), ue(rng));
+    const auto s2 = make(ur(rng), 1, ur(rng), ue(rng), ue(rng));
+    const Quaternionr q1 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
+    const Quaternionr q2 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
+    const Vector3r u = Vector3r(un(rng), un(rng), un(rng)).normalized();
+    auto A = ConvexBody::superquadric(s1, Vector3r::Zero(), q1);
+    auto B = ConvexBody::superquadric(s2, Vector3r::Zero(), q2);
+    Real ha, hb;
+    A.support(u, ha, nullptr);
+    B.support(-u, hb, nullptr);
+    B.pos = uf(rng) * (ha + hb) * u;
+    const double brute = bruteMinOverlap(A, B);
+    if (brute < 1e-7) continue;  // separated or within the brute force's resolution
+    const auto r = solver.solve(A, B, B.pos, false);
+    ++touching;
+    SCOPED_TRACE(testing::Message() << "trial " << trial << " brute " << brute << " depth " << r.depth << " stage "
+                                    << r.stage << " fallback " << r.fallback);
+    EXPECT_TRUE(r.touching);
+    EXPECT_LE(r.depth, brute * (1 + 1e-3) + 1e-7);
+    if (r.depth > brute * (1 + 1e-3) + 1e-7) ++deeper;
+  }
+  std::printf("blocky pairs: %d touching, %d deeper local minima\n", touching, deeper);
+  EXPECT_GT(touching, pairs / 2);
+}
+
 TEST(CommonNormal, WarmStartedContactCost) {
   // Two bodies in contact; B turns by 1e-4 rad per step and moves around A, staying in
   // contact, and each step's search starts from the previous normal. Reports the mean cost.
