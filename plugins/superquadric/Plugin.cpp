@@ -6,6 +6,7 @@
 #include "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.hpp"
 #include "Ig2_Wall_Superquadrics_SuperquadricsGeom.hpp"
 #include "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys.hpp"
+#include "Law2_ScGeom_SuperquadricsPhys_SuperquadricsLaw.hpp"
 #include "Superquadrics.hpp"
 #include "SuperquadricsLaw.hpp"
 #include "SuperquadricsMat.hpp"
@@ -41,6 +42,12 @@ void registerTypes(sudodem::Registrar& reg) {
       "the larger damping ratios.");
   reg.lawFunctor<SuperquadricsLaw>("SuperquadricsLaw", "SuperquadricsGeom", "SuperquadricsPhys",
                                    "Linear spring-dashpot-Coulomb law of SudoDEM for non-spherical particles.");
+  // Sphere-Sphere and Wall-Sphere pairs give dem-basic's ScGeom; with SuperquadricsMat they
+  // need the same law (ScGeom is dispatched by name: this plugin does not depend on it).
+  reg.lawFunctor<Law2_ScGeom_SuperquadricsPhys_SuperquadricsLaw>(
+      "Law2_ScGeom_SuperquadricsPhys_SuperquadricsLaw", "ScGeom", "SuperquadricsPhys",
+      "SuperquadricsLaw for spheres with SuperquadricsMat (Sphere-Sphere and Wall-Sphere contacts, ScGeom): the "
+      "same forces from the same parameters.");
 }
 
 }  // namespace

@@ -13,6 +13,9 @@ class SuperquadricsPhys : public IPhys {
   Real tangensOfFrictionAngle = std::numeric_limits<Real>::quiet_NaN();
   Real betan = 0;  ///< normal viscous damping, fraction of critical
   Real betas = 0;  ///< tangential viscous damping, fraction of critical
+  /// Contacts with a sphere's ScGeom only: last step's normal, to turn the shear force
+  /// with the contact frame (a SuperquadricsGeom keeps its own).
+  Vector3r previousNormal = Vector3r::Zero();
 };
 
 }  // namespace sudodem

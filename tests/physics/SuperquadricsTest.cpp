@@ -5,6 +5,8 @@
 // - a torque-free asymmetric body conserves angular momentum and kinetic energy, and spun
 //   near its intermediate axis flips with the period of the closed-form (Jacobi elliptic)
 //   solution of Euler's equations (Landau & Lifshitz, Mechanics, §37);
+// - spheres with SuperquadricsMat rest on a superellipsoid and on a sphere at the analytic
+//   overlap m g / kn (Sphere-Sphere contacts take the same law through ScGeom);
 // - the seed's example 1 (500 bodies falling into a box): a short run keeps every body in
 //   the box and finite; the full run (label slow) ends at rest.
 
@@ -65,6 +67,44 @@ TEST(SuperquadricsOnWall, TurnedBodyRestsAtAnalyticHeight) {
   EXPECT_LT((b.ori[0].coeffs() - q.coeffs()).norm(), 1e-12);
   EXPECT_NEAR(b.pos[0].x(), 0.3, 1e-12);
   EXPECT_NEAR(b.pos[0].y(), -0.2, 1e-12);
+}
+
+TEST(SuperquadricsMixed, SphereRestsOnSuperellipsoidAndOnSphereAtAnalyticOverlap) {
+  // Spheres with SuperquadricsMat: on a fixed superellipsoid (Ig2_Sphere_Superquadrics,
+  // SuperquadricsLaw) and on a fixed sphere (Ig2_Sphere_Sphere_ScGeom,
+  // Law2_ScGeom_SuperquadricsPhys_SuperquadricsLaw). Both rest at the overlap m g / kn, with
+  // kn the harmonic mean of equal Kn, i.e. Kn.
+  const double r = 0.05, rz = 0.06, g = 9.81;
+  const nlohmann::json sphere = {{"type", "Sphere"}, {"radius", r}};
+  nlohmann::json doc = {
+      {"sudodem", 1},
+      {"dt", 1e-4},
+      {"materials", {{{"type", "SuperquadricsMat"}, {"Kn", kKn}, {"Ks", 0.7 * kKn}, {"density", kRho}}}},
+      {"bodies",
+       {{{"shape", superquadric(0.1, 0.08, rz, 0.8, 1.3)}, {"pos", {0, 0, 0}}, {"fixed", true}},
+        {{"shape", sphere}, {"pos", {0, 0, rz + r}}},
+        {{"shape", sphere}, {"pos", {1, 0, 0}}, {"fixed", true}},
+        {{"shape", sphere}, {"pos", {1, 0, 2 * r}}}}},
+      {"engines", engines(0.5, g)},
+      {"run", {{"iterations", 60000}}}};
+  auto sim = loadScene(doc, "sq-mixed");
+  auto& b = sim->scene.bodies;
+  const double delta = b.mass[1] * g / kKn;
+  b.pos[1].z() -= 1.1 * delta;
+  b.pos[3].z() -= 1.1 * delta;
+  sim->run();
+  // Tolerance 1e-6 of the overlap, as for the body on a wall (the damped oscillation has
+  // decayed far below that); on the axis: no sideways motion (1e-12).
+  EXPECT_NEAR(rz + r - b.pos[1].z(), delta, 1e-6 * delta);
+  EXPECT_NEAR(2 * r - (b.pos[3].z() - b.pos[2].z()), delta, 1e-6 * delta);
+  EXPECT_LT(b.vel[1].norm(), 1e-9);
+  EXPECT_LT(b.vel[3].norm(), 1e-9);
+  EXPECT_NEAR(b.pos[1].x(), 0, 1e-12);
+  EXPECT_NEAR(b.pos[3].x(), 1, 1e-12);
+  EXPECT_EQ(sim->scene.contacts.size() > 0, true);
+  int real = 0;
+  for (const auto& c : sim->scene.contacts) real += c.isReal() ? 1 : 0;
+  EXPECT_EQ(real, 2);
 }
 
 /// One free body: semi-axes 0.1, 0.06, 0.03 (I_x < I_y < I_z), no gravity, no contacts.

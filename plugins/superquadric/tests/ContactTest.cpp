@@ -5,14 +5,15 @@
 // - random pairs (eps in [0.1, 2], aspect ratio up to 5, random orientations, near touching):
 //   touching exactly when a dense direction search finds no separating direction, and the
 //   depth equals the brute-force minimum overlap;
-// - the cost of a warm-started contact (printed; the target is 1 microsecond).
+// - the CPU cost of a warm-started and of a cold contact search (printed; the target is 1
+//   microsecond for a warm one).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <numbers>
 #include <random>
 
@@ -269,24 +270,36 @@ TEST(CommonNormal, WarmStartedContactCost) {
     states.push_back(B);
     cold.push_back(solver.solve(A, B, B.pos, false).touching ? 1 : 0);
   }
-  Vector3r n = solver.solve(A, states[0], states[0].pos, false).normal;
+  Vector3r n = solver.solve(A, states[0], states[0].pos, false).normal, nOld = n;
   long long iterations = 0, evaluations = 0;
   int disagree = 0, touching = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  // CPU time of the process (the test machine is shared: wall time would count others).
+  const std::clock_t t0 = std::clock();
   for (int k = 1; k < kSteps; ++k) {
-    const auto r = solver.solve(A, states[static_cast<std::size_t>(k)], n, true);
+    // The functors' warm start: the normal turned once more by its last step's rotation.
+    const Vector3r p = n + nOld.cross(n).cross(n);
+    const auto r = solver.solve(A, states[static_cast<std::size_t>(k)], p.normalized(), true);
     if (r.touching != (cold[static_cast<std::size_t>(k)] != 0)) ++disagree;
     touching += r.touching ? 1 : 0;
+    nOld = n;
     n = r.normal;
     iterations += r.iterations;
     evaluations += r.evaluations;
   }
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / (kSteps - 1);
+  const std::clock_t t1 = std::clock();
+  long long coldEvaluations = 0;
+  for (int k = 1; k < kSteps; ++k) {
+    const auto& B = states[static_cast<std::size_t>(k)];
+    coldEvaluations += solver.solve(A, B, B.pos, false).evaluations;
+  }
+  const std::clock_t t2 = std::clock();
+  const double us = 1e6 * static_cast<double>(t1 - t0) / CLOCKS_PER_SEC / (kSteps - 1);
+  const double coldUs = 1e6 * static_cast<double>(t2 - t1) / CLOCKS_PER_SEC / (kSteps - 1);
   std::printf(
-      "warm-started contact: %.3f us, %.2f Newton iterations, %.2f support-pair evaluations (%d of %d touching)\n", us,
-      static_cast<double>(iterations) / (kSteps - 1), static_cast<double>(evaluations) / (kSteps - 1), touching,
-      kSteps - 1);
+      "warm-started contact: %.3f us CPU, %.2f Newton iterations, %.2f support-pair evaluations (%d of %d "
+      "touching); cold (from the centre line): %.3f us, %.2f evaluations\n",
+      us, static_cast<double>(iterations) / (kSteps - 1), static_cast<double>(evaluations) / (kSteps - 1), touching,
+      kSteps - 1, coldUs, static_cast<double>(coldEvaluations) / (kSteps - 1));
   EXPECT_EQ(disagree, 0);  // warm and cold searches agree on every state
   EXPECT_EQ(touching, kSteps - 1);
   // Converged: the chord between the support points is parallel to the normal (1e-9 rad).
@@ -296,6 +309,7 @@ TEST(CommonNormal, WarmStartedContactCost) {
   // The cost is measured, not asserted (sanitized or loaded builds are many times slower):
   // it is printed and recorded as a test property.
   RecordProperty("microseconds_per_contact", std::to_string(us));
+  RecordProperty("microseconds_per_cold_contact", std::to_string(coldUs));
 }
 
 TEST(CommonNormal, SphereAgainstSuperquadricIsExact) {
