@@ -228,6 +228,9 @@ json CheckpointFile::capture(const Simulation& sim) {
   json contacts = json::array();
   for (const Contact& c : s.contacts) {
     json cj = {{"id1", c.id1}, {"id2", c.id2}, {"resolved", c.ig2 != nullptr}, {"iterMadeReal", c.iterMadeReal}};
+    // The geometry functor's scratch decides whether it searches next step, so it is state.
+    if (c.narrowPhaseHint[0] != 0 || c.narrowPhaseHint[1] != 0 || c.narrowPhaseHint[2] != 0)
+      cj["hint"] = {c.narrowPhaseHint[0], c.narrowPhaseHint[1], c.narrowPhaseHint[2]};
     if (c.geom) {
       json g = json::object();
       c.geom->saveState(g);
@@ -328,6 +331,11 @@ void CheckpointFile::restoreContacts(const json& ckpt, Simulation& sim, Diagnost
       c.id1 = id1;
       c.id2 = id2;
       c.iterMadeReal = cj.at("iterMadeReal").get<long long>();
+      if (cj.contains("hint")) {
+        const auto& h = cj.at("hint");
+        if (!h.is_array() || h.size() != 3) throw std::runtime_error(which + ": 'hint' is not three integers");
+        for (std::size_t k3 = 0; k3 < 3; ++k3) c.narrowPhaseHint[k3] = h.at(k3).get<std::int16_t>();
+      }
       if (!cj.at("resolved").get<bool>()) continue;
       if (!sim.dispatcher.resolve(scene, c) || c.id1 != id1) {
         throw std::runtime_error(
