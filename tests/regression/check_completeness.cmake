@@ -16,6 +16,11 @@ execute_process(COMMAND ${RUN} ${path_args} --list RESULT_VARIABLE rc OUTPUT_VAR
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sudodem-run --list failed (${rc}): ${err}")
 endif()
+# A description with an unbalanced "[" or a ";" would merge list elements (CMake's list
+# syntax), hiding every type after it; the check only needs the first two columns.
+string(REPLACE "[" "(" out "${out}")
+string(REPLACE "]" ")" out "${out}")
+string(REPLACE ";" "," out "${out}")
 string(REPLACE "\n" ";" lines "${out}")
 set(types "")
 foreach(line IN LISTS lines)
