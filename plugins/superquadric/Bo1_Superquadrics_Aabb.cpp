@@ -12,8 +12,7 @@ void Bo1_Superquadrics_Aabb::go(Scene& scene, BodyId id) const {
   const Matrix3r R = b.ori[i].toRotationMatrix();
   // Row k of R is R^T e_k: the global axis in local coordinates. The shape is centrally
   // symmetric, so the box is centred on the body.
-  Vector3r h;
-  for (int k = 0; k < 3; ++k) h[k] = s.supportValue(R.row(k).transpose());
+  const Vector3r h = s.supportValues(R);
   b.aabbMin[i] = b.pos[i] - h;
   b.aabbMax[i] = b.pos[i] + h;
 }

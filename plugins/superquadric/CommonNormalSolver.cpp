@@ -30,8 +30,7 @@ struct Pair {
   void evaluate(const Vector3r& c, Eval& e, bool wantH) const {
     Real h1, h2;
     e.c = c;
-    e.p1 = A.support(c, h1, wantH ? &e.J1 : nullptr);
-    e.p2 = B.support(-c, h2, wantH ? &e.J2 : nullptr);
+    ConvexBody::supportPair(A, c, h1, e.p1, wantH ? &e.J1 : nullptr, B, -c, h2, e.p2, wantH ? &e.J2 : nullptr);
     e.f = h1 + h2;
     e.hasH = wantH;
     ++evaluations;
@@ -54,11 +53,16 @@ inline void tangentBasis(const Vector3r& c, Vector3r& t1, Vector3r& t2) {
 }
 
 /// Newton on the sphere from `cur` (evaluated with its Hessian). Returns the outcome; on
-/// Separated, `cur` is the evaluation with f < 0.
-Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterations) {
+/// Separated, `cur` is the evaluation with f < 0. `following`: the search continues last
+/// step's contact, whose accuracy is angleTol (see the final step below).
+Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterations, bool following = false) {
   const Real s = P.scale;
-  // A Newton step shorter than this leaves an error of order its square, below angleTol.
-  const Real finalStep = 0.1 * std::sqrt(angleTol);
+  // The last Newton step is taken without a new evaluation when it is this short. A step
+  // leaves an error of order its square: following a contact, about angleTol; otherwise
+  // 1 % of it, with the support points' own second-order error at rounding level (the
+  // depth of a new contact is then exact to rounding).
+  const Real finalStep = following ? std::sqrt(angleTol) : 0.1 * std::sqrt(angleTol);
+  const Real pointTol = following ? angleTol : 1e-12;
   for (int it = 0; it < maxIter; ++it) {
     ++iterations;
     if (!cur.hasH) P.evaluate(cur.c, cur, true);
@@ -91,16 +95,18 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
     }
     if (mu == 0 && len < finalStep) {
       // Within the quadratic-convergence region: take the last Newton step without a new
-      // evaluation, moving the support points along their derivatives, if they move so
-      // little that the neglected second-order term is below rounding.
+      // evaluation, moving the support points along their derivatives, if the neglected
+      // second-order term (their movement times the turn) is below pointTol of the size.
       const Vector3r cn = (cur.c + x1 * t1 + x2 * t2).normalized();
       const Vector3r dc = cn - cur.c;
       const Vector3r d1 = cur.J1 * dc, d2 = cur.J2 * dc;
-      if (d1.norm() + d2.norm() < 1e-6 * s) {
+      if ((d1.norm() + d2.norm()) * len < pointTol * s) {
         cur.p1 += d1;
         cur.p2 -= d2;
         cur.c = cn;
-        cur.f = cn.dot(cur.p1 - cur.p2);
+        // f by its quadratic model on the sphere (mu = 0: the true Riemannian Hessian), whose
+        // error is third order in the step; the linearised points would leave a second-order one.
+        cur.f += g1 * x1 + g2 * x2 + 0.5 * (a * x1 * x1 + 2 * b * x1 * x2 + d * x2 * x2);
         return cur.f < 0 ? Outcome::Separated : Outcome::Converged;
       }
     }
@@ -199,6 +205,12 @@ bool isBlocky(const ConvexBody& b) {
   return b.shape != nullptr && !b.shape->isSphere && std::max(b.shape->eps1, b.shape->eps2) < 0.5;
 }
 
+/// No exponent below 0.5: f has no near-kinks (the support point of a flat face or a sharp
+/// edge jumps across it), so a short Newton step is a reliable sign of convergence.
+bool isSmooth(const ConvexBody& b) {
+  return b.shape == nullptr || b.shape->isSphere || std::min(b.shape->eps1, b.shape->eps2) >= 0.5;
+}
+
 /// For a new contact with a box-like body: f has a local minimum near each face normal
 /// (and near edge directions), and Newton from the centre line reaches the nearest one,
 /// which may be deeper than another. f along the face normals of both bodies (for box-like
@@ -288,7 +300,8 @@ CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const Convex
     Eval cur;
     P.evaluate(c0, cur, warm || attempt > 0);
     if (cur.f < 0) return finish(cur, false);
-    const Outcome o = newton(P, cur, angleTolerance, maxIterations, r.iterations);
+    const Outcome o =
+        newton(P, cur, angleTolerance, maxIterations, r.iterations, warm && attempt == 0 && isSmooth(A) && isSmooth(B));
     if (o == Outcome::Separated) return finish(cur, false);
     if (o == Outcome::Converged && P.certified(cur)) {
       r.stage = attempt;

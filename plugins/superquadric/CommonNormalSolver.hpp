@@ -52,7 +52,7 @@ class CommonNormalSolver {
   }
   /// The exact test: f(c) < 0 (one support-pair evaluation, no derivatives).
   static bool separatedAlong(const ConvexBody& A, const ConvexBody& B, const Vector3r& c) {
-    return A.supportRelative(c) + B.supportRelative(-c) < c.dot(B.pos - A.pos);
+    return ConvexBody::supportRelativeSum(A, c, B, -c) < c.dot(B.pos - A.pos);
   }
 
   /// guess: initial direction (unit); warm: the guess comes from the previous step (the

@@ -47,6 +47,37 @@ struct ConvexBody {
     if (J) *J = R * Jl * R.transpose();
     return pos + R * sl;
   }
+  /// support() of two bodies at once (A in cA, B in cB), with the same results as two
+  /// calls; two superquadrics are evaluated together (Superquadrics::supportPointPair).
+  static void supportPair(const ConvexBody& A, const Vector3r& cA, Real& hA, Vector3r& pA, Matrix3r* JA,
+                          const ConvexBody& B, const Vector3r& cB, Real& hB, Vector3r& pB, Matrix3r* JB) {
+    if (A.shape == nullptr || B.shape == nullptr) {
+      pA = A.support(cA, hA, JA);
+      pB = B.support(cB, hB, JB);
+      return;
+    }
+    const Vector3r nA = A.R.transpose() * cA, nB = B.R.transpose() * cB;
+    Real hlA, hlB;
+    Vector3r slA, slB;
+    Matrix3r JlA, JlB;
+    Superquadrics::supportPointPair(*A.shape, nA, hlA, slA, JA ? &JlA : nullptr, *B.shape, nB, hlB, slB,
+                                    JB ? &JlB : nullptr);
+    hA = cA.dot(A.pos) + hlA;
+    hB = cB.dot(B.pos) + hlB;
+    if (JA) *JA = A.R * JlA * A.R.transpose();
+    if (JB) *JB = B.R * JlB * B.R.transpose();
+    pA = A.pos + A.R * slA;
+    pB = B.pos + B.R * slB;
+  }
+  /// supportRelative(cA) of A plus supportRelative(cB) of B, evaluated together.
+  static Real supportRelativeSum(const ConvexBody& A, const Vector3r& cA, const ConvexBody& B, const Vector3r& cB) {
+    if (A.shape == nullptr || B.shape == nullptr) return A.supportRelative(cA) + B.supportRelative(cB);
+    Real hA, hB;
+    Vector3r pA, pB;
+    Superquadrics::supportPointPair(*A.shape, A.R.transpose() * cA, hA, pA, nullptr, *B.shape, B.R.transpose() * cB, hB,
+                                    pB, nullptr);
+    return hA + hB;
+  }
   /// An upper bound of h(c) - c . pos for the unit global direction c, without real powers
   /// (Superquadrics::supportBound); exact for a sphere.
   Real supportBoundRelative(const Vector3r& c) const {

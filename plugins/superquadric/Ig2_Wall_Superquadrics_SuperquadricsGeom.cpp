@@ -25,8 +25,12 @@ bool Ig2_Wall_Superquadrics_SuperquadricsGeom::go(const Scene& scene, Contact& c
   n[ax] = side;
   // Deepest point: the support point in -n.
   const Matrix3r R = b.ori[ip].toRotationMatrix();
+  const Vector3r nl = -(R.transpose() * n);
+  // The power-free upper bound of the support function first: most pairs of a wall and a
+  // body within its bounding radius of it do not touch.
+  if (!(s.supportBound(nl) > side * offset)) return false;
   Real h;
-  const Vector3r pl = s.supportPoint(-(R.transpose() * n), h);
+  const Vector3r pl = s.supportPoint(nl, h);
   const Vector3r p2 = b.pos[ip] + R * pl;
   const Real depth = side * (b.pos[iw][ax] - p2[ax]);  // = h - side * offset
   if (!(depth > 0)) return false;

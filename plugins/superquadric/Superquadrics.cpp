@@ -24,51 +24,69 @@ struct Norm2 {
 /// ||(m0, m1)||_q = (|m0|^q + |m1|^q)^(1/q), evaluated relative to the larger component so
 /// that large q neither overflows nor underflows. Gradient g_i = sgn(m_i) (|m_i|/v)^(q-1);
 /// Hessian H_ij = (q-1)/v [ (|m_i|/v)^(q-2) delta_ij - g_i g_j ].
-inline void qnorm2(Real m0, Real m1, const Superquadrics::Exponent& e, bool wantHessian, Norm2& o) {
-  const Real a0 = std::abs(m0), a1 = std::abs(m1);
-  const bool first = a0 >= a1;
-  const Real M = first ? a0 : a1, small = first ? a1 : a0;
-  o = Norm2{};
-  if (!(M > 0)) return;
-  if (e.maxNorm) {
-    // eps = 2: the max norm; on a tie the support point is the middle of the edge.
-    o.v = M;
-    const bool t0 = a0 == M, t1 = a1 == M;
-    const Real w = (t0 && t1) ? 0.5 : 1.0;
-    o.g0 = t0 ? std::copysign(w, m0) : 0.0;
-    o.g1 = t1 ? std::copysign(w, m1) : 0.0;
-    return;
+///
+/// N independent q-norms ("lanes") at once, stage by stage: a q-norm is a chain of four
+/// dependent table-driven log/exp evaluations, and the contact search needs the support
+/// functions of both bodies at the same direction. Written lane by lane within each stage,
+/// the chains of the two bodies are adjacent in the instruction stream and the processor
+/// overlaps their latencies. Each lane computes exactly what the one-lane call computes.
+template <int N>
+inline void qnorm2Lanes(const Real* m0, const Real* m1, const Superquadrics::Exponent* const* e, bool wantHessian,
+                        Norm2* o) {
+  Real M[N], r[N], t[N], S[N], k[N], lr[N], ls[N];
+  bool first[N], powers[N];
+  for (int l = 0; l < N; ++l) {
+    const Real a0 = std::abs(m0[l]), a1 = std::abs(m1[l]);
+    first[l] = a0 >= a1;
+    M[l] = first[l] ? a0 : a1;
+    const Real small = first[l] ? a1 : a0;
+    o[l] = Norm2{};
+    r[l] = M[l] > 0 ? small / M[l] : 0.0;
+    // With r = small / M: S = 1 + r^q in [1, 2], v = M S^(1/q), and the gradient components
+    // are S^(1/q - 1) (larger) and r^(q-1) S^(1/q - 1) (smaller).
+    powers[l] = M[l] > 0 && !e[l]->maxNorm && e[l]->q != 2;
   }
-  // With r = small / M: S = 1 + r^q in [1, 2], v = M S^(1/q), and the gradient components
-  // are S^(1/q - 1) (larger) and r^(q-1) S^(1/q - 1) (smaller).
-  const Real r = small / M;
-  Real t, S, k;
-  if (e.q == 2) {
-    t = r;
-    S = 1 + r * r;
-    k = 1 / std::sqrt(S);
-  } else {
-    t = r > 0 ? fastmath::exp(e.qm1 * fastmath::log(r)) : 0.0;
-    S = 1 + r * t;
-    k = fastmath::exp(e.invqm1 * fastmath::log(S));
-  }
-  const Real u = k * S;
-  o.v = M * u;
-  const Real Gbig = k, Gsmall = t * k;
-  const Real r0 = first ? 1.0 : r, r1 = first ? r : 1.0;
-  const Real G0 = first ? Gbig : Gsmall, G1 = first ? Gsmall : Gbig;
-  o.g0 = std::copysign(G0, m0);
-  o.g1 = std::copysign(G1, m1);
-  if (wantHessian) {
-    // (|m_i|/v)^(q-2) = G_i u / r_i; for a vanishing component the power itself, bounded
-    // (it is infinite at r = 0 when q < 2: the support point moves infinitely fast there).
-    auto d = [&e, u](Real ri, Real G) {
-      return ri > 1e-8 ? G * u / ri : fastmath::pow(std::max(ri, 1e-12) / u, e.q - 2);
-    };
-    const Real c = e.qm1 / o.v;
-    o.h00 = c * (d(r0, G0) - G0 * G0);
-    o.h11 = c * (d(r1, G1) - G1 * G1);
-    o.h01 = -c * o.g0 * o.g1;
+  for (int l = 0; l < N; ++l) lr[l] = powers[l] && r[l] > 0 ? fastmath::log(r[l]) : 0.0;
+  for (int l = 0; l < N; ++l) t[l] = powers[l] && r[l] > 0 ? fastmath::exp(e[l]->qm1 * lr[l]) : 0.0;
+  for (int l = 0; l < N; ++l) S[l] = 1 + r[l] * t[l];
+  for (int l = 0; l < N; ++l) ls[l] = powers[l] ? fastmath::log(S[l]) : 0.0;
+  for (int l = 0; l < N; ++l) k[l] = powers[l] ? fastmath::exp(e[l]->invqm1 * ls[l]) : 0.0;
+  for (int l = 0; l < N; ++l) {
+    if (!(M[l] > 0)) continue;
+    if (e[l]->maxNorm) {
+      // eps = 2: the max norm; on a tie the support point is the middle of the edge.
+      const Real a0 = std::abs(m0[l]), a1 = std::abs(m1[l]);
+      o[l].v = M[l];
+      const bool t0 = a0 == M[l], t1 = a1 == M[l];
+      const Real w = (t0 && t1) ? 0.5 : 1.0;
+      o[l].g0 = t0 ? std::copysign(w, m0[l]) : 0.0;
+      o[l].g1 = t1 ? std::copysign(w, m1[l]) : 0.0;
+      continue;
+    }
+    if (!powers[l]) {  // q = 2
+      t[l] = r[l];
+      S[l] = 1 + r[l] * r[l];
+      k[l] = 1 / std::sqrt(S[l]);
+    }
+    const Real u = k[l] * S[l];
+    o[l].v = M[l] * u;
+    const Real Gbig = k[l], Gsmall = t[l] * k[l];
+    const Real r0 = first[l] ? 1.0 : r[l], r1 = first[l] ? r[l] : 1.0;
+    const Real G0 = first[l] ? Gbig : Gsmall, G1 = first[l] ? Gsmall : Gbig;
+    o[l].g0 = std::copysign(G0, m0[l]);
+    o[l].g1 = std::copysign(G1, m1[l]);
+    if (wantHessian) {
+      // (|m_i|/v)^(q-2) = G_i u / r_i; for a vanishing component the power itself, bounded
+      // (it is infinite at r = 0 when q < 2: the support point moves infinitely fast there).
+      const Real q = e[l]->q;
+      auto d = [q, u](Real ri, Real G) {
+        return ri > 1e-8 ? G * u / ri : fastmath::pow(std::max(ri, 1e-12) / u, q - 2);
+      };
+      const Real c = e[l]->qm1 / o[l].v;
+      o[l].h00 = c * (d(r0, G0) - G0 * G0);
+      o[l].h11 = c * (d(r1, G1) - G1 * G1);
+      o[l].h01 = -c * o[l].g0 * o[l].g1;
+    }
   }
 }
 
@@ -176,6 +194,55 @@ Real Superquadrics::supportValue(const Vector3r& n) const {
   return h;
 }
 
+namespace {
+
+/// The support points of N superquadrics (none a sphere) in local directions n[l], with
+/// h[l] and, where J[l] is given, the derivatives: the q-norm lanes of qnorm2Lanes, inner
+/// norms of all lanes first, then the outer ones.
+template <int N>
+void supportLanes(const Superquadrics* const* s, const Vector3r* n, Real* h, Vector3r* p, Matrix3r* const* J) {
+  Real m0[N], m1[N];
+  const Superquadrics::Exponent* ex[N];
+  Norm2 a[N], b[N];
+  bool wantH = false;
+  for (int l = 0; l < N; ++l) wantH = wantH || J[l] != nullptr;
+  for (int l = 0; l < N; ++l) {
+    m0[l] = s[l]->rx * n[l][0];
+    m1[l] = s[l]->ry * n[l][1];
+    ex[l] = &s[l]->innerExponent();
+  }
+  qnorm2Lanes<N>(m0, m1, ex, wantH, a);
+  for (int l = 0; l < N; ++l) {
+    m0[l] = a[l].v;
+    m1[l] = s[l]->rz * n[l][2];
+    ex[l] = &s[l]->outerExponent();
+  }
+  qnorm2Lanes<N>(m0, m1, ex, wantH, b);
+  for (int l = 0; l < N; ++l) {
+    const Real rx = s[l]->rx, ry = s[l]->ry, rz = s[l]->rz;
+    h[l] = b[l].v;
+    const Real gr = b[l].g0;  // dN / d(inner norm)
+    if (J[l] != nullptr) {
+      // Hessian of N(m) = ||(||(m0, m1)||, m2)|| by the chain rule, then J = L H L with
+      // L = diag(rx, ry, rz) (m = L n).
+      const Real H00 = b[l].h00 * a[l].g0 * a[l].g0 + gr * a[l].h00;
+      const Real H01 = b[l].h00 * a[l].g0 * a[l].g1 + gr * a[l].h01;
+      const Real H11 = b[l].h00 * a[l].g1 * a[l].g1 + gr * a[l].h11;
+      const Real H02 = b[l].h01 * a[l].g0, H12 = b[l].h01 * a[l].g1, H22 = b[l].h11;
+      Matrix3r& M = *J[l];
+      M(0, 0) = rx * rx * H00;
+      M(1, 1) = ry * ry * H11;
+      M(2, 2) = rz * rz * H22;
+      M(0, 1) = M(1, 0) = rx * ry * H01;
+      M(0, 2) = M(2, 0) = rx * rz * H02;
+      M(1, 2) = M(2, 1) = ry * rz * H12;
+    }
+    p[l] = Vector3r(rx * gr * a[l].g0, ry * gr * a[l].g1, rz * b[l].g1);
+  }
+}
+
+}  // namespace
+
 Vector3r Superquadrics::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const {
   if (isSphere) {
     const Real len = n.norm();
@@ -188,28 +255,45 @@ Vector3r Superquadrics::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) co
     if (J) *J = (rx / len) * (Matrix3r::Identity() - u * u.transpose());
     return rx * u;
   }
-  const bool wantH = J != nullptr;
-  Norm2 a, b;
-  qnorm2(rx * n[0], ry * n[1], exp1_, wantH, a);
-  qnorm2(a.v, rz * n[2], exp2_, wantH, b);
-  h = b.v;
-  const Real gr = b.g0;  // dN / d(inner norm)
-  if (wantH) {
-    // Hessian of N(m) = ||(||(m0, m1)||, m2)|| by the chain rule, then J = L H L with
-    // L = diag(rx, ry, rz) (m = L n).
-    const Real H00 = b.h00 * a.g0 * a.g0 + gr * a.h00;
-    const Real H01 = b.h00 * a.g0 * a.g1 + gr * a.h01;
-    const Real H11 = b.h00 * a.g1 * a.g1 + gr * a.h11;
-    const Real H02 = b.h01 * a.g0, H12 = b.h01 * a.g1, H22 = b.h11;
-    Matrix3r& M = *J;
-    M(0, 0) = rx * rx * H00;
-    M(1, 1) = ry * ry * H11;
-    M(2, 2) = rz * rz * H22;
-    M(0, 1) = M(1, 0) = rx * ry * H01;
-    M(0, 2) = M(2, 0) = rx * rz * H02;
-    M(1, 2) = M(2, 1) = ry * rz * H12;
+  const Superquadrics* self = this;
+  Vector3r p;
+  supportLanes<1>(&self, &n, &h, &p, &J);
+  return p;
+}
+
+Vector3r Superquadrics::supportValues(const Matrix3r& R) const {
+  Vector3r h;
+  if (isSphere) {
+    for (int k = 0; k < 3; ++k) h[k] = supportValue(R.row(k).transpose());
+    return h;
   }
-  return {rx * gr * a.g0, ry * gr * a.g1, rz * b.g1};
+  const Superquadrics* s[3] = {this, this, this};
+  const Vector3r n[3] = {R.row(0).transpose(), R.row(1).transpose(), R.row(2).transpose()};
+  Real hv[3];
+  Vector3r p[3];
+  Matrix3r* const J[3] = {nullptr, nullptr, nullptr};
+  supportLanes<3>(s, n, hv, p, J);
+  return {hv[0], hv[1], hv[2]};
+}
+
+void Superquadrics::supportPointPair(const Superquadrics& sa, const Vector3r& na, Real& ha, Vector3r& pa, Matrix3r* Ja,
+                                     const Superquadrics& sb, const Vector3r& nb, Real& hb, Vector3r& pb,
+                                     Matrix3r* Jb) {
+  if (sa.isSphere || sb.isSphere) {
+    pa = sa.supportPoint(na, ha, Ja);
+    pb = sb.supportPoint(nb, hb, Jb);
+    return;
+  }
+  const Superquadrics* s[2] = {&sa, &sb};
+  const Vector3r n[2] = {na, nb};
+  Real h[2];
+  Vector3r p[2];
+  Matrix3r* const J[2] = {Ja, Jb};
+  supportLanes<2>(s, n, h, p, J);
+  ha = h[0];
+  hb = h[1];
+  pa = p[0];
+  pb = p[1];
 }
 
 Real Superquadrics::supportBound(const Vector3r& n) const {

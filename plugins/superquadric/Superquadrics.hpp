@@ -35,6 +35,9 @@ class Superquadrics : public Shape {
   /// Support point (local) in direction n; writes h(n) and, when J is given, the 3x3
   /// derivative of the support point with respect to n (symmetric, J n = 0).
   Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J = nullptr) const;
+  /// h(n_k) for the three local directions n_k = rows of R, evaluated together (the
+  /// half-extents of the bounding box of a body turned by R).
+  Vector3r supportValues(const Matrix3r& R) const;
   /// An upper bound of h(n) without real powers (local n, any length): each q-norm of
   /// the support function bounded by the 1-, 2- or 4-norm it cannot exceed, times the norm
   /// equivalence constant 2^(1/q - 1/2) for q < 2. Exact along the local axes, at most
@@ -56,6 +59,14 @@ class Superquadrics : public Shape {
     Real q = 2, qm1 = 1, invqm1 = -0.5;  ///< q, q - 1, 1/q - 1
     bool maxNorm = false;                ///< q = infinity (eps = 2)
   };
+  const Exponent& innerExponent() const { return exp1_; }  ///< of the xy norm (eps1)
+  const Exponent& outerExponent() const { return exp2_; }  ///< of the norm with z (eps2)
+
+  /// supportPoint of two shapes at once (a in direction na, b in nb), with the same results
+  /// as two calls: the contact search needs both, and their chains of powers are
+  /// independent, so evaluated together their latencies overlap.
+  static void supportPointPair(const Superquadrics& a, const Vector3r& na, Real& ha, Vector3r& pa, Matrix3r* Ja,
+                               const Superquadrics& b, const Vector3r& nb, Real& hb, Vector3r& pb, Matrix3r* Jb);
 
  private:
   Real q1_ = 2, q2_ = 2;  ///< dual exponents 2/(2-eps), infinity for eps = 2
