@@ -90,6 +90,12 @@ Schema CompressionEngine::schema() {
          "so the axial strain rate is 2 goalz (SudoDEM)")
       .min(0);
   s.real("max_vel", 1, "largest speed of a servo-controlled wall").min(0, true).units("m/s");
+  s.real("free_wall_step", 0.01,
+         "a wall without contacts (infinite gain) moves towards the specimen at max_vel, but by at most this "
+         "fraction of the smallest particle bounding radius per step; 0: max_vel alone, as SudoDEM, whose free walls "
+         "then jump into the specimen (the seed's max_vel = 10 m/s and dt = 1e-4 s move them 1 mm per step, a "
+         "particle's size)")
+      .min(0);
   s.string("file", "recordData",
            "data file (AxialStrain VolStrain meanStress deviatorStress every savedata_interval steps); a relative "
            "path resolves under the output directory");
@@ -138,6 +144,7 @@ void CompressionEngine::readParams(const Params& p) {
   goaly = p.real("goaly");
   goalz = p.real("goalz");
   max_vel = p.real("max_vel");
+  free_wall_step = p.real("free_wall_step");
   file = p.string("file");
   height0Param = p.real("height0");
   width0Param = p.real("width0");
@@ -235,16 +242,29 @@ void CompressionEngine::moveWall(Scene& scene, int k, Real outward) const {
 void CompressionEngine::servo(Scene& scene, bool withZ) {
   const std::array<Real, 3> goal{goalx, goaly, goalz};
   const Real cap = max_vel * scene.dt;
+  if (!(smallestRadius_ > 0)) smallestRadius_ = smallestParticleRadius(scene);
+  const Real freeCap =
+      free_wall_step > 0 && std::isfinite(smallestRadius_) ? std::min(cap, free_wall_step * smallestRadius_) : cap;
   for (int k = 0; k < (withZ ? 6 : 4); ++k) {
     const auto kk = static_cast<std::size_t>(k);
     if (!activated[kk]) continue;
     const Real err = wallStress_[kk] - goal[kk / 2];
     // Without contacts the gain is infinite: the wall moves at the speed limit (SudoDEM),
     // written so that a zero error stays zero instead of becoming inf * 0.
-    Real u = std::isfinite(gains_[kk]) ? gains_[kk] * err : static_cast<Real>((err > 0) - (err < 0)) * cap;
+    Real u = std::isfinite(gains_[kk]) ? gains_[kk] * err : static_cast<Real>((err > 0) - (err < 0)) * freeCap;
     u = std::clamp(u, -cap, cap);
     moveWall(scene, k, u);
   }
+}
+
+Real CompressionEngine::smallestParticleRadius(const Scene& scene) const {
+  Real r = std::numeric_limits<Real>::infinity();
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    if (box_.indexOf(static_cast<BodyId>(i)) >= 0 || scene.bodies.shape[i] == nullptr) continue;
+    const Real ri = scene.bodies.shape[i]->boundingRadius();
+    if (std::isfinite(ri) && ri > 0) r = std::min(r, ri);
+  }
+  return r;
 }
 
 void CompressionEngine::hydroConsolidation(Scene& scene) {
@@ -294,6 +314,7 @@ void CompressionEngine::run(Scene& scene) {
   if (scene.bodiesVersion != bodiesVersion_) {
     // Bodies were added or removed (e.g. those outside the walls): recount the solids.
     solidVolume_ = solidVolume(scene);
+    smallestRadius_ = 0;
     bodiesVersion_ = scene.bodiesVersion;
   }
   ++runs_;

@@ -52,7 +52,7 @@ class CompressionEngine : public Engine {
   long long iterate_num_max = 100, solve_num_max = 2000, echo_interval = 1000, ramp_interval = 10000, ramp_chunks = 400,
             savedata_interval = 12;
   std::array<bool, 6> activated{true, true, true, true, true, true};
-  Real hydroStrainRate = 0, goalx = 0, goaly = 0, goalz = 0, max_vel = 1;
+  Real hydroStrainRate = 0, goalx = 0, goaly = 0, goalz = 0, max_vel = 1, free_wall_step = 0.01;
   std::string file = "recordData";
   Real height0Param = 0, width0Param = 0, depth0Param = 0;
 
@@ -64,6 +64,8 @@ class CompressionEngine : public Engine {
   void moveWall(Scene& scene, int k, Real outward) const;
   void servo(Scene& scene, bool withZ);
   void hydroConsolidation(Scene& scene);
+  /// Smallest bounding radius of the bodies that are not the six walls (infinite if none).
+  Real smallestParticleRadius(const Scene& scene) const;
   void consolidationStep(Scene& scene);
   void shearStep(Scene& scene);
   void constantVolume(Scene& scene);
@@ -94,6 +96,7 @@ class CompressionEngine : public Engine {
   long long rampNum_ = 0, runs_ = 0;
   bool shearStarted_ = false, consolidated_ = false, targetReached_ = false;
   Real lastUnbalanced_ = 1;
+  Real smallestRadius_ = 0;  ///< of the particles, for free_wall_step (0: not known yet)
 
   // Per-step measurements.
   Vector3r size_ = Vector3r::Zero();    ///< width, depth, height

@@ -224,6 +224,31 @@ TEST(CompressionEngineServo, OverstressedWallsMoveOutByGainTimesErrorCappedByMax
   EXPECT_EQ(s3.bodies.pos[4].x(), 1.0);
 }
 
+TEST(CompressionEngineServo, WallsWithoutContactsApproachByAFractionOfTheSmallestParticle) {
+  // No contacts: infinite gains. SudoDEM moves such a wall by max_vel dt (here 10 m/s x
+  // 1e-4 s = 1 mm, twice the particle radius: it would land deep inside the specimen); by
+  // default a free wall moves by free_wall_step = 1 % of the smallest particle radius.
+  const Real r = 0.5e-3;
+  for (const Real fraction : {0.01, 0.0}) {
+    Scene s;
+    buildBox(s, r, 0);
+    s.contacts.clear();
+    gatherForces(s);
+    auto e = engine({{"goalx", 1e5},
+                     {"goaly", 1e5},
+                     {"goalz", 1e5},
+                     {"max_vel", 10.0},
+                     {"savedata_interval", 0},
+                     {"free_wall_step", fraction}});
+    e->setup(s);
+    s.iter = 1;
+    e->run(s);
+    const Real expected = fraction > 0 ? fraction * r : 10.0 * s.dt;
+    EXPECT_NEAR(s.bodies.pos[2].x(), expected, 1e-18) << "left wall, free_wall_step " << fraction;
+    EXPECT_NEAR(s.bodies.pos[1].z(), 2 * r - expected, 1e-18) << "top wall, free_wall_step " << fraction;
+  }
+}
+
 TEST(CompressionEngineConsolidation, CriteriaMetRaiseTheEventQuietAndStop) {
   Scene s;
   buildBox(s, 0.5, 1e5);  // 1e5 N on 1 m^2: 100 kPa everywhere
