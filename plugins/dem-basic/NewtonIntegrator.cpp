@@ -92,10 +92,11 @@ void NewtonIntegrator::integrateAspherical(Scene& scene, std::size_t i) const {
   }
   Vector3r& L = b.angMom[i];
   Quaternionr& q = b.ori[i];
-  const Vector3r& I = b.inertia[i];
+  // Three divisions instead of six (a division costs as much as the rest of a rotation).
+  const Vector3r invI = b.inertia[i].cwiseInverse();
   const Matrix3r toLocal = q.conjugate().toRotationMatrix();
   const Vector3r Ln = L + 0.5 * dt * M;
-  const Vector3r wn = (toLocal * Ln).cwiseQuotient(I);
+  const Vector3r wn = (toLocal * Ln).cwiseProduct(invI);
   Quaternionr qHalf = q;
   qHalf.coeffs() += 0.5 * dt * qdot(wn, q).coeffs();
   L += dt * M;
@@ -103,7 +104,7 @@ void NewtonIntegrator::integrateAspherical(Scene& scene, std::size_t i) const {
   // (SudoDEM takes it in the orientation at the start of the step, which makes the
   // orientation update first order and lets the kinetic energy of a torque-free body drift).
   qHalf.normalize();
-  const Vector3r wHalf = (qHalf.conjugate().toRotationMatrix() * L).cwiseQuotient(I);
+  const Vector3r wHalf = (qHalf.conjugate().toRotationMatrix() * L).cwiseProduct(invI);
   q.coeffs() += dt * qdot(wHalf, qHalf).coeffs();
   q.normalize();
   b.angVel[i] = q * wHalf;

@@ -152,6 +152,12 @@ Superquadrics::Superquadrics(const Params& p)
     ex->qm1 = q - 1;
     ex->invqm1 = 1 / q - 1;
   }
+  invRx_ = 1 / rx;
+  invRy_ = 1 / ry;
+  invRz_ = 1 / rz;
+  insideE1_ = 2 / eps1;
+  insideE2_ = 2 / eps2;
+  insideE12_ = eps1 / eps2;
   boundLevel(q1_, bound1_, boundK1_);
   boundLevel(q2_, bound2_, boundK2_);
   const Real a = rx * ry * rz * eps1 * eps2;
@@ -308,9 +314,8 @@ Real Superquadrics::supportBound(const Vector3r& n) const {
 Real Superquadrics::insideFunction(const Vector3r& x) const {
   if (isSphere) return x.squaredNorm() / (rx * rx);
   // Called by the overlap certificate of every contact search: the fast powers.
-  const Real e1 = 2 / eps1, e2 = 2 / eps2;
-  const Real xy = fastmath::pow(std::abs(x[0] / rx), e1) + fastmath::pow(std::abs(x[1] / ry), e1);
-  return fastmath::pow(xy, eps1 / eps2) + fastmath::pow(std::abs(x[2] / rz), e2);
+  const Real xy = fastmath::pow(std::abs(x[0]) * invRx_, insideE1_) + fastmath::pow(std::abs(x[1]) * invRy_, insideE1_);
+  return fastmath::pow(xy, insideE12_) + fastmath::pow(std::abs(x[2]) * invRz_, insideE2_);
 }
 
 Vector3r Superquadrics::surfacePoint(Real phi1, Real phi2) const {

@@ -14,7 +14,7 @@ namespace sudodem {
 ///   h(n) = max over the body of n . x = || ( ||(rx nx, ry ny)||_q1 , rz nz ) ||_q2,
 /// q_i = 2 / (2 - eps_i) (the dual exponents of 2/eps_i), whose gradient is the support point
 /// and whose Hessian is the derivative of the support point with respect to n.
-class Superquadrics : public Shape {
+class Superquadrics final : public Shape {
  public:
   explicit Superquadrics(const Params& p);
   static Schema schema();
@@ -76,6 +76,8 @@ class Superquadrics : public Shape {
   int bound1_ = 2, bound2_ = 2;
   Real boundK1_ = 1, boundK2_ = 1;
   Real volume_ = 0, rMax_ = 0;
+  /// Constants of insideFunction (a division costs as much as a fast power).
+  Real invRx_ = 1, invRy_ = 1, invRz_ = 1, insideE1_ = 2, insideE2_ = 2, insideE12_ = 1;
   Vector3r unitInertia_ = Vector3r::Zero();
 };
 
