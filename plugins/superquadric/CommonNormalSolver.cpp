@@ -39,7 +39,9 @@ struct Pair {
     // A point inside both bodies proves that they overlap. p2 lies on B's surface, so p2
     // inside A is enough (one inside test: the usual case of a shallow contact); then p1
     // inside B; then the midpoint inside both.
+    // The hull tests first: no powers, and they settle most shallow contacts.
     constexpr Real kTol = 1e-9;
+    if (A.hullContains(e.p1, e.p2) || B.hullContains(e.p2, e.p1)) return true;
     if (A.inside(e.p2) <= 1 + kTol || B.inside(e.p1) <= 1 + kTol) return true;
     const Vector3r m = 0.5 * (e.p1 + e.p2);
     return A.inside(m) <= 1 + kTol && B.inside(m) <= 1 + kTol;

@@ -14,6 +14,7 @@ struct ConvexBody {
   const Superquadrics* shape = nullptr;
   Real radius = 0;  ///< sphere radius when shape is null
   Real reach = 0;   ///< bounding radius
+  Real inner = 0;   ///< radius of a ball about pos inside the body
 
   static ConvexBody superquadric(const Superquadrics& s, const Vector3r& x, const Quaternionr& q) {
     ConvexBody b;
@@ -21,6 +22,7 @@ struct ConvexBody {
     b.R = q.toRotationMatrix();
     b.shape = &s;
     b.reach = s.boundingRadius();
+    b.inner = s.inscribedRadius();
     return b;
   }
   static ConvexBody sphere(Real r, const Vector3r& x) {
@@ -28,6 +30,7 @@ struct ConvexBody {
     b.pos = x;
     b.radius = r;
     b.reach = r;
+    b.inner = r;
     return b;
   }
 
@@ -88,6 +91,20 @@ struct ConvexBody {
   Real supportRelative(const Vector3r& c) const {
     if (shape == nullptr) return radius;
     return shape->supportValue(R.transpose() * c);
+  }
+  /// Whether x lies in the convex hull of the surface point p and the inner ball, which the
+  /// body contains: a few products instead of the powers of inside(). For the contact
+  /// search's certificate, x is the other body's support point, a depth away from p along
+  /// the normal, and this settles most shallow contacts. false: not proved.
+  bool hullContains(const Vector3r& p, const Vector3r& x) const {
+    const Real rho2 = inner * inner;
+    if ((x - pos).squaredNorm() <= rho2) return true;
+    // The cone from p tangent to the ball, up to the circle of tangency: with w = pos - p
+    // and y = x - p, y within the cone's half-angle a (cos^2 a = 1 - rho^2 / |w|^2) and
+    // its projection on w at most |w| cos^2 a.
+    const Vector3r w = pos - p, y = x - p;
+    const Real k = w.squaredNorm() - rho2, yw = y.dot(w);
+    return k > 0 && yw >= 0 && yw <= k && yw * yw >= y.squaredNorm() * k;
   }
   /// Inside-outside function of a global point (< 1 inside, 1 on the surface).
   Real inside(const Vector3r& x) const {

@@ -90,28 +90,39 @@ inline void qnorm2Lanes(const Real* m0, const Real* m1, const Superquadrics::Exp
   }
 }
 
-/// Which cheap norm bounds the q-norm from above (q-norms decrease with q) and, for q < 2,
-/// the constant of ||v||_q <= 2^(1/q - 1/2) ||v||_2 for 2-vectors (Hoelder).
-inline void boundLevel(Real q, int& mode, Real& K) {
-  if (q >= 4) {
-    mode = 4;
-    K = 1;
-  } else if (q >= 2) {
-    mode = 2;
-    K = 1;
-  } else {
-    mode = 1;
-    K = std::pow(2.0, 1 / q - 0.5);
+/// Cheap upper bounds of the q-norm of a 2-vector (L, s), L >= s >= 0: psi(r) = ||(1, r)||_q
+/// is convex in r (a norm along a line), so it lies below its chords: the interpolant at
+/// r = 0, 1/4, 1/2, 3/4, 1 bounds it from above and, being convex too, is the largest of its
+/// four pieces. ||(L, s)||_q <= max_k (A_k L + B_k s): no root, no power, exact at the nodes
+/// (the axes and the diagonals among them) and at most 1.6 % too large for any q (a single
+/// 1-, 2- or 4-norm was up to 2^(1/2 - 1/q) too large, which sent a third of the separation
+/// tests of example 1 to an exact evaluation).
+using NormBound = Superquadrics::NormBound;
+
+NormBound normBound(Real q) {
+  NormBound nb;
+  if (q == 2) {
+    nb.euclidean = true;
+    return nb;
   }
+  auto psi = [q](Real r) { return std::isinf(q) ? 1.0 : std::pow(1 + std::pow(r, q), 1 / q); };
+  constexpr int kPieces = static_cast<int>(std::tuple_size_v<decltype(nb.A)>);
+  for (int k = 0; k < kPieces; ++k) {
+    const Real r0 = static_cast<Real>(k) / kPieces, r1 = static_cast<Real>(k + 1) / kPieces;
+    const Real p0 = psi(r0), p1 = psi(r1);
+    const auto i = static_cast<std::size_t>(k);
+    nb.B[i] = (p1 - p0) * kPieces;
+    nb.A[i] = p0 - nb.B[i] * r0;
+  }
+  return nb;
 }
 
-inline Real boundNorm(Real a, Real b, int mode, Real K) {
-  if (mode == 2) return std::sqrt(a * a + b * b);
-  if (mode == 4) {
-    const Real a2 = a * a, b2 = b * b;
-    return std::sqrt(std::sqrt(a2 * a2 + b2 * b2));
-  }
-  return std::min(a + b, K * std::sqrt(a * a + b * b));
+inline Real boundNorm(Real a, Real b, const NormBound& nb) {
+  if (nb.euclidean) return std::sqrt(a * a + b * b);
+  const Real L = std::max(a, b), s = std::min(a, b);
+  const Real v01 = std::max(nb.A[0] * L + nb.B[0] * s, nb.A[1] * L + nb.B[1] * s);
+  const Real v23 = std::max(nb.A[2] * L + nb.B[2] * s, nb.A[3] * L + nb.B[3] * s);
+  return std::max(v01, v23);
 }
 
 inline Real spow(Real x, Real e) { return std::copysign(std::pow(std::abs(x), e), x); }
@@ -158,8 +169,8 @@ Superquadrics::Superquadrics(const Params& p)
   insideE1_ = 2 / eps1;
   insideE2_ = 2 / eps2;
   insideE12_ = eps1 / eps2;
-  boundLevel(q1_, bound1_, boundK1_);
-  boundLevel(q2_, bound2_, boundK2_);
+  bound1_ = normBound(q1_);
+  bound2_ = normBound(q2_);
   const Real a = rx * ry * rz * eps1 * eps2;
   if (isSphere) {
     volume_ = 4.0 / 3.0 * std::numbers::pi * rx * rx * rx;
@@ -173,6 +184,11 @@ Superquadrics::Superquadrics(const Params& p)
                             0.5 * a * (rx * rx + ry * ry) * b1);
     rMax_ = farthestSurfaceDistance(*this);
   }
+  // ||v||_q >= ||v||_2 for q <= 2 and >= 2^(1/q - 1/2) ||v||_2 for q > 2 (2-vectors), so
+  // h(n) >= rmin k1 k2 for unit n; the ball of that radius lies inside (h is the body's
+  // support function). A hair less for the rounding.
+  auto k = [](Real q) { return q > 2 ? std::pow(2.0, (std::isinf(q) ? 0.0 : 1 / q) - 0.5) : 1.0; };
+  rMin_ = std::min({rx, ry, rz}) * (isSphere ? 1.0 : k(q1_) * k(q2_)) * (1 - 1e-12);
 }
 
 Schema Superquadrics::schema() {
@@ -306,9 +322,9 @@ Real Superquadrics::supportBound(const Vector3r& n) const {
   if (isSphere) return rx * n.norm();
   const Real a = std::abs(rx * n[0]), b = std::abs(ry * n[1]), c = std::abs(rz * n[2]);
   // The outer norm is monotone in the inner one, so bounding the inner one first is valid.
-  // The relative margin covers the rounding of the cheap norms where they are tight (on
-  // the axes they equal h, which libm-free powers may round the other way).
-  return boundNorm(boundNorm(a, b, bound1_, boundK1_), c, bound2_, boundK2_) * (1 + 1e-12);
+  // The relative margin covers the rounding of the bounds where they are tight (at their
+  // nodes they equal h, which libm-free powers may round the other way).
+  return boundNorm(boundNorm(a, b, bound1_), c, bound2_) * (1 + 1e-12);
 }
 
 Real Superquadrics::insideFunction(const Vector3r& x) const {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
+
 #include "sudodem/Shape.hpp"
 
 namespace sudodem {
@@ -26,6 +28,11 @@ class Superquadrics final : public Shape {
   MassProperties massProperties(Real density) const override;
   bool aspherical() const override { return !isSphere; }
   Real boundingRadius() const override { return rMax_; }
+  /// A lower bound of the distance from the centre to the surface (the radius of a ball
+  /// inside the body): min(rx, ry, rz) times 2^(1/q - 1/2) for each dual exponent q > 2,
+  /// by the norm inequalities of the support function (exact for eps <= 1 and on the
+  /// diagonal of a pointed cross-section).
+  Real inscribedRadius() const { return rMin_; }
 
   /// Principal moments of inertia per unit density (closed forms, Jaklic et al. 2000).
   const Vector3r& unitInertia() const { return unitInertia_; }
@@ -39,10 +46,10 @@ class Superquadrics final : public Shape {
   /// half-extents of the bounding box of a body turned by R).
   Vector3r supportValues(const Matrix3r& R) const;
   /// An upper bound of h(n) without real powers (local n, any length): each q-norm of
-  /// the support function bounded by the 1-, 2- or 4-norm it cannot exceed, times the norm
-  /// equivalence constant 2^(1/q - 1/2) for q < 2. Exact along the local axes, at most
-  /// 2^(1/2 - 1/q) times too large elsewhere; lets the contact search prove separation
-  /// cheaply.
+  /// the support function bounded by the chords of its convex profile. Exact along the
+  /// local axes, at most 1.6 % too large per q-norm elsewhere (3.2 % for
+  /// both); lets the contact search prove
+  /// separation cheaply.
   Real supportBound(const Vector3r& n) const;
   /// The inside-outside function F (F < 1 inside, 1 on the surface) of a local point.
   Real insideFunction(const Vector3r& x) const;
@@ -52,6 +59,13 @@ class Superquadrics final : public Shape {
   /// Largest distance of a surface point from the centre, found by a grid search over the
   /// parametrisation refined by a pattern search (computed once, at construction).
   static Real farthestSurfaceDistance(const Superquadrics& s);
+
+  /// An upper bound of a q-norm of 2-vectors by linear pieces (see normBound in the .cpp);
+  /// euclidean: q = 2, computed exactly.
+  struct NormBound {
+    std::array<Real, 4> A{}, B{};
+    bool euclidean = false;
+  };
 
   /// A dual exponent q with the constants its q-norm needs (precomputed: a division is
   /// as costly as the rest of a power).
@@ -71,11 +85,9 @@ class Superquadrics final : public Shape {
  private:
   Real q1_ = 2, q2_ = 2;  ///< dual exponents 2/(2-eps), infinity for eps = 2
   Exponent exp1_, exp2_;
-  /// Per level of supportBound (xy, then with z): which norm bounds the q-norm (1: 1-norm
-  /// and K times the 2-norm, 2: 2-norm, 4: 4-norm) and K = 2^(1/q - 1/2) >= 1.
-  int bound1_ = 2, bound2_ = 2;
-  Real boundK1_ = 1, boundK2_ = 1;
-  Real volume_ = 0, rMax_ = 0;
+  /// Per level of supportBound (xy, then with z): the pieces of the chord bound.
+  NormBound bound1_, bound2_;
+  Real volume_ = 0, rMax_ = 0, rMin_ = 0;
   /// Constants of insideFunction (a division costs as much as a fast power).
   Real invRx_ = 1, invRy_ = 1, invRz_ = 1, insideE1_ = 2, insideE2_ = 2, insideE12_ = 1;
   Vector3r unitInertia_ = Vector3r::Zero();

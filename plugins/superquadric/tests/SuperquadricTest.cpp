@@ -4,15 +4,19 @@
 //   §15 and an independent Monte-Carlo integration of the inside-outside function;
 // - the support point maximises n . x over a dense sampling of the surface, lies on the
 //   surface, and its derivative matches finite differences;
-// - the bounding radius and the AABB bound every sampled surface point and are tight.
+// - the bounding radius and the AABB bound every sampled surface point and are tight;
+// - the power-free support bound and the inscribed ball are conservative and tight.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
 #include "Bo1_Superquadrics_Aabb.hpp"
+#include "ConvexBody.hpp"
 #include "Superquadrics.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/Scene.hpp"
@@ -228,6 +232,67 @@ TEST(SuperquadricsBounds, AabbIsExactForEveryOrientation) {
       EXPECT_GE(scene.bodies.aabbMin[0][k], lo[k] - tol);
       EXPECT_LE(scene.bodies.aabbMax[0][k], hi[k] + tol);
     }
+  }
+}
+
+TEST(SuperquadricsBounds, SupportBoundIsConservativeAndTight) {
+  // The chord bound of each q-norm is at most 1.6 % too large (the largest chord gap of
+  // (1 + r^q)^(1/q) with nodes r = k/4, over q = 2/(2 - eps), eps in [0.1, 2]), so the
+  // two levels together at most 3.2 %; exact along the local axes.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> ue(0.1, 2), ur(0.2, 1);
+  std::normal_distribution<double> un;
+  std::vector<std::pair<double, double>> eps{{1, 1}, {2, 2}, {0.1, 0.1}, {1, 2}, {2, 0.1}, {0.5, 1.5}};
+  for (int k = 0; k < 30; ++k) eps.emplace_back(ue(rng), ue(rng));
+  double worst = 1;
+  for (const auto& [e1, e2] : eps) {
+    const auto s = make(ur(rng), ur(rng), ur(rng), e1, e2);
+    for (int k = 0; k < 3; ++k) {
+      const Vector3r axis = Vector3r::Unit(k);
+      EXPECT_NEAR(s.supportBound(axis), s.supportValue(axis), 1e-11 * s.supportValue(axis));
+    }
+    for (int trial = 0; trial < 2000; ++trial) {
+      const Vector3r n(un(rng), un(rng), un(rng));
+      const double h = s.supportValue(n), b = s.supportBound(n);
+      EXPECT_GE(b, h * (1 - 1e-14)) << "eps " << e1 << " " << e2;
+      worst = std::max(worst, b / h);
+    }
+  }
+  EXPECT_LE(worst, 1.0325);
+  std::printf("largest supportBound / h over the samples: %.5f\n", worst);
+}
+
+TEST(SuperquadricsBounds, InscribedBallAndHullAreInside) {
+  // The inscribed radius bounds the centre-surface distance from below (radial surface
+  // points of the samples), equals min(rx, ry, rz) for eps <= 1, and is no more than the
+  // norm-equivalence factor 2^(-1/2) per level below it for pointed shapes.
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> ue(0.1, 2), ur(0.2, 1), u01(0, 1);
+  std::normal_distribution<double> un;
+  EXPECT_NEAR(make(1, 0.7, 0.5, 0.8, 0.6).inscribedRadius(), 0.5, 1e-11);
+  EXPECT_NEAR(make(1, 1, 1, 2, 2).inscribedRadius(), 0.5, 1e-11);  // octahedron: 1/sqrt(3) > 0.5
+  for (int trial = 0; trial < 30; ++trial) {
+    const auto s = make(ur(rng), ur(rng), ur(rng), ue(rng), ue(rng));
+    double nearest = 1e300;
+    for (const auto& x : surfaceSamples(s, 100)) nearest = std::min(nearest, x.norm());
+    EXPECT_LE(s.inscribedRadius(), nearest);
+    EXPECT_GE(s.inscribedRadius(), 0.5 * std::min({s.rx, s.ry, s.rz}) * (1 - 1e-9));
+    // Points the hull test accepts are inside: x a random short step from a support
+    // point p, mostly inwards along the normal (as the contact certificate uses it).
+    const ConvexBody body = ConvexBody::superquadric(s, Vector3r::Zero(), Quaternionr::Identity());
+    int accepted = 0;
+    for (int k = 0; k < 400; ++k) {
+      Vector3r n(un(rng), un(rng), un(rng));
+      n.normalize();
+      double h;
+      const Vector3r p = s.supportPoint(n, h);
+      const Vector3r jitter(un(rng), un(rng), un(rng));
+      const Vector3r x = p - (u01(rng) * 0.3 * s.rx) * (n + 0.3 * jitter);
+      if (!body.hullContains(p, x)) continue;
+      ++accepted;
+      EXPECT_LE(s.insideFunction(x), 1 + 1e-9) << "eps " << s.eps1 << " " << s.eps2;
+    }
+    EXPECT_GT(accepted, 0);
   }
 }
 
