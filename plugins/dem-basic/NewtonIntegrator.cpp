@@ -92,21 +92,27 @@ void NewtonIntegrator::integrateAspherical(Scene& scene, std::size_t i) const {
   }
   Vector3r& L = b.angMom[i];
   Quaternionr& q = b.ori[i];
-  // Three divisions instead of six (a division costs as much as the rest of a rotation).
+  // Three divisions instead of six, rotations as quaternion products rather than through
+  // matrices, and no square root: the divisions and roots were the latency of this function.
   const Vector3r invI = b.inertia[i].cwiseInverse();
-  const Matrix3r toLocal = q.conjugate().toRotationMatrix();
+  auto normalise = [](Quaternionr& x) {
+    // |x|^2 = 1 + d with d of order (w dt)^2: 1 / sqrt(1 + d) by its series while the first
+    // neglected term (35/128 d^4) is below the rounding, i.e. for turns up to 1e-2 rad per step.
+    const Real d = x.coeffs().squaredNorm() - 1;
+    x.coeffs() *= std::abs(d) < 1e-4 ? 1 - d * (0.5 - d * (0.375 - 0.3125 * d)) : 1 / std::sqrt(1 + d);
+  };
   const Vector3r Ln = L + 0.5 * dt * M;
-  const Vector3r wn = (toLocal * Ln).cwiseProduct(invI);
+  const Vector3r wn = (q.conjugate() * Ln).cwiseProduct(invI);
   Quaternionr qHalf = q;
   qHalf.coeffs() += 0.5 * dt * qdot(wn, q).coeffs();
   L += dt * M;
   // The body-frame angular velocity of the half step, taken in the half-step orientation
   // (SudoDEM takes it in the orientation at the start of the step, which makes the
   // orientation update first order and lets the kinetic energy of a torque-free body drift).
-  qHalf.normalize();
-  const Vector3r wHalf = (qHalf.conjugate().toRotationMatrix() * L).cwiseProduct(invI);
+  normalise(qHalf);
+  const Vector3r wHalf = (qHalf.conjugate() * L).cwiseProduct(invI);
   q.coeffs() += dt * qdot(wHalf, qHalf).coeffs();
-  q.normalize();
+  normalise(q);
   b.angVel[i] = q * wHalf;
 }
 
@@ -138,10 +144,10 @@ void NewtonIntegrator::run(Scene& scene) {
     Vector3r& v = vel[i];
     Vector3r& w = angVel[i];
     if (blocked != DOF_ALL) {
-      const Real m = mass[i];
+      const Real invM = 1 / mass[i];
       for (int k = 0; k < 3; ++k) {
         if (blocked & (1u << k)) continue;  // the velocity stays as prescribed
-        v[k] += dt * damped(force[i][k] / m + g[k], v[k]);
+        v[k] += dt * damped(force[i][k] * invM + g[k], v[k]);
       }
       if (exact && aspherical[i]) {
         integrateAspherical(scene, i);

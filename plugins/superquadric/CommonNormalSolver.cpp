@@ -14,7 +14,8 @@ struct Eval {
   Vector3r c = Vector3r::UnitX();
   Vector3r p1 = Vector3r::Zero(), p2 = Vector3r::Zero();
   Real f = 0;
-  Matrix3r J1 = Matrix3r::Zero(), J2 = Matrix3r::Zero();  ///< derivatives of p1(c), p2(-c)
+  /// Derivatives of p1(c) and p2(-c) in the frames of A and B (globally R J R^T).
+  Matrix3r J1 = Matrix3r::Zero(), J2 = Matrix3r::Zero();
   bool hasH = false;
 };
 
@@ -72,10 +73,15 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
     tangentBasis(cur.c, t1, t2);
     const Vector3r z = cur.p1 - cur.p2;
     const Real g1 = t1.dot(z), g2 = t2.dot(z);
-    const Matrix3r H = cur.J1 + cur.J2;  // d(p1(c) - p2(-c))/dc
-    const Vector3r Ht1 = H * t1, Ht2 = H * t2;
+    // Hessian of f in the tangent plane, T^T (J1 + J2) T, from the bodies' own frames: the
+    // tangents turned into each frame instead of each J turned into the global one.
+    const Vector3r uA1 = P.A.R.transpose() * t1, uA2 = P.A.R.transpose() * t2;
+    const Vector3r uB1 = P.B.R.transpose() * t1, uB2 = P.B.R.transpose() * t2;
+    const Vector3r JuA1 = cur.J1 * uA1, JuA2 = cur.J1 * uA2, JuB1 = cur.J2 * uB1, JuB2 = cur.J2 * uB2;
     // Riemannian Hessian of f on the sphere: T^T H T - f I.
-    Real a = t1.dot(Ht1) - cur.f, b = 0.5 * (t1.dot(Ht2) + t2.dot(Ht1)), d = t2.dot(Ht2) - cur.f;
+    Real a = uA1.dot(JuA1) + uB1.dot(JuB1) - cur.f;
+    Real b = 0.5 * (uA1.dot(JuA2) + uA2.dot(JuA1) + uB1.dot(JuB2) + uB2.dot(JuB1));
+    Real d = uA2.dot(JuA2) + uB2.dot(JuB2) - cur.f;
     const Real mean = 0.5 * (a + d), dev = std::sqrt(0.25 * (a - d) * (a - d) + b * b);
     const Real lmin = mean - dev;
     Real mu = 0;
@@ -99,9 +105,13 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
       // Within the quadratic-convergence region: take the last Newton step without a new
       // evaluation, moving the support points along their derivatives, if the neglected
       // second-order term (their movement times the turn) is below pointTol of the size.
-      const Vector3r cn = (cur.c + x1 * t1 + x2 * t2).normalized();
-      const Vector3r dc = cn - cur.c;
-      const Vector3r d1 = cur.J1 * dc, d2 = cur.J2 * dc;
+      const Vector3r step = cur.c + x1 * t1 + x2 * t2;
+      const Real stepLen = step.norm();
+      const Vector3r cn = step / stepLen;
+      // J c = 0 (support points are homogeneous of degree 0), so J (cn - c) = J (x1 t1 +
+      // x2 t2) / |c + x1 t1 + x2 t2|, from the products above.
+      const Vector3r d1 = P.A.R * ((x1 * JuA1 + x2 * JuA2) / stepLen);
+      const Vector3r d2 = P.B.R * ((x1 * JuB1 + x2 * JuB2) / stepLen);
       if ((d1.norm() + d2.norm()) * len < pointTol * s) {
         cur.p1 += d1;
         cur.p2 -= d2;

@@ -50,25 +50,32 @@ struct ConvexBody {
     if (J) *J = R * Jl * R.transpose();
     return pos + R * sl;
   }
+  /// support() with the derivative in the body's frame (the global one is R J R^T): the
+  /// contact search needs it only in the tangent plane, which it turns into that frame.
+  Vector3r supportLocalJ(const Vector3r& c, Real& h, Matrix3r* Jl) const {
+    if (shape == nullptr) return support(c, h, Jl);  // R is the identity
+    const Vector3r nl = R.transpose() * c;
+    Real hl;
+    const Vector3r sl = shape->supportPoint(nl, hl, Jl);
+    h = c.dot(pos) + hl;
+    return pos + R * sl;
+  }
   /// support() of two bodies at once (A in cA, B in cB), with the same results as two
   /// calls; two superquadrics are evaluated together (Superquadrics::supportPointPair).
+  /// The derivatives JA, JB are in the bodies' frames.
   static void supportPair(const ConvexBody& A, const Vector3r& cA, Real& hA, Vector3r& pA, Matrix3r* JA,
                           const ConvexBody& B, const Vector3r& cB, Real& hB, Vector3r& pB, Matrix3r* JB) {
     if (A.shape == nullptr || B.shape == nullptr) {
-      pA = A.support(cA, hA, JA);
-      pB = B.support(cB, hB, JB);
+      pA = A.supportLocalJ(cA, hA, JA);
+      pB = B.supportLocalJ(cB, hB, JB);
       return;
     }
     const Vector3r nA = A.R.transpose() * cA, nB = B.R.transpose() * cB;
     Real hlA, hlB;
     Vector3r slA, slB;
-    Matrix3r JlA, JlB;
-    Superquadrics::supportPointPair(*A.shape, nA, hlA, slA, JA ? &JlA : nullptr, *B.shape, nB, hlB, slB,
-                                    JB ? &JlB : nullptr);
+    Superquadrics::supportPointPair(*A.shape, nA, hlA, slA, JA, *B.shape, nB, hlB, slB, JB);
     hA = cA.dot(A.pos) + hlA;
     hB = cB.dot(B.pos) + hlB;
-    if (JA) *JA = A.R * JlA * A.R.transpose();
-    if (JB) *JB = B.R * JlB * B.R.transpose();
     pA = A.pos + A.R * slA;
     pB = B.pos + B.R * slB;
   }

@@ -52,10 +52,12 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, C
     p1 = b.pos[i1] + s1.rx * n;
     p2 = b.pos[i2] - s2.rx * n;
   } else {
+    const bool warm = c.geom != nullptr;
+    if (!warm && separation_hint::provesSeparationQuick(c, s1, b.pos[i1], b.ori[i1], s2, b.pos[i2], b.ori[i2]))
+      return false;
     const ConvexBody A = ConvexBody::superquadric(s1, b.pos[i1], b.ori[i1]);
     const ConvexBody B = ConvexBody::superquadric(s2, b.pos[i2], b.ori[i2]);
-    const bool warm = c.geom != nullptr;
-    if (!warm && separation_hint::provesSeparation(c, A, B)) return false;
+    if (!warm && separation_hint::provesSeparation(c, A, B, true)) return false;
     const Vector3r guess = warm ? predictedNormal(static_cast<const SuperquadricsGeom&>(*c.geom)) : d;
     const CommonNormalResult r = solver.solve(A, B, guess, warm);
     if (!r.touching) separation_hint::store(c, r.normal);

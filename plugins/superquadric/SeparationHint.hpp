@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "CommonNormalSolver.hpp"
+#include "Superquadrics.hpp"
 #include "sudodem/Contact.hpp"
 
 namespace sudodem {
@@ -21,14 +22,31 @@ inline void store(Contact& c, const Vector3r& dir) {
 }
 inline void clear(Contact& c) { c.narrowPhaseHint[0] = c.narrowPhaseHint[1] = c.narrowPhaseHint[2] = 0; }
 
+/// The stored direction, unnormalised (the bound test is positively homogeneous).
+inline Vector3r direction(const Contact& c) {
+  return {static_cast<Real>(c.narrowPhaseHint[0]), static_cast<Real>(c.narrowPhaseHint[1]),
+          static_cast<Real>(c.narrowPhaseHint[2])};
+}
+
+/// The stored direction separates superquadrics s1 (at x1, turned by q1) and s2, by the
+/// pow-free bounds; checked before the bodies' rotation matrices are built (most pairs the
+/// collider keeps do not touch, and this is their whole cost).
+inline bool provesSeparationQuick(const Contact& c, const Superquadrics& s1, const Vector3r& x1, const Quaternionr& q1,
+                                  const Superquadrics& s2, const Vector3r& x2, const Quaternionr& q2) {
+  const Vector3r u = direction(c);
+  if (u.isZero()) return false;
+  // supportBound is even in its direction (the shapes are centrally symmetric): B's -u.
+  return s1.supportBound(q1.conjugate() * u) + s2.supportBound(q2.conjugate() * u) < u.dot(x2 - x1);
+}
+
 /// Proves that the bodies do not touch from the stored direction or the centre line
-/// (cheap tests only); stores the direction that worked. false: not proved.
-inline bool provesSeparation(Contact& c, const ConvexBody& A, const ConvexBody& B) {
-  const Vector3r hint(c.narrowPhaseHint[0], c.narrowPhaseHint[1], c.narrowPhaseHint[2]);
+/// (cheap tests only); stores the direction that worked. false: not proved. hintBoundTried:
+/// the caller has already tried the stored direction with the bounds.
+inline bool provesSeparation(Contact& c, const ConvexBody& A, const ConvexBody& B, bool hintBoundTried = false) {
+  const Vector3r hint = direction(c);
   const Real hn = hint.norm();
-  if (hn > 0) {
-    const Vector3r u = hint / hn;
-    if (CommonNormalSolver::separatedByBound(A, B, u)) return true;
+  if (hn > 0 && !hintBoundTried) {
+    if (CommonNormalSolver::separatedByBound(A, B, hint / hn)) return true;
   }
   const Vector3r d = B.pos - A.pos;
   const Real dn = d.norm();

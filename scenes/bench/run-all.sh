@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
 # Run the spheres-grid-N benchmark with SudoDEM-NG, YADE, LAMMPS and LIGGGHTS
-# side by side in one go and print a Markdown report on stdout (progress and
-# failures go to stderr).
+# side by side in one go, then SudoDEM-NG's superellipsoid benchmarks, and print
+# a Markdown report on stdout (progress and failures go to stderr).
 #
-#   scenes/bench/run-all.sh                       # N = 10 20 30, 1 thread
+#   scenes/bench/run-all.sh                       # N = 10 20 30, 1k 8k, 1 thread
 #   SIZES="20" THREADS="1 2" REPEAT=3 scenes/bench/run-all.sh > bench.md
+#   SIZES="" SUPERELLIPSOIDS="8k" CODES=ours scenes/bench/run-all.sh
+#
+# The superellipsoids-K benchmarks start from a settled packing,
+# out/superellipsoids-K-settle/packing.sdck, written by
+# superellipsoids-K-settle.json. When it is missing (or older than the settle
+# scene, or refused by this build) it is prepared first; the preparation is
+# reported separately and not counted in the benchmark's timing.
 #
 # Environment:
 #   SIZES        grid sizes N (N^3 spheres)              default "10 20 30"
+#   SUPERELLIPSOIDS  superellipsoid benchmarks, out of "1k 8k" (SudoDEM-NG
+#                only; needs "ours" in CODES)            default "1k 8k"
 #   THREADS      thread counts for SudoDEM-NG and YADE   default "1"
 #                (LAMMPS and LIGGGHTS run serially: 1 process, 1 thread)
 #   REPEAT       runs per case; the fastest is kept      default 1
@@ -23,7 +32,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 cd "$root" || exit 2
 bench=scenes/bench
 
-SIZES=${SIZES:-10 20 30}
+SIZES=${SIZES-10 20 30}
+SUPERELLIPSOIDS=${SUPERELLIPSOIDS-1k 8k}
 THREADS=${THREADS:-1}
 REPEAT=${REPEAT:-1}
 CODES=${CODES:-ours yade lammps liggghts}
@@ -39,6 +49,10 @@ for n in $SIZES; do
 done
 for t in $THREADS; do
     case $t in ''|*[!0-9]*|0) echo "THREADS: '$t' is not a positive integer" >&2; exit 2 ;; esac
+done
+for k in $SUPERELLIPSOIDS; do
+    [ -f "$bench/superellipsoids-$k.json" ] && [ -f "$bench/superellipsoids-$k-settle.json" ] ||
+        { echo "SUPERELLIPSOIDS: no $bench/superellipsoids-$k.json and $bench/superellipsoids-$k-settle.json" >&2; exit 2; }
 done
 
 tmp=$(mktemp -d)
@@ -186,6 +200,76 @@ for n in $SIZES; do
         done
     done
 done
+
+# ---- superellipsoids-K (SudoDEM-NG only): a settled packing, fixed steps -----
+declare -A sup_wall sup_particles sup_steps sup_status sup_prep   # key: "K|threads" (sup_prep: "K")
+sup_sanity=()
+# The packing the benchmark starts from, prepared when missing, older than the
+# settle scene, or refused by this build (--check reads it). Results do not
+# depend on the thread count, so the preparation uses the largest of THREADS.
+prepare_packing() {
+    local k=$1 settle=$bench/superellipsoids-$1-settle.json dir=out/superellipsoids-$1-settle
+    local ck=$dir/packing.sdck pt=1 t t0 t1 out
+    if [ -f "$ck" ] && [ ! "$settle" -nt "$ck" ] &&
+        "$SUDODEM_RUN" -q --check "$bench/superellipsoids-$k.json" >/dev/null 2>&1; then
+        sup_prep[$k]="reused $ck"
+        return 0
+    fi
+    for t in $THREADS; do [ "$t" -gt "$pt" ] && pt=$t; done
+    echo "preparing $ck: $SUDODEM_RUN $settle --threads $pt --out $dir (not timed as part of the benchmark)" >&2
+    t0=$(date +%s.%N)
+    out=$("$SUDODEM_RUN" "$settle" --threads "$pt" --out "$dir" 2>&1) || { printf '%s\n' "$out" >&2; return 1; }
+    t1=$(date +%s.%N)
+    [ -f "$ck" ] || { printf '%s\n' "$out" >&2; return 1; }
+    sup_prep[$k]=$(awk -v a="$t0" -v b="$t1" -v l="$(grep -E -m1 ': [0-9]+ steps, ' <<<"$out")" -v ck="$ck" -v pt="$pt" \
+        'BEGIN { sub(/^[^:]*: /, "", l); sub(/, [0-9.eE+-]+ particle-steps.*/, "", l)
+                 printf "prepared %s in this run: %s, %.0f s wall in all, %d thread(s)", ck, l, b - a, pt }')
+}
+# one run: prints "wall particles steps" on stdout, sanity line to $tmp/sanity
+run_super() {
+    local k=$1 t=$2 out line
+    : >"$tmp/sanity"
+    out=$("$SUDODEM_RUN" "$bench/superellipsoids-$k.json" --threads "$t" \
+              --out "$tmp/out-super" --dump-final "$tmp/final.txt" 2>&1) || { printf '%s\n' "$out" >&2; return 1; }
+    line=$(grep -E -m1 ': [0-9]+ steps, [0-9]+ particles, [0-9.eE+-]+ s, ' <<<"$out") || { printf '%s\n' "$out" >&2; return 1; }
+    sed -E 's/.*: ([0-9]+) steps, ([0-9]+) particles, ([0-9.eE+-]+) s, .*/\3 \2 \1/' <<<"$line"
+    # final state: id x y z vx vy vz ...; bodies 0-4 are the walls
+    awk '$1 >= 5 { v = sqrt($5^2 + $6^2 + $7^2); if (v > vmax) vmax = v
+                   if (zmax == "" || $4 > zmax) zmax = $4 }
+         END { printf "sanity: max|v|=%.3e m/s, highest centre z=%.4f m after the run\n", vmax, zmax }' \
+        "$tmp/final.txt" >"$tmp/sanity"
+}
+if [ -n "${have[ours]:-}" ]; then
+    for k in $SUPERELLIPSOIDS; do
+        if ! prepare_packing "$k"; then
+            note "SudoDEM-NG superellipsoids-$k: preparing the packing failed (output above on stderr); skipped"
+            continue
+        fi
+        for t in $THREADS; do
+            key="$k|$t"
+            best= bestp= bests= bestsan=
+            for ((rep = 1; rep <= REPEAT; rep++)); do
+                echo "running SudoDEM-NG superellipsoids-$k threads=$t ($rep/$REPEAT)" >&2
+                if got=$(run_super "$k" "$t"); then
+                    read -r wall particles nsteps <<<"$got"
+                    if [ -n "$wall" ] && awk -v w="$wall" 'BEGIN { exit !(w > 0) }'; then
+                        if [ -z "$best" ] || awk -v a="$wall" -v b="$best" 'BEGIN { exit !(a < b) }'; then
+                            best=$wall bestp=$particles bests=$nsteps bestsan=$(cat "$tmp/sanity")
+                        fi
+                        continue
+                    fi
+                fi
+                note "SudoDEM-NG superellipsoids-$k threads=$t: run $rep failed (output above on stderr)"
+            done
+            if [ -n "$best" ]; then
+                sup_wall[$key]=$best sup_particles[$key]=$bestp sup_steps[$key]=$bests sup_status[$key]=ok
+                sup_sanity+=("SudoDEM-NG superellipsoids-$k threads=$t: ${bestsan#sanity: }")
+            else
+                sup_status[$key]=failed
+            fi
+        done
+    done
+fi
 load_after=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)
 
 # ---- report -------------------------------------------------------------------
@@ -196,7 +280,7 @@ echo
 echo "- date: $(date '+%Y-%m-%d %H:%M:%S %Z')"
 echo "- host: $(nproc) CPUs (nproc), ${cpu:-unknown CPU}"
 echo "- load average (1/5/15 min): ${load_before:-?} before, ${load_after:-?} after"
-echo "- runs per case: $REPEAT (fastest kept); $steps steps each; wall = each code's own timing of the step loop"
+echo "- runs per case: $REPEAT (fastest kept); spheres-grid: $steps steps each; wall = each code's own timing of the step loop"
 for code in $CODES; do
     [ -n "${have[$code]:-}" ] && echo "- ${label[$code]}: ${version[$code]}"
 done
@@ -228,11 +312,43 @@ done
 echo
 echo "ratio to ours = that code's particle-steps/s divided by SudoDEM-NG's for the same"
 echo "scene and thread count (above 1: faster than ours; below 1: slower)."
+if [ ${#sup_status[@]} -gt 0 ]; then
+    echo
+    echo "## superellipsoids (SudoDEM-NG; a settled packing, fixed steps)"
+    echo
+    echo "| scene | code | threads | particles | steps | wall s | particle-steps/s |"
+    echo "| --- | --- | ---: | ---: | ---: | ---: | ---: |"
+    for k in $SUPERELLIPSOIDS; do
+        for t in $THREADS; do
+            key="$k|$t"
+            st=${sup_status[$key]:-}
+            [ -n "$st" ] || continue
+            if [ "$st" != ok ]; then
+                echo "| superellipsoids-$k | SudoDEM-NG | $t | | | failed | |"
+                continue
+            fi
+            awk -v k="$k" -v t="$t" -v p="${sup_particles[$key]}" -v s="${sup_steps[$key]}" -v w="${sup_wall[$key]}" \
+                'BEGIN { printf "| superellipsoids-%s | SudoDEM-NG | %d | %d | %d | %.3f | %.2e |\n", k, t, p, s, w, p * s / w }'
+        done
+    done
+    echo
+    echo "wall = the step loop of the benchmark run only; the packing it starts from:"
+    echo
+    for k in $SUPERELLIPSOIDS; do
+        [ -n "${sup_prep[$k]:-}" ] && echo "- superellipsoids-$k: ${sup_prep[$k]}"
+    done
+fi
 if [ ${#sanity[@]} -gt 0 ]; then
     echo
     echo "Sanity (the stack starts at static equilibrium and should stay at rest):"
     echo
     for s in "${sanity[@]}"; do echo "- $s"; done
+fi
+if [ ${#sup_sanity[@]} -gt 0 ]; then
+    echo
+    echo "Sanity (the superellipsoid packings start at rest and should stay there):"
+    echo
+    for s in "${sup_sanity[@]}"; do echo "- $s"; done
 fi
 if [ ${#notes[@]} -gt 0 ]; then
     echo
