@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "NewtonIntegrator.hpp"
 
+#include <algorithm>
+
 #include "sudodem/Log.hpp"
 
 namespace sudodem {
@@ -76,45 +78,63 @@ inline Quaternionr qdot(const Vector3r& wBody, const Quaternionr& q) {
 
 }  // namespace
 
-void NewtonIntegrator::integrateAspherical(Scene& scene, std::size_t i) const {
-  // Angular-momentum leapfrog (quaternion form), with first-order damping of the torque as
-  // SudoDEM applies to aspherical bodies.
-  auto& b = scene.bodies;
-  const Real dt = scene.dt;
-  const std::uint8_t blocked = b.blockedDOFs[i];
-  const Vector3r& w = b.angVel[i];
-  Vector3r M = b.torque[i];
-  for (int k = 0; k < 3; ++k) {
-    if (blocked & (1u << (k + 3)))
-      M[k] = 0;
-    else
-      M[k] *= 1 - damping * sgn(M[k] * w[k]);
+namespace {
+
+/// |x|^2 = 1 + d with d of order (w dt)^2: 1 / sqrt(1 + d) by its series while the first
+/// neglected term (35/128 d^4) is below the rounding, i.e. for turns up to 1e-2 rad per step
+/// (a square root and a division were the latency of the rotation update).
+inline void normalise(Quaternionr& x) {
+  const Real d = x.coeffs().squaredNorm() - 1;
+  x.coeffs() *= std::abs(d) < 1e-4 ? 1 - d * (0.5 - d * (0.375 - 0.3125 * d)) : 1 / std::sqrt(1 + d);
+}
+
+/// Angular-momentum leapfrog (quaternion form) of N aspherical bodies, with first-order
+/// damping of the torque as SudoDEM applies to aspherical bodies. One body's update is a
+/// single chain of dependent rotations and normalisations, so the bodies go statement by
+/// statement together (on copies, which cannot alias) and the processor overlaps their
+/// chains; each lane computes exactly what a body alone would.
+template <int N>
+void leapfrogLanes(BodyStore& b, Real dt, Real damping, const std::size_t* ids) {
+  Vector3r M[N], invI[N], L[N], wHalf[N];
+  Quaternionr q[N], qHalf[N];
+  for (int l = 0; l < N; ++l) {
+    const std::size_t i = ids[l];
+    const std::uint8_t blocked = b.blockedDOFs[i];
+    const Vector3r& w = b.angVel[i];
+    M[l] = b.torque[i];
+    for (int k = 0; k < 3; ++k) {
+      if (blocked & (1u << (k + 3)))
+        M[l][k] = 0;
+      else
+        M[l][k] *= 1 - damping * sgn(M[l][k] * w[k]);
+    }
+    L[l] = b.angMom[i];
+    q[l] = b.ori[i];
+    // Three divisions instead of six; rotations as quaternion products, not matrices.
+    invI[l] = b.inertia[i].cwiseInverse();
   }
-  Vector3r& L = b.angMom[i];
-  Quaternionr& q = b.ori[i];
-  // Three divisions instead of six, rotations as quaternion products rather than through
-  // matrices, and no square root: the divisions and roots were the latency of this function.
-  const Vector3r invI = b.inertia[i].cwiseInverse();
-  auto normalise = [](Quaternionr& x) {
-    // |x|^2 = 1 + d with d of order (w dt)^2: 1 / sqrt(1 + d) by its series while the first
-    // neglected term (35/128 d^4) is below the rounding, i.e. for turns up to 1e-2 rad per step.
-    const Real d = x.coeffs().squaredNorm() - 1;
-    x.coeffs() *= std::abs(d) < 1e-4 ? 1 - d * (0.5 - d * (0.375 - 0.3125 * d)) : 1 / std::sqrt(1 + d);
-  };
-  const Vector3r Ln = L + 0.5 * dt * M;
-  const Vector3r wn = (q.conjugate() * Ln).cwiseProduct(invI);
-  Quaternionr qHalf = q;
-  qHalf.coeffs() += 0.5 * dt * qdot(wn, q).coeffs();
-  L += dt * M;
+  for (int l = 0; l < N; ++l) {
+    const Vector3r wn = (q[l].conjugate() * (L[l] + 0.5 * dt * M[l])).cwiseProduct(invI[l]);
+    qHalf[l] = q[l];
+    qHalf[l].coeffs() += 0.5 * dt * qdot(wn, q[l]).coeffs();
+    L[l] += dt * M[l];
+  }
+  for (int l = 0; l < N; ++l) normalise(qHalf[l]);
   // The body-frame angular velocity of the half step, taken in the half-step orientation
   // (SudoDEM takes it in the orientation at the start of the step, which makes the
   // orientation update first order and lets the kinetic energy of a torque-free body drift).
-  normalise(qHalf);
-  const Vector3r wHalf = (qHalf.conjugate() * L).cwiseProduct(invI);
-  q.coeffs() += dt * qdot(wHalf, qHalf).coeffs();
-  normalise(q);
-  b.angVel[i] = q * wHalf;
+  for (int l = 0; l < N; ++l) wHalf[l] = (qHalf[l].conjugate() * L[l]).cwiseProduct(invI[l]);
+  for (int l = 0; l < N; ++l) q[l].coeffs() += dt * qdot(wHalf[l], qHalf[l]).coeffs();
+  for (int l = 0; l < N; ++l) normalise(q[l]);
+  for (int l = 0; l < N; ++l) {
+    const std::size_t i = ids[l];
+    b.angMom[i] = L[l];
+    b.ori[i] = q[l];
+    b.angVel[i] = q[l] * wHalf[l];
+  }
 }
+
+}  // namespace
 
 void NewtonIntegrator::run(Scene& scene) {
   auto& b = scene.bodies;
@@ -138,6 +158,7 @@ void NewtonIntegrator::run(Scene& scene) {
     const Real s = a * (v + halfDt * a);
     return a * (1 - lambda * static_cast<Real>((s > 0) - (s < 0)));
   };
+  // Returns whether the body still needs its aspherical rotation.
   auto one = [&](long long ii) {
     const auto i = static_cast<std::size_t>(ii);
     const std::uint8_t blocked = blockedDOFs[i];
@@ -150,9 +171,8 @@ void NewtonIntegrator::run(Scene& scene) {
         v[k] += dt * damped(force[i][k] * invM + g[k], v[k]);
       }
       if (exact && aspherical[i]) {
-        integrateAspherical(scene, i);
         pos[i] += dt * v;
-        return;
+        return true;  // the rotation goes with another body's (leapfrogLanes)
       }
       for (int k = 0; k < 3; ++k) {
         if (blocked & (1u << (k + 3))) continue;
@@ -167,13 +187,31 @@ void NewtonIntegrator::run(Scene& scene) {
       ori[i].normalize();
     }
     pos[i] += dt * v;
+    return false;
   };
+  // Bodies in blocks; a block's aspherical bodies rotate in pairs.
+  constexpr long long kBlock = 64;
+  auto block = [&](long long first) {
+    const long long last = std::min(first + kBlock, n);
+    std::size_t pending[2];
+    int count = 0;
+    for (long long ii = first; ii < last; ++ii) {
+      if (!one(ii)) continue;
+      pending[count++] = static_cast<std::size_t>(ii);
+      if (count == 2) {
+        leapfrogLanes<2>(b, dt, lambda, pending);
+        count = 0;
+      }
+    }
+    if (count == 1) leapfrogLanes<1>(b, dt, lambda, pending);
+  };
+  const long long blocks = (n + kBlock - 1) / kBlock;
   // An OpenMP region costs microseconds even on one thread: small scenes loop plainly.
   if (n > 512 && scene.threads > 1) {
 #pragma omp parallel for schedule(static)
-    for (long long ii = 0; ii < n; ++ii) one(ii);
+    for (long long k = 0; k < blocks; ++k) block(k * kBlock);
   } else {
-    for (long long ii = 0; ii < n; ++ii) one(ii);
+    for (long long k = 0; k < blocks; ++k) block(k * kBlock);
   }
 }
 

@@ -23,7 +23,6 @@ class NewtonIntegrator : public Engine {
   static Real kineticEnergy(const Scene& scene);
 
  private:
-  void integrateAspherical(Scene& scene, std::size_t i) const;
   const Scene* scene_ = nullptr;
 };
 
