@@ -49,7 +49,19 @@ struct Pair {
   }
 };
 
+/// An orthonormal basis of the plane normal to the unit c, without a root and with one
+/// division (Duff et al., "Building an orthonormal basis, revisited", JCGT 2017).
 inline void tangentBasis(const Vector3r& c, Vector3r& t1, Vector3r& t2) {
+  const Real sign = std::copysign(1.0, c.z());
+  const Real a = -1 / (sign + c.z());
+  const Real b = c.x() * c.y() * a;
+  t1 = Vector3r(1 + sign * c.x() * c.x() * a, sign * b, -sign * c.x());
+  t2 = Vector3r(b, sign + c.y() * c.y() * a, -c.y());
+}
+
+/// A tangent basis anchored to the x or y axis, for the pattern search: its 16 directions
+/// keep a fixed relation to the axes (and so to the faces of box-like bodies).
+inline void axisTangentBasis(const Vector3r& c, Vector3r& t1, Vector3r& t2) {
   const Vector3r a = std::abs(c.x()) < 0.6 ? Vector3r::UnitX() : Vector3r::UnitY();
   t1 = (a - a.dot(c) * c).normalized();
   t2 = c.cross(t1);
@@ -88,8 +100,8 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
     if (!(lmin > 1e-9 * s)) mu = -lmin + 1e-3 * s;
     a += mu;
     d += mu;
-    const Real det = a * d - b * b;
-    Real x1 = -(d * g1 - b * g2) / det, x2 = -(-b * g1 + a * g2) / det;
+    const Real invDet = 1 / (a * d - b * b);
+    Real x1 = -(d * g1 - b * g2) * invDet, x2 = -(-b * g1 + a * g2) * invDet;
     Real len = std::sqrt(x1 * x1 + x2 * x2);
     if (!std::isfinite(len)) return Outcome::Stalled;
     // A tiny damped step is no proof of a minimum (only of a stiff direction).
@@ -106,12 +118,12 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
       // evaluation, moving the support points along their derivatives, if the neglected
       // second-order term (their movement times the turn) is below pointTol of the size.
       const Vector3r step = cur.c + x1 * t1 + x2 * t2;
-      const Real stepLen = step.norm();
-      const Vector3r cn = step / stepLen;
+      const Real invLen = 1 / step.norm();
+      const Vector3r cn = step * invLen;
       // J c = 0 (support points are homogeneous of degree 0), so J (cn - c) = J (x1 t1 +
       // x2 t2) / |c + x1 t1 + x2 t2|, from the products above.
-      const Vector3r d1 = P.A.R * ((x1 * JuA1 + x2 * JuA2) / stepLen);
-      const Vector3r d2 = P.B.R * ((x1 * JuB1 + x2 * JuB2) / stepLen);
+      const Vector3r d1 = P.A.R * ((x1 * invLen) * JuA1 + (x2 * invLen) * JuA2);
+      const Vector3r d2 = P.B.R * ((x1 * invLen) * JuB1 + (x2 * invLen) * JuB2);
       if ((d1.norm() + d2.norm()) * len < pointTol * s) {
         cur.p1 += d1;
         cur.p2 -= d2;
@@ -170,7 +182,7 @@ Outcome patternSearch(const Pair& P, Eval& cur) {
   Real step = 0.05;
   for (int evals = 0; step > 1e-12 && evals < 40000;) {
     Vector3r t1, t2;
-    tangentBasis(cur.c, t1, t2);
+    axisTangentBasis(cur.c, t1, t2);
     bool moved = false;
     for (const auto& [ca, sa] : kDir) {
       ++evals;

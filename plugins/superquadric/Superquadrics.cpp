@@ -30,26 +30,51 @@ struct Norm2 {
 /// functions of both bodies at the same direction. Written lane by lane within each stage,
 /// the chains of the two bodies are adjacent in the instruction stream and the processor
 /// overlaps their latencies. Each lane computes exactly what the one-lane call computes.
+///
+/// The support function nests two q-norms, and the outer one's powers need only the
+/// logarithm of the inner one's value. logValue (optional) receives ln v, formed from the
+/// chain's ln S (ln v = ln M + ln S / q) before S^(1/q - 1) is known; given ln|m0| and
+/// ln|m1| (log0, log1; read where the component is nonzero), the powers come from their
+/// difference instead of the ratio's logarithm. The outer norm's chain then starts half a
+/// chain earlier (no exp, division and log between the two).
 template <int N>
 inline void qnorm2Lanes(const Real* m0, const Real* m1, const Superquadrics::Exponent* const* e, bool wantHessian,
-                        Norm2* o) {
-  Real M[N], r[N], t[N], S[N], k[N], lr[N], ls[N];
+                        Norm2* o, const Real* log0 = nullptr, const Real* log1 = nullptr, Real* logValue = nullptr) {
+  Real M[N], small[N], r[N], t[N], S[N], k[N], lr[N], ls[N], lM[N];
   bool first[N], powers[N];
   for (int l = 0; l < N; ++l) {
     const Real a0 = std::abs(m0[l]), a1 = std::abs(m1[l]);
     first[l] = a0 >= a1;
     M[l] = first[l] ? a0 : a1;
-    const Real small = first[l] ? a1 : a0;
+    small[l] = first[l] ? a1 : a0;
     o[l] = Norm2{};
-    r[l] = M[l] > 0 ? small / M[l] : 0.0;
+    r[l] = M[l] > 0 ? small[l] / M[l] : 0.0;
     // With r = small / M: S = 1 + r^q in [1, 2], v = M S^(1/q), and the gradient components
     // are S^(1/q - 1) (larger) and r^(q-1) S^(1/q - 1) (smaller).
     powers[l] = M[l] > 0 && !e[l]->maxNorm && e[l]->q != 2;
   }
-  for (int l = 0; l < N; ++l) lr[l] = powers[l] && r[l] > 0 ? fastmath::log(r[l]) : 0.0;
-  for (int l = 0; l < N; ++l) t[l] = powers[l] && r[l] > 0 ? fastmath::exp(e[l]->qm1 * lr[l]) : 0.0;
-  for (int l = 0; l < N; ++l) S[l] = 1 + r[l] * t[l];
+  if (log0 != nullptr) {
+    for (int l = 0; l < N; ++l)
+      lr[l] = powers[l] && small[l] > 0 ? std::min(first[l] ? log1[l] - log0[l] : log0[l] - log1[l], 0.0) : 0.0;
+    for (int l = 0; l < N; ++l) t[l] = powers[l] && small[l] > 0 ? fastmath::exp(e[l]->qm1 * lr[l]) : 0.0;
+    for (int l = 0; l < N; ++l) S[l] = 1 + (powers[l] && small[l] > 0 ? fastmath::exp(e[l]->q * lr[l]) : 0.0);
+  } else {
+    for (int l = 0; l < N; ++l) lr[l] = powers[l] && r[l] > 0 ? fastmath::log(r[l]) : 0.0;
+    for (int l = 0; l < N; ++l) t[l] = powers[l] && r[l] > 0 ? fastmath::exp(e[l]->qm1 * lr[l]) : 0.0;
+    for (int l = 0; l < N; ++l) S[l] = 1 + r[l] * t[l];
+  }
+  if (logValue != nullptr) {
+    for (int l = 0; l < N; ++l) {
+      if (log0 != nullptr)
+        lM[l] = first[l] ? log0[l] : log1[l];
+      else
+        lM[l] = powers[l] ? fastmath::log(M[l]) : 0.0;
+    }
+  }
   for (int l = 0; l < N; ++l) ls[l] = powers[l] ? fastmath::log(S[l]) : 0.0;
+  if (logValue != nullptr) {
+    for (int l = 0; l < N; ++l) logValue[l] = powers[l] ? lM[l] + e[l]->invq * ls[l] : 0.0;
+  }
   for (int l = 0; l < N; ++l) k[l] = powers[l] ? fastmath::exp(e[l]->invqm1 * ls[l]) : 0.0;
   for (int l = 0; l < N; ++l) {
     if (!(M[l] > 0)) continue;
@@ -87,6 +112,11 @@ inline void qnorm2Lanes(const Real* m0, const Real* m1, const Superquadrics::Exp
       o[l].h11 = c * (d(r1, G1) - G1 * G1);
       o[l].h01 = -c * o[l].g0 * o[l].g1;
     }
+  }
+  if (logValue != nullptr) {
+    // q = 2 and the max norm have no chain to take ln v from.
+    for (int l = 0; l < N; ++l)
+      if (!powers[l]) logValue[l] = o[l].v > 0 ? fastmath::log(o[l].v) : 0.0;
   }
 }
 
@@ -161,6 +191,7 @@ Superquadrics::Superquadrics(const Params& p)
     ex->q = q;
     ex->maxNorm = std::isinf(q);
     ex->qm1 = q - 1;
+    ex->invq = 1 / q;
     ex->invqm1 = 1 / q - 1;
   }
   invRx_ = 1 / rx;
@@ -228,18 +259,22 @@ void supportLanes(const Superquadrics* const* s, const Vector3r* n, Real* h, Vec
   Norm2 a[N], b[N];
   bool wantH = false;
   for (int l = 0; l < N; ++l) wantH = wantH || J[l] != nullptr;
+  Real m2[N], logInner[N], logZ[N];
   for (int l = 0; l < N; ++l) {
     m0[l] = s[l]->rx * n[l][0];
     m1[l] = s[l]->ry * n[l][1];
+    m2[l] = s[l]->rz * n[l][2];
     ex[l] = &s[l]->innerExponent();
   }
-  qnorm2Lanes<N>(m0, m1, ex, wantH, a);
+  // ln|m2| for the outer norm, off the inner norm's chain.
+  for (int l = 0; l < N; ++l) logZ[l] = m2[l] != 0 ? fastmath::log(std::abs(m2[l])) : 0.0;
+  qnorm2Lanes<N>(m0, m1, ex, wantH, a, nullptr, nullptr, logInner);
   for (int l = 0; l < N; ++l) {
     m0[l] = a[l].v;
-    m1[l] = s[l]->rz * n[l][2];
+    m1[l] = m2[l];
     ex[l] = &s[l]->outerExponent();
   }
-  qnorm2Lanes<N>(m0, m1, ex, wantH, b);
+  qnorm2Lanes<N>(m0, m1, ex, wantH, b, logInner, logZ);
   for (int l = 0; l < N; ++l) {
     const Real rx = s[l]->rx, ry = s[l]->ry, rz = s[l]->rz;
     h[l] = b[l].v;

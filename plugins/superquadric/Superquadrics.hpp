@@ -70,8 +70,8 @@ class Superquadrics final : public Shape {
   /// A dual exponent q with the constants its q-norm needs (precomputed: a division is
   /// as costly as the rest of a power).
   struct Exponent {
-    Real q = 2, qm1 = 1, invqm1 = -0.5;  ///< q, q - 1, 1/q - 1
-    bool maxNorm = false;                ///< q = infinity (eps = 2)
+    Real q = 2, qm1 = 1, invq = 0.5, invqm1 = -0.5;  ///< q, q - 1, 1/q, 1/q - 1
+    bool maxNorm = false;                            ///< q = infinity (eps = 2)
   };
   const Exponent& innerExponent() const { return exp1_; }  ///< of the xy norm (eps1)
   const Exponent& outerExponent() const { return exp2_; }  ///< of the norm with z (eps2)
