@@ -96,20 +96,19 @@ inline void qnorm2Lanes(const Real* m0, const Real* m1, const Superquadrics::Exp
     const Real u = k[l] * S[l];
     o[l].v = M[l] * u;
     const Real Gbig = k[l], Gsmall = t[l] * k[l];
-    const Real r0 = first[l] ? 1.0 : r[l], r1 = first[l] ? r[l] : 1.0;
     const Real G0 = first[l] ? Gbig : Gsmall, G1 = first[l] ? Gsmall : Gbig;
     o[l].g0 = std::copysign(G0, m0[l]);
     o[l].g1 = std::copysign(G1, m1[l]);
     if (wantHessian) {
       // (|m_i|/v)^(q-2) = G_i u / r_i; for a vanishing component the power itself, bounded
       // (it is infinite at r = 0 when q < 2: the support point moves infinitely fast there).
+      // The larger component has r_i = 1: no division (x / 1 is exact, so nothing changes).
       const Real q = e[l]->q;
-      auto d = [q, u](Real ri, Real G) {
-        return ri > 1e-8 ? G * u / ri : fastmath::pow(std::max(ri, 1e-12) / u, q - 2);
-      };
+      const Real dBig = Gbig * u;
+      const Real dSmall = r[l] > 1e-8 ? Gsmall * u / r[l] : fastmath::pow(std::max(r[l], 1e-12) / u, q - 2);
       const Real c = e[l]->qm1 / o[l].v;
-      o[l].h00 = c * (d(r0, G0) - G0 * G0);
-      o[l].h11 = c * (d(r1, G1) - G1 * G1);
+      o[l].h00 = c * ((first[l] ? dBig : dSmall) - G0 * G0);
+      o[l].h11 = c * ((first[l] ? dSmall : dBig) - G1 * G1);
       o[l].h01 = -c * o[l].g0 * o[l].g1;
     }
   }
