@@ -52,7 +52,7 @@ for t in $THREADS; do
 done
 for k in $SUPERELLIPSOIDS; do
     [ -f "$bench/superellipsoids-$k.json" ] && [ -f "$bench/superellipsoids-$k-settle.json" ] ||
-        { echo "SUPERELLIPSOIDS: no $bench/superellipsoids-$k.json and $bench/superellipsoids-$k-settle.json" >&2; exit 2; }
+        { echo "SUPERELLIPSOIDS: '$k' needs $bench/superellipsoids-$k.json and $bench/superellipsoids-$k-settle.json" >&2; exit 2; }
 done
 
 tmp=$(mktemp -d)
@@ -63,7 +63,7 @@ note() { notes+=("$*"); echo "note: $*" >&2; }
 
 declare -A label=([ours]=SudoDEM-NG [yade]=YADE [lammps]=LAMMPS [liggghts]=LIGGGHTS)
 declare -A have version
-declare -A res_wall res_particles res_status   # key: "N|code|threads"
+declare -A res_wall=() res_particles=() res_status=()   # key: "N|code|threads"
 sanity=()
 
 # ---- which codes are there, and which versions ------------------------------
@@ -202,7 +202,7 @@ for n in $SIZES; do
 done
 
 # ---- superellipsoids-K (SudoDEM-NG only): a settled packing, fixed steps -----
-declare -A sup_wall sup_particles sup_steps sup_status sup_prep   # key: "K|threads" (sup_prep: "K")
+declare -A sup_wall=() sup_particles=() sup_steps=() sup_status=() sup_prep=()   # key: "K|threads" (sup_prep: "K")
 sup_sanity=()
 # The packing the benchmark starts from, prepared when missing, older than the
 # settle scene, or refused by this build (--check reads it). Results do not
@@ -222,8 +222,9 @@ prepare_packing() {
     t1=$(date +%s.%N)
     [ -f "$ck" ] || { printf '%s\n' "$out" >&2; return 1; }
     sup_prep[$k]=$(awk -v a="$t0" -v b="$t1" -v l="$(grep -E -m1 ': [0-9]+ steps, ' <<<"$out")" -v ck="$ck" -v pt="$pt" \
-        'BEGIN { sub(/^[^:]*: /, "", l); sub(/, [0-9.eE+-]+ particle-steps.*/, "", l)
-                 printf "prepared %s in this run: %s, %.0f s wall in all, %d thread(s)", ck, l, b - a, pt }')
+        'BEGIN { n = split(l, f, ", "); sub(/^.*: /, "", f[1]); sub(/ s$/, "", f[3])
+                 printf "prepared %s in this run (not counted): %s, %s, step loop %s s, %.1f s wall with loading and saving, %d thread(s)",
+                        ck, f[1], f[2], f[3], b - a, pt }')
 }
 # one run: prints "wall particles steps" on stdout, sanity line to $tmp/sanity
 run_super() {
@@ -275,7 +276,7 @@ load_after=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)
 # ---- report -------------------------------------------------------------------
 steps=2000
 cpu=$(grep -m1 '^model name' /proc/cpuinfo 2>/dev/null | sed 's/^[^:]*: *//')
-echo "# spheres-grid benchmark"
+echo "# spheres-grid and superellipsoid benchmarks"
 echo
 echo "- date: $(date '+%Y-%m-%d %H:%M:%S %Z')"
 echo "- host: $(nproc) CPUs (nproc), ${cpu:-unknown CPU}"
@@ -284,34 +285,36 @@ echo "- runs per case: $REPEAT (fastest kept); spheres-grid: $steps steps each; 
 for code in $CODES; do
     [ -n "${have[$code]:-}" ] && echo "- ${label[$code]}: ${version[$code]}"
 done
-echo
-echo "| scene | code | threads | particles | wall s | particle-steps/s | ratio to ours |"
-echo "| --- | --- | ---: | ---: | ---: | ---: | ---: |"
-for n in $SIZES; do
-    for t in $THREADS; do
-        ours_key="$n|ours|$t"
-        for code in $CODES; do
-            key="$n|$code|$t"
-            st=${res_status[$key]:-}
-            [ -n "$st" ] || continue
-            if [ "$st" != ok ]; then
-                echo "| spheres-grid-$n | ${label[$code]} | $t | | failed | | |"
-                continue
-            fi
-            ow=${res_wall[$ours_key]:-} op=${res_particles[$ours_key]:-}
-            awk -v n="$n" -v c="${label[$code]}" -v t="$t" -v p="${res_particles[$key]}" \
-                -v w="${res_wall[$key]}" -v s="$steps" -v ow="$ow" -v op="$op" 'BEGIN {
-                    pss = p * s / w
-                    ratio = "n/a"
-                    if (ow != "" && ow > 0) ratio = sprintf("%.2f", pss / (op * s / ow))
-                    printf "| spheres-grid-%d | %s | %d | %d | %.3f | %.2e | %s |\n", n, c, t, p, w, pss, ratio
-                }'
+if [ ${#res_status[@]} -gt 0 ]; then
+    echo
+    echo "| scene | code | threads | particles | wall s | particle-steps/s | ratio to ours |"
+    echo "| --- | --- | ---: | ---: | ---: | ---: | ---: |"
+    for n in $SIZES; do
+        for t in $THREADS; do
+            ours_key="$n|ours|$t"
+            for code in $CODES; do
+                key="$n|$code|$t"
+                st=${res_status[$key]:-}
+                [ -n "$st" ] || continue
+                if [ "$st" != ok ]; then
+                    echo "| spheres-grid-$n | ${label[$code]} | $t | | failed | | |"
+                    continue
+                fi
+                ow=${res_wall[$ours_key]:-} op=${res_particles[$ours_key]:-}
+                awk -v n="$n" -v c="${label[$code]}" -v t="$t" -v p="${res_particles[$key]}" \
+                    -v w="${res_wall[$key]}" -v s="$steps" -v ow="$ow" -v op="$op" 'BEGIN {
+                        pss = p * s / w
+                        ratio = "n/a"
+                        if (ow != "" && ow > 0) ratio = sprintf("%.2f", pss / (op * s / ow))
+                        printf "| spheres-grid-%d | %s | %d | %d | %.3f | %.2e | %s |\n", n, c, t, p, w, pss, ratio
+                    }'
+            done
         done
     done
-done
-echo
-echo "ratio to ours = that code's particle-steps/s divided by SudoDEM-NG's for the same"
-echo "scene and thread count (above 1: faster than ours; below 1: slower)."
+    echo
+    echo "ratio to ours = that code's particle-steps/s divided by SudoDEM-NG's for the same"
+    echo "scene and thread count (above 1: faster than ours; below 1: slower)."
+fi
 if [ ${#sup_status[@]} -gt 0 ]; then
     echo
     echo "## superellipsoids (SudoDEM-NG; a settled packing, fixed steps)"
