@@ -35,7 +35,9 @@ struct ConvexBody {
   }
 
   /// Support point (global) in the unit global direction c; h = c . p; J (optional) the
-  /// global derivative of the support point with respect to c.
+  /// derivative of the support point with respect to c in the body's frame (globally
+  /// R J R^T; the contact search needs it only in the tangent plane, which it turns into
+  /// that frame). A sphere's frame is the global one (R is the identity).
   Vector3r support(const Vector3r& c, Real& h, Matrix3r* J) const {
     if (shape == nullptr) {
       h = c.dot(pos) + radius;
@@ -44,19 +46,7 @@ struct ConvexBody {
     }
     const Vector3r nl = R.transpose() * c;
     Real hl;
-    Matrix3r Jl;
-    const Vector3r sl = shape->supportPoint(nl, hl, J ? &Jl : nullptr);
-    h = c.dot(pos) + hl;
-    if (J) *J = R * Jl * R.transpose();
-    return pos + R * sl;
-  }
-  /// support() with the derivative in the body's frame (the global one is R J R^T): the
-  /// contact search needs it only in the tangent plane, which it turns into that frame.
-  Vector3r supportLocalJ(const Vector3r& c, Real& h, Matrix3r* Jl) const {
-    if (shape == nullptr) return support(c, h, Jl);  // R is the identity
-    const Vector3r nl = R.transpose() * c;
-    Real hl;
-    const Vector3r sl = shape->supportPoint(nl, hl, Jl);
+    const Vector3r sl = shape->supportPoint(nl, hl, J);
     h = c.dot(pos) + hl;
     return pos + R * sl;
   }
@@ -66,8 +56,8 @@ struct ConvexBody {
   static void supportPair(const ConvexBody& A, const Vector3r& cA, Real& hA, Vector3r& pA, Matrix3r* JA,
                           const ConvexBody& B, const Vector3r& cB, Real& hB, Vector3r& pB, Matrix3r* JB) {
     if (A.shape == nullptr || B.shape == nullptr) {
-      pA = A.supportLocalJ(cA, hA, JA);
-      pB = B.supportLocalJ(cB, hB, JB);
+      pA = A.support(cA, hA, JA);
+      pB = B.support(cB, hB, JB);
       return;
     }
     const Vector3r nA = A.R.transpose() * cA, nB = B.R.transpose() * cB;
