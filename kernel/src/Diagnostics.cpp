@@ -89,6 +89,20 @@ std::string joinNames(const std::vector<std::string>& names, const std::string& 
   return s;
 }
 
+std::string unknownNameMessage(const std::string& what, const std::string& name, const std::string& context,
+                               const std::vector<std::string>& valid, const std::string& listLabel,
+                               const std::string& emptyList) {
+  std::string msg = what + " '" + name + "'" + context;
+  const std::string hint = didYouMean(name, valid);
+  if (!hint.empty()) msg += ";" + hint;
+  if (valid.empty()) {
+    if (!emptyList.empty()) msg += " " + emptyList;
+  } else {
+    msg += " (" + listLabel + ": " + joinNames(valid) + ")";
+  }
+  return msg;
+}
+
 std::string pointerEscape(const std::string& key) {
   std::string out;
   for (char c : key) {

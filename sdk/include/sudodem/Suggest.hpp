@@ -17,4 +17,13 @@ std::vector<std::string> nearestNames(const std::string& word, const std::vector
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
 std::string joinNames(const std::vector<std::string>& names, const std::string& sep = ", ");
 
+/// The one form of every "unknown name" message:
+///   `<what> '<name>'<context>; did you mean 'x'? (<listLabel>: a, b, c)`
+/// e.g. unknownNameMessage("unknown parameter", "dampng", " of NewtonIntegrator", names).
+/// The "; did you mean" part is left out when nothing is close; `emptyList` replaces the
+/// parenthesis when `valid` is empty (e.g. "(no engine has a label)").
+std::string unknownNameMessage(const std::string& what, const std::string& name, const std::string& context,
+                               const std::vector<std::string>& valid, const std::string& listLabel = "valid",
+                               const std::string& emptyList = "");
+
 }  // namespace sudodem
