@@ -9,12 +9,9 @@ namespace {
 
 nlohmann::json vec(const Vector3r& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
 
-Params recorderParams() { return Params(nlohmann::json{{"dead", false}, {"label", ""}}); }
-
 }  // namespace
 
-ObservablesRecorder::ObservablesRecorder(long long period)
-    : Engine(recorderParams()), period_(period < 1 ? 1 : period) {
+ObservablesRecorder::ObservablesRecorder(long long period) : period_(period < 1 ? 1 : period) {
   typeName = "ObservablesRecorder";
 }
 

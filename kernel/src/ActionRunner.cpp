@@ -3,14 +3,8 @@
 
 namespace sudodem {
 
-ActionRunner::ActionRunner(const Params& p) : PeriodicEngine(p) {
-  for (const auto& c : p.components("actions")) actions_.push_back(std::dynamic_pointer_cast<Action>(c));
-}
-
-Schema ActionRunner::schema() {
-  Schema s = PeriodicEngine::baseSchema();
-  s.components("actions", Kind::Action, "actions run in order each time the engine runs");
-  return s;
+void ActionRunner::declare(Declaration<ActionRunner>& d) {
+  d.components("actions", &ActionRunner::actions_, Kind::Action, "actions run in order each time the engine runs");
 }
 
 void ActionRunner::run(Scene& scene) {
@@ -18,7 +12,10 @@ void ActionRunner::run(Scene& scene) {
 }
 
 bool ActionRunner::applyParams(const Params& merged) {
-  setPeriods(merged);
+  // A stage's `set` carries no components (Schema::withoutComponents): keep the actions.
+  auto actions = std::move(actions_);
+  declaration->fill(*this, merged);
+  actions_ = std::move(actions);
   return true;
 }
 

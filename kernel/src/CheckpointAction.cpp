@@ -8,16 +8,14 @@
 
 namespace sudodem {
 
-CheckpointAction::CheckpointAction(const Params& p) : Action(p), file_(p.string("file")) {
-  if (file_.empty()) throw ParamError("/file", "'file' must not be empty");
-}
-
-Schema CheckpointAction::schema() {
-  Schema s = Component::baseSchema();
-  s.string("file", "checkpoint.sdck",
+void CheckpointAction::declare(Declaration<CheckpointAction>& d) {
+  d.string("file", &CheckpointAction::file_, "checkpoint.sdck",
            "checkpoint file, relative to the output directory; \"{iter}\" is replaced by the number of steps done "
            "(e.g. \"ckpt-{iter}.sdck\" keeps every checkpoint, a fixed name keeps the latest)");
-  return s;
+}
+
+void CheckpointAction::configure() {
+  if (file_.empty()) throw ParamError("/file", "'file' must not be empty");
 }
 
 void CheckpointAction::check(const Scene&) const {}

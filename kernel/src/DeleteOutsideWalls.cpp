@@ -10,12 +10,9 @@
 
 namespace sudodem {
 
-DeleteOutsideWalls::DeleteOutsideWalls(const Params& p) : Action(p), wallLabels_(p.strings("walls")) {}
-
-Schema DeleteOutsideWalls::schema() {
-  Schema s = Component::baseSchema();
-  s.strings("walls", {}, "labels of the wall bodies that span the box; empty: every body with a plane shape (Wall)");
-  return s;
+void DeleteOutsideWalls::declare(Declaration<DeleteOutsideWalls>& d) {
+  d.strings("walls", &DeleteOutsideWalls::wallLabels_, {},
+            "labels of the wall bodies that span the box; empty: every body with a plane shape (Wall)");
 }
 
 std::vector<BodyId> DeleteOutsideWalls::walls(const Scene& scene) const {
@@ -23,7 +20,7 @@ std::vector<BodyId> DeleteOutsideWalls::walls(const Scene& scene) const {
   std::vector<BodyId> out;
   if (wallLabels_.empty()) {
     for (std::size_t i = 0; i < b.size(); ++i) {
-      if (dynamic_cast<const PlaneShape*>(b.shape[i].get()) != nullptr) out.push_back(static_cast<BodyId>(i));
+      if (PlaneShape::is(*b.shape[i])) out.push_back(static_cast<BodyId>(i));
     }
     return out;
   }

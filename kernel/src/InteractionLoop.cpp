@@ -7,27 +7,15 @@
 
 namespace sudodem {
 
-InteractionLoop::InteractionLoop(const Params& p) : Engine(p) {}
-
-Schema InteractionLoop::schema() {
-  Schema s = Engine::baseSchema();
-  s.components("geometry", Kind::GeomFunctor,
+void InteractionLoop::declare(Declaration<InteractionLoop>& d) {
+  d.components("geometry", &InteractionLoop::geometry, Kind::GeomFunctor,
                "Ig2 functors, as in SudoDEM; left out, the kernel picks registered ones covering the shapes present");
-  s.components("physics", Kind::PhysFunctor,
+  d.components("physics", &InteractionLoop::physics, Kind::PhysFunctor,
                "Ip2 functors; left out, the kernel picks registered ones covering the materials present");
-  s.components("laws", Kind::LawFunctor,
+  d.components("laws", &InteractionLoop::laws, Kind::LawFunctor,
                "contact laws; left out, the kernel picks registered ones covering the geometry/physics pairs");
-  return s;
-}
-
-bool InteractionLoop::attribute(std::string_view name, double& out) const {
-  if (name == "realContacts")
-    out = static_cast<double>(real_);
-  else if (name == "potentialContacts")
-    out = static_cast<double>(potential_);
-  else
-    return false;
-  return true;
+  d.attribute("realContacts", &InteractionLoop::real_, "contacts whose bodies touched at the last step");
+  d.attribute("potentialContacts", &InteractionLoop::potential_, "pairs whose bounds overlapped at the last step");
 }
 
 void InteractionLoop::run(Scene& scene) {
@@ -38,7 +26,7 @@ void InteractionLoop::run(Scene& scene) {
   auto one = [&](long long k) {
     Contact& c = contacts[static_cast<std::size_t>(k)];
     if (c.ig2 == nullptr && !dispatch.resolve(scene, c)) return;
-    if (!c.ig2->go(scene, c)) {
+    if (!c.ig2->invoke(scene, c)) {
       if (c.geom || c.phys) c.reset();
       return;
     }
@@ -46,12 +34,12 @@ void InteractionLoop::run(Scene& scene) {
       const Material& m1 = scene.materialOf(c.id1);
       const Material& m2 = scene.materialOf(c.id2);
       if (c.ip2Swapped)
-        c.ip2->go(scene, m2, m1, c);
+        c.ip2->invoke(scene, m2, m1, c);
       else
-        c.ip2->go(scene, m1, m2, c);
+        c.ip2->invoke(scene, m1, m2, c);
       c.iterMadeReal = scene.iter;
     }
-    if (!c.law->go(scene, c)) {
+    if (!c.law->invoke(scene, c)) {
       // The law ends the contact: history goes; the collider removes the pair once the
       // bounds separate, or it becomes real again.
       c.reset();

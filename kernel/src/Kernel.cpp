@@ -22,24 +22,12 @@ namespace fs = std::filesystem;
 
 Kernel::Kernel() {
   registry_.setCurrentPlugin("core");
-  registry_.component<InteractionLoop>(Kind::Engine, "InteractionLoop",
-                                       "Runs, for every contact, its geometry (Ig2), physics (Ip2) and law functors "
-                                       "from the dispatch tables, then sums the contact forces on each body.");
-  registry_.component<ActionRunner>(Kind::Engine, "ActionRunner",
-                                    "Runs a list of actions every iterPeriod steps, virtPeriod seconds of simulated "
-                                    "time or realPeriod seconds of wall time (the seed's PyRunner).");
-  registry_.component<ZeroVelocities>(Kind::Action, "ZeroVelocities",
-                                      "Stops every body that is not fixed: velocity, angular velocity and angular "
-                                      "momentum are set to zero.");
-  registry_.component<DeleteOutsideWalls>(Kind::Action, "DeleteOutsideWalls",
-                                          "Removes the bodies whose centre lies outside the box spanned by the walls "
-                                          "(all plane-shaped bodies, or the labelled ones), with their contacts.");
-  registry_.component<SetFriction>(Kind::Action, "SetFriction",
-                                   "Gives a material a new friction angle and updates the friction of the existing "
-                                   "contacts that involve it.");
-  registry_.component<CheckpointAction>(Kind::Action, "Checkpoint",
-                                        "Writes the complete state to a checkpoint file (atomically), from which "
-                                        "'sudodem-run --resume' continues or a scene starts.");
+  registry_.add<InteractionLoop>();
+  registry_.add<ActionRunner>();
+  registry_.add<ZeroVelocities>();
+  registry_.add<DeleteOutsideWalls>();
+  registry_.add<SetFriction>();
+  registry_.add<CheckpointAction>();
 }
 
 std::vector<fs::path> Kernel::pluginSearchPath(const std::vector<fs::path>& explicitDirs) {

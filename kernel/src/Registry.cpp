@@ -80,11 +80,14 @@ void Registry::add(TypeInfo info) {
 }
 
 void Registry::declareType(const std::string& name, std::vector<std::string> bases) {
+  // The SDK's own types (SphereShape, ScGeom, FrictPhys, ...) are declared by every plugin
+  // that dispatches on them: the same declaration again is no conflict.
   auto it = declaredBy_.find(name);
-  if (it != declaredBy_.end() && it->second != currentPlugin_) {
-    throw RegistryError("type '" + name + "' is declared twice: by plugin '" + it->second + "' and by plugin '" +
-                        currentPlugin_ + "'");
+  if (it != declaredBy_.end() && it->second != currentPlugin_ && declaredBases_[name] != bases) {
+    throw RegistryError("type '" + name + "' is declared twice, with different bases: by plugin '" + it->second +
+                        "' and by plugin '" + currentPlugin_ + "'");
   }
+  if (it != declaredBy_.end()) return;
   declaredBy_[name] = currentPlugin_;
   declaredBases_[name] = std::move(bases);
 }

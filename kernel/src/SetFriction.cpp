@@ -10,17 +10,12 @@
 
 namespace sudodem {
 
-SetFriction::SetFriction(const Params& p)
-    : Action(p), material_(p.string("material")), frictionAngle_(p.real("frictionAngle")) {}
-
-Schema SetFriction::schema() {
-  Schema s = Component::baseSchema();
-  s.string("material", "", "label of the material to change").required();
-  s.real("frictionAngle", 0, "the new friction angle (e.g. \"atan(0.5)\")")
+void SetFriction::declare(Declaration<SetFriction>& d) {
+  d.string("material", &SetFriction::material_, "", "label of the material to change").required();
+  d.real("frictionAngle", &SetFriction::frictionAngle_, 0, "the new friction angle (e.g. \"atan(0.5)\")")
       .range(0, std::numbers::pi / 2)
       .units("rad")
       .required();
-  return s;
 }
 
 int SetFriction::findMaterial(const Scene& scene) const {
@@ -68,9 +63,9 @@ void SetFriction::apply(Scene& scene) {
     const Material& m1 = scene.materialOf(c.id1);
     const Material& m2 = scene.materialOf(c.id2);
     if (c.ip2Swapped)
-      c.ip2->go(scene, m2, m1, fresh);
+      c.ip2->invoke(scene, m2, m1, fresh);
     else
-      c.ip2->go(scene, m1, m2, fresh);
+      c.ip2->invoke(scene, m1, m2, fresh);
     c.geom = std::move(fresh.geom);
     if (fresh.phys && c.phys->adoptFriction(*fresh.phys)) ++n;
   }

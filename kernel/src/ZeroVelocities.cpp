@@ -3,13 +3,9 @@
 
 namespace sudodem {
 
-ZeroVelocities::ZeroVelocities(const Params& p) : Action(p), includeFixed_(p.boolean("includeFixed")) {}
-
-Schema ZeroVelocities::schema() {
-  Schema s = Component::baseSchema();
-  s.boolean("includeFixed", false,
+void ZeroVelocities::declare(Declaration<ZeroVelocities>& d) {
+  d.boolean("includeFixed", &ZeroVelocities::includeFixed_, false,
             "also stop fixed bodies (a wall moved by an engine at a prescribed velocity keeps it otherwise)");
-  return s;
 }
 
 void ZeroVelocities::apply(Scene& scene) {

@@ -5,10 +5,10 @@
 
 namespace sudodem {
 
-class ForceResetter : public Engine {
+class ForceResetter final : public Engine {
  public:
-  explicit ForceResetter(const Params& p) : Engine(p) {}
-  static Schema schema() { return Engine::baseSchema(); }
+  static constexpr const char* kTypeName = "ForceResetter";
+  static constexpr const char* kTypeDoc = "Sets every body's force and torque to zero.";
   void run(Scene& scene) override;
 };
 

@@ -1,48 +1,54 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_Sphere_Sphere_ScGeom.hpp"
 
-#include <memory>
-
-#include "ScGeom.hpp"
-#include "Sphere.hpp"
+#include <cmath>
 
 namespace sudodem {
 
-Ig2_Sphere_Sphere_ScGeom::Ig2_Sphere_Sphere_ScGeom(const Params& p)
-    : GeomFunctor(p),
-      interactionDetectionFactor(p.real("interactionDetectionFactor")),
-      avoidGranularRatcheting(p.boolean("avoidGranularRatcheting")) {}
-
-Schema Ig2_Sphere_Sphere_ScGeom::schema() {
-  Schema s = Component::baseSchema();
-  s.real("interactionDetectionFactor", 1.0, "a contact starts when the distance is below this factor times r1 + r2")
+void Ig2_Sphere_Sphere_ScGeom::declare(Declaration<Ig2_Sphere_Sphere_ScGeom>& d) {
+  d.real("interactionDetectionFactor", &Ig2_Sphere_Sphere_ScGeom::interactionDetectionFactor, 1.0,
+         "a contact starts when the distance is below this factor times r1 + r2")
       .min(0, true);
-  s.boolean("avoidGranularRatcheting", true,
+  d.boolean("avoidGranularRatcheting", &Ig2_Sphere_Sphere_ScGeom::avoidGranularRatcheting, true,
             "compute the relative velocity with undeformed radii (YADE/SudoDEM default), avoiding ratcheting");
-  return s;
 }
 
-bool Ig2_Sphere_Sphere_ScGeom::go(const Scene& scene, Contact& c) const {
+void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, const Vector3r& newNormal, bool isNew,
+                              bool avoidRatcheting) {
+  g.turnFrame(scene, c.id1, c.id2, newNormal, isNew);
+  if (!avoidRatcheting) {
+    g.setRelativeVelocity(scene.dt, ScGeom::relativeVelocityAt(scene, c.id1, c.id2, g.contactPoint));
+    return;
+  }
   const auto& b = scene.bodies;
   const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
-  const Real r1 = static_cast<const Sphere&>(*b.shape[i1]).radius;
-  const Real r2 = static_cast<const Sphere&>(*b.shape[i2]).radius;
+  const Vector3r& n = g.normal;
+  const Real alpha = (g.radius1 + g.radius2) / (g.radius1 + g.radius2 - g.penetrationDepth);
+  g.setRelativeVelocity(scene.dt, alpha * (b.vel[i2] - b.vel[i1]) + b.angVel[i2].cross(-g.radius2 * n) -
+                                      b.angVel[i1].cross(g.radius1 * n));
+}
+
+bool Ig2_Sphere_Sphere_ScGeom::go(const Scene& scene, const Sphere& s1, const Sphere& s2, Contact& c,
+                                  ScGeom* geom) const {
+  const auto& b = scene.bodies;
+  const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
+  const Real r1 = s1.radius, r2 = s2.radius;
   const Vector3r d = b.pos[i2] - b.pos[i1];
   const Real dist2 = d.squaredNorm();
-  const bool isNew = !c.geom;
+  const bool isNew = geom == nullptr;
   if (isNew) {
     const Real reach = interactionDetectionFactor * (r1 + r2);
     if (dist2 > reach * reach) return false;
-    c.geom = std::make_unique<ScGeom>();
+    geom = &create(c);
   }
-  auto& g = static_cast<ScGeom&>(*c.geom);
+  ScGeom& g = *geom;
   const Real dist = std::sqrt(dist2);
   const Vector3r n = d / dist;
   g.penetrationDepth = r1 + r2 - dist;
   g.contactPoint = b.pos[i1] + (r1 - 0.5 * g.penetrationDepth) * n;
   g.radius1 = r1;
   g.radius2 = r2;
-  g.precompute(scene, c.id1, c.id2, n, isNew, avoidGranularRatcheting);
+  updateSphereContactFrame(scene, c, g, n, isNew, avoidGranularRatcheting);
   return true;
 }
 

@@ -1,23 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <memory>
-
-#include "ScGeom.hpp"
-
+#include "Sphere.hpp"
 #include "sudodem/Functors.hpp"
+#include "sudodem/ScGeom.hpp"
 
 namespace sudodem {
 
-class Ig2_Sphere_Sphere_ScGeom : public GeomFunctor {
+class Ig2_Sphere_Sphere_ScGeom final : public Ig2For<Sphere, Sphere, ScGeom> {
  public:
-  explicit Ig2_Sphere_Sphere_ScGeom(const Params& p);
-  static Schema schema();
-  bool go(const Scene& scene, Contact& c) const override;
-  std::unique_ptr<IGeom> newGeom() const override { return std::make_unique<ScGeom>(); }
+  static constexpr const char* kTypeName = "Ig2_Sphere_Sphere_ScGeom";
+  static constexpr const char* kTypeDoc = "Contact geometry of two spheres.";
+  static void declare(Declaration<Ig2_Sphere_Sphere_ScGeom>& d);
+  bool go(const Scene& scene, const Sphere& s1, const Sphere& s2, Contact& c, ScGeom* geom) const override;
 
-  Real interactionDetectionFactor;
-  bool avoidGranularRatcheting;
+  Real interactionDetectionFactor = 1;
+  bool avoidGranularRatcheting = true;
 };
+
+/// The shear increment of a sphere contact without granular ratcheting (YADE/SudoDEM):
+/// the surface velocities evaluated with the undeformed radii, scaled so that a pure
+/// rolling cycle returns the shear displacement to zero. Or, with avoidRatcheting false,
+/// the velocities at the contact point. Shared with Ig2_Wall_Sphere_ScGeom.
+void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, const Vector3r& newNormal, bool isNew,
+                              bool avoidRatcheting);
 
 }  // namespace sudodem

@@ -1,23 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <memory>
-
-#include "ScGeom.hpp"
-
+#include "Sphere.hpp"
+#include "Wall.hpp"
 #include "sudodem/Functors.hpp"
+#include "sudodem/ScGeom.hpp"
 
 namespace sudodem {
 
-/// Wall (body 1) against sphere (body 2).
-class Ig2_Wall_Sphere_ScGeom : public GeomFunctor {
+class Ig2_Wall_Sphere_ScGeom final : public Ig2For<Wall, Sphere, ScGeom> {
  public:
-  explicit Ig2_Wall_Sphere_ScGeom(const Params& p);
-  static Schema schema();
-  bool go(const Scene& scene, Contact& c) const override;
-  std::unique_ptr<IGeom> newGeom() const override { return std::make_unique<ScGeom>(); }
+  static constexpr const char* kTypeName = "Ig2_Wall_Sphere_ScGeom";
+  static constexpr const char* kTypeDoc = "Contact geometry of a wall and a sphere (sense 0: both sides).";
+  static void declare(Declaration<Ig2_Wall_Sphere_ScGeom>& d);
+  bool go(const Scene& scene, const Wall& wall, const Sphere& sphere, Contact& c, ScGeom* geom) const override;
 
-  bool noRatch;
+  bool avoidGranularRatcheting = true;
 };
 
 }  // namespace sudodem

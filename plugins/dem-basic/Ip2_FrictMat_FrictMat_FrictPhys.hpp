@@ -1,20 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <memory>
-
-#include "FrictPhys.hpp"
-
+#include "FrictMat.hpp"
+#include "sudodem/FrictPhys.hpp"
 #include "sudodem/Functors.hpp"
 
 namespace sudodem {
 
-class Ip2_FrictMat_FrictMat_FrictPhys : public PhysFunctor {
+class Ip2_FrictMat_FrictMat_FrictPhys final : public Ip2For<FrictMat, FrictMat, FrictPhys> {
  public:
-  explicit Ip2_FrictMat_FrictMat_FrictPhys(const Params& p) : PhysFunctor(p) {}
-  static Schema schema() { return Component::baseSchema(); }
-  void go(const Scene& scene, const Material& m1, const Material& m2, Contact& c) const override;
-  std::unique_ptr<IPhys> newPhys() const override { return std::make_unique<FrictPhys>(); }
+  static constexpr const char* kTypeName = "Ip2_FrictMat_FrictMat_FrictPhys";
+  static constexpr const char* kTypeDoc =
+      "kn = 2 Ea Ra Eb Rb/(Ea Ra + Eb Rb), ks likewise with E*poisson, friction = the smaller angle.";
+  void go(const Scene& scene, const FrictMat& a, const FrictMat& b, const Contact& c, FrictPhys& phys) const override;
 };
 
 }  // namespace sudodem

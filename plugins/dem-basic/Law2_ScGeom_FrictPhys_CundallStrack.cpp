@@ -1,21 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Law2_ScGeom_FrictPhys_CundallStrack.hpp"
 
-#include "FrictPhys.hpp"
-#include "ScGeom.hpp"
+#include <cmath>
 
 namespace sudodem {
 
-Law2_ScGeom_FrictPhys_CundallStrack::Law2_ScGeom_FrictPhys_CundallStrack(const Params& p)
-    : LawFunctor(p), neverErase(p.boolean("neverErase")) {}
-
-Schema Law2_ScGeom_FrictPhys_CundallStrack::schema() {
-  Schema s = Component::baseSchema();
-  s.boolean("neverErase", false, "keep separated contacts (with zero force) instead of ending them");
-  return s;
-}
-
-void Law2_ScGeom_FrictPhys_CundallStrack::applyForces(const Scene& scene, Contact& c, ScGeom& g, FrictPhys& p) {
+void Law2_ScGeom_FrictPhys_CundallStrack::applyForces(const Scene& scene, const Contact& c, const ScGeom& g,
+                                                      FrictPhys& p) {
   const Real depth = g.penetrationDepth > 0 ? g.penetrationDepth : 0;
   p.normalForce = (p.kn * depth) * g.normal;
   Vector3r& fs = p.shearForce;
@@ -32,9 +23,7 @@ void Law2_ScGeom_FrictPhys_CundallStrack::applyForces(const Scene& scene, Contac
   p.torque2 = (g.contactPoint - pos[static_cast<std::size_t>(c.id2)]).cross(-f1);
 }
 
-bool Law2_ScGeom_FrictPhys_CundallStrack::go(const Scene& scene, Contact& c) const {
-  auto& g = static_cast<ScGeom&>(*c.geom);
-  auto& p = static_cast<FrictPhys&>(*c.phys);
+bool Law2_ScGeom_FrictPhys_CundallStrack::go(const Scene& scene, ScGeom& g, FrictPhys& p, Contact& c) const {
   if (g.penetrationDepth < 0) {
     if (!neverErase) return false;
     p.normalForce.setZero();

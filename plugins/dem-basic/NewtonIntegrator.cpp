@@ -7,27 +7,21 @@
 
 namespace sudodem {
 
-NewtonIntegrator::NewtonIntegrator(const Params& p)
-    : Engine(p),
-      damping(p.real("damping")),
-      gravity(p.vector3("gravity")),
-      exactAsphericalRot(p.boolean("exactAsphericalRot")) {
-  if (p.integer("isSuperquadrics") != 0) {
-    log::info(
-        "NewtonIntegrator: 'isSuperquadrics' is accepted for SudoDEM compatibility but not needed: "
-        "every aspherical shape is integrated through its angular momentum");
-  }
-}
-
-Schema NewtonIntegrator::schema() {
-  Schema s = Engine::baseSchema();
-  s.real("damping", 0.2, "local (non-viscous) damping ratio, applied to each acceleration component; gravity included")
+void NewtonIntegrator::declare(Declaration<NewtonIntegrator>& d) {
+  d.real("damping", &NewtonIntegrator::damping, 0.2,
+         "local (non-viscous) damping ratio, applied to each acceleration component; gravity included")
       .range(0, 1);
-  s.vector3("gravity", {0, 0, 0}, "gravitational acceleration").units("m/s^2");
-  s.boolean("exactAsphericalRot", true,
+  // Engines that balance forces (the triaxial servo's unbalanced force) read gravity.x/y/z.
+  d.vector3("gravity", &NewtonIntegrator::gravity, {0, 0, 0}, "gravitational acceleration").units("m/s^2");
+  d.boolean("exactAsphericalRot", &NewtonIntegrator::exactAsphericalRot, true,
             "integrate aspherical bodies through their angular momentum (false: as if spherical)");
-  s.integer("isSuperquadrics", 0, "SudoDEM's shape-family switch; accepted and ignored (not needed here)").range(0, 4);
-  return s;
+  d.ignored("isSuperquadrics", ParamType::Int, 0,
+            "SudoDEM's shape-family switch; accepted and ignored: every aspherical shape is integrated through its "
+            "angular momentum")
+      .range(0, 4);
+  d.attribute(
+      "kineticEnergy", [](const NewtonIntegrator& n) { return n.scene_ != nullptr ? kineticEnergy(*n.scene_) : 0.0; },
+      "translational plus rotational kinetic energy of the bodies that are not fixed");
 }
 
 void NewtonIntegrator::setup(Scene& scene) { scene_ = &scene; }
@@ -43,27 +37,6 @@ Real NewtonIntegrator::kineticEnergy(const Scene& scene) {
     e += 0.5 * (b.inertia[i].array() * wl.array().square()).sum();
   }
   return e;
-}
-
-bool NewtonIntegrator::attribute(std::string_view name, double& out) const {
-  if (name == "kineticEnergy") {
-    out = scene_ != nullptr ? kineticEnergy(*scene_) : 0.0;
-    return true;
-  }
-  if (name == "damping") {
-    out = damping;
-    return true;
-  }
-  // Engines that balance forces (the triaxial servo's unbalanced force) need the gravity.
-  if (name == "gravity.x" || name == "gravity.y" || name == "gravity.z") {
-    out = gravity[name.back() - 'x'];
-    return true;
-  }
-  return false;
-}
-
-std::vector<std::string> NewtonIntegrator::attributeNames() const {
-  return {"kineticEnergy", "damping", "gravity.x", "gravity.y", "gravity.z"};
 }
 
 namespace {

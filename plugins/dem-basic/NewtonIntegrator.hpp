@@ -6,18 +6,19 @@
 namespace sudodem {
 
 /// Leapfrog integration of translation and rotation with SudoDEM's local damping.
-class NewtonIntegrator : public Engine {
+class NewtonIntegrator final : public Engine {
  public:
-  explicit NewtonIntegrator(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "NewtonIntegrator";
+  static constexpr const char* kTypeDoc =
+      "Leapfrog integration with SudoDEM's local damping; gravity; blocked DOFs; angular-momentum integration of "
+      "aspherical bodies.";
+  static void declare(Declaration<NewtonIntegrator>& d);
   void setup(Scene& scene) override;
   void run(Scene& scene) override;
-  bool attribute(std::string_view name, double& out) const override;
-  std::vector<std::string> attributeNames() const override;
 
-  Real damping;
-  Vector3r gravity;
-  bool exactAsphericalRot;
+  Real damping = 0.2;
+  Vector3r gravity = Vector3r::Zero();
+  bool exactAsphericalRot = true;
 
   /// Translational plus rotational kinetic energy of all bodies.
   static Real kineticEnergy(const Scene& scene);

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "FrictPhys.hpp"
+#include "sudodem/FrictPhys.hpp"
 
 namespace sudodem {
 
 /// Physics of RollingResistanceLaw: rolling and twisting springs with their moments.
 class RolFrictPhys : public FrictPhys {
  public:
+  static constexpr const char* kTypeName = "RolFrictPhys";
+  using Super = FrictPhys;
+
   Real kr = 0, ktw = 0;
   Real maxRollPl = -1, maxTwistPl = -1;
   Vector3r momentBending = Vector3r::Zero();

@@ -2,19 +2,8 @@
 #include "RollingResistanceLaw.hpp"
 
 #include "Law2_ScGeom_FrictPhys_CundallStrack.hpp"
-#include "RolFrictPhys.hpp"
-#include "ScGeom.hpp"
 
 namespace sudodem {
-
-RollingResistanceLaw::RollingResistanceLaw(const Params& p)
-    : LawFunctor(p), useRollingResistance(p.boolean("use_rolling_resistance")) {}
-
-Schema RollingResistanceLaw::schema() {
-  Schema s = Component::baseSchema();
-  s.boolean("use_rolling_resistance", true, "apply the rolling and twisting resisting moments");
-  return s;
-}
 
 namespace {
 void capMoment(Vector3r& m, Real limitPerForce, Real fn) {
@@ -25,9 +14,7 @@ void capMoment(Vector3r& m, Real limitPerForce, Real fn) {
 }
 }  // namespace
 
-bool RollingResistanceLaw::go(const Scene& scene, Contact& c) const {
-  auto& g = static_cast<ScGeom&>(*c.geom);
-  auto& p = static_cast<RolFrictPhys&>(*c.phys);
+bool RollingResistanceLaw::go(const Scene& scene, ScGeom& g, RolFrictPhys& p, Contact& c) const {
   // Unlike SudoDEM, which keeps separated sphere contacts forever (with their bending
   // moment), the contact ends when the spheres separate, as in Cundall-Strack.
   if (g.penetrationDepth < 0) return false;

@@ -6,14 +6,13 @@
 #include <vector>
 
 #include "sudodem/Component.hpp"
+#include "sudodem/Declaration.hpp"
 #include "sudodem/Scene.hpp"
 
 namespace sudodem {
 
 class Engine : public Component {
  public:
-  explicit Engine(const Params& p) : Component(p), dead(p.has("dead") && p.boolean("dead")) {}
-
   bool dead = false;
 
   /// Called once before step 0, after every body and engine exists.
@@ -24,14 +23,10 @@ class Engine : public Component {
   /// Called once at the end of the run (flush files).
   virtual void finish(Scene&) {}
 
-  /// Named numeric attributes readable by recorders as "<label>.<name>".
-  virtual bool attribute(std::string_view, double&) const { return false; }
-  virtual std::vector<std::string> attributeNames() const { return {}; }
-
-  static Schema baseSchema() {
-    Schema s = Component::baseSchema();
-    s.boolean("dead", false, "a dead engine is skipped");
-    return s;
+  /// The parameters every engine has (declared before the type's own).
+  template <class T>
+  static void declareBase(Declaration<T>& d) {
+    d.boolean("dead", &Engine::dead, false, "a dead engine is skipped");
   }
 };
 

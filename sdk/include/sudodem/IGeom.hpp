@@ -21,6 +21,10 @@ class IGeom {
   Vector3r contactPoint = Vector3r::Zero();
   Real penetrationDepth = 0;
 
+  /// Reference radii of the two bodies at the contact, for stiffness rules that scale
+  /// with size (YADE's FrictMat); false where the geometry has none.
+  virtual bool referenceRadii(Real& /*r1*/, Real& /*r2*/) const { return false; }
+
   /// Contact history for checkpoints: a derived type calls the base and adds every member
   /// the next step reads (warm starts, shear increments, frames), so a resumed run is
   /// bit-identical. loadState throws std::runtime_error on a missing key.

@@ -11,23 +11,14 @@ namespace sudodem {
 /// realPeriod seconds of wall time, with SudoDEM/YADE's activation rule (see docs).
 class PeriodicEngine : public Engine {
  public:
-  explicit PeriodicEngine(const Params& p)
-      : Engine(p),
-        iterPeriod(p.integer("iterPeriod")),
-        virtPeriod(p.real("virtPeriod")),
-        realPeriod(p.real("realPeriod")),
-        nDo(p.integer("nDo")),
-        initRun(p.boolean("initRun")),
-        realLast(wallClock()) {}
-
-  long long iterPeriod;
-  Real virtPeriod;
-  Real realPeriod;
-  long long nDo;
-  bool initRun;
+  long long iterPeriod = 0;
+  Real virtPeriod = 0;
+  Real realPeriod = 0;
+  long long nDo = -1;
+  bool initRun = false;
   long long iterLast = 0;
   Real virtLast = 0;
-  Real realLast;
+  Real realLast = wallClock();
   long long nDone = 0;
 
   static double wallClock() {
@@ -52,15 +43,6 @@ class PeriodicEngine : public Engine {
     return false;
   }
 
-  /// For applyParams of derived engines: takes new periods (the counters continue).
-  void setPeriods(const Params& p) {
-    iterPeriod = p.integer("iterPeriod");
-    virtPeriod = p.real("virtPeriod");
-    realPeriod = p.real("realPeriod");
-    nDo = p.integer("nDo");
-    initRun = p.boolean("initRun");
-  }
-
   /// The counters; the wall-clock reference restarts at load (realPeriod counts wall time
   /// of this process). Derived engines call these first.
   void saveState(nlohmann::json& out) const override {
@@ -75,14 +57,18 @@ class PeriodicEngine : public Engine {
     realLast = wallClock();
   }
 
-  static Schema baseSchema() {
-    Schema s = Engine::baseSchema();
-    s.integer("iterPeriod", 0, "run every this many steps (0: not by steps)").min(0);
-    s.real("virtPeriod", 0, "run every this much simulated time (0: not by time)").min(0).units("s");
-    s.real("realPeriod", 0, "run every this much wall-clock time (0: not by wall time)").min(0).units("s");
-    s.integer("nDo", -1, "run at most this many times (-1: no limit)").min(-1);
-    s.boolean("initRun", false, "also run at the first step the engine sees");
-    return s;
+  template <class T>
+  static void declareBase(Declaration<T>& d) {
+    Engine::declareBase(d);
+    d.integer("iterPeriod", &PeriodicEngine::iterPeriod, 0, "run every this many steps (0: not by steps)").min(0);
+    d.real("virtPeriod", &PeriodicEngine::virtPeriod, 0, "run every this much simulated time (0: not by time)")
+        .min(0)
+        .units("s");
+    d.real("realPeriod", &PeriodicEngine::realPeriod, 0, "run every this much wall-clock time (0: not by wall time)")
+        .min(0)
+        .units("s");
+    d.integer("nDo", &PeriodicEngine::nDo, -1, "run at most this many times (-1: no limit)").min(-1);
+    d.boolean("initRun", &PeriodicEngine::initRun, false, "also run at the first step the engine sees");
   }
 
  private:

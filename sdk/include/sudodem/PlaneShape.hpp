@@ -12,10 +12,20 @@ namespace sudodem {
 /// of other plugins can handle them without including another plugin's headers.
 class PlaneShape : public Shape {
  public:
-  using Shape::Shape;
+  static constexpr const char* kTypeName = "PlaneShape";
 
   int axis = 0;   ///< 0, 1, 2: normal along x, y, z
   int sense = 0;  ///< -1 or +1: only that side interacts; 0: both sides
+
+  /// The one rule for which way a wall pushes a body whose centre is `offset` in front of
+  /// the plane (along +axis): a one-sided wall always towards its active side, a two-sided
+  /// wall towards the side the centre is on (a centre exactly on the plane: -1).
+  Real side(Real offset) const {
+    if (sense != 0) return static_cast<Real>(sense);
+    return offset > 0 ? 1.0 : -1.0;
+  }
+  /// The one test for "is a wall".
+  static bool is(const Shape& s) { return dynamic_cast<const PlaneShape*>(&s) != nullptr; }
 
   Real volume() const override { return 0; }
   MassProperties massProperties(Real) const override { return {}; }

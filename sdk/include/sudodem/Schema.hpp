@@ -41,10 +41,12 @@ struct ParamSpec {
   std::vector<std::string> choices;   ///< for String: the allowed values
   std::string units;                  ///< SI unit, e.g. "N/m"; empty for dimensionless
   Kind componentKind = Kind::Engine;  ///< for Component/ComponentList
+  /// A SudoDEM parameter accepted for compatibility that has no effect here.
+  bool ignored = false;
 };
 
-/// The parameter schema of a component. Built with a fluent interface:
-///   Schema s; s.real("damping", 0.2, "local damping ratio").range(0, 1);
+/// The parameter schema of a component, built by its Declaration (sudodem/Declaration.hpp)
+/// with a fluent interface: d.real("damping", &T::damping, 0.2, "...").range(0, 1);
 class Schema {
  public:
   class Builder {
@@ -79,6 +81,10 @@ class Schema {
     }
     Builder& kind(Kind k) {
       spec().componentKind = k;
+      return *this;
+    }
+    Builder& ignored() {
+      spec().ignored = true;
       return *this;
     }
 
@@ -124,12 +130,11 @@ class Schema {
     return b;
   }
 
-  /// Appends every parameter of another schema (a base class's).
-  Schema& extend(const Schema& base) {
-    for (const auto& p : base.params_) {
-      if (!find(p.name)) params_.push_back(p);
+  /// Changes the default of a parameter declared earlier (an inherited one).
+  void setDefault(const std::string& name, nlohmann::json def) {
+    for (auto& p : params_) {
+      if (p.name == name) p.defaultValue = std::move(def);
     }
-    return *this;
   }
   const ParamSpec* find(const std::string& name) const {
     for (const auto& p : params_) {

@@ -13,10 +13,13 @@ namespace sudodem {
 /// quieting the packing every few steps, saving the state every 2500 steps).
 class ActionRunner : public PeriodicEngine {
  public:
-  explicit ActionRunner(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "ActionRunner";
+  static constexpr const char* kTypeDoc =
+      "Runs a list of actions every iterPeriod steps, virtPeriod seconds of simulated time or realPeriod seconds of "
+      "wall time (the seed's PyRunner).";
+  static void declare(Declaration<ActionRunner>& d);
   void run(Scene& scene) override;
-  /// New periods from a stage's `set`; the counters continue.
+  /// New periods from a stage's `set`; the counters continue (the actions are not rebuilt).
   bool applyParams(const Params& merged) override;
   const std::vector<std::shared_ptr<Action>>& actions() const { return actions_; }
 

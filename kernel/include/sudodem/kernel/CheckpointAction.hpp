@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sudodem/Action.hpp"
+#include "sudodem/Declaration.hpp"
 
 namespace sudodem {
 
@@ -13,8 +14,12 @@ class Simulation;
 /// paths under the output directory; "{iter}" becomes the number of steps done).
 class CheckpointAction : public Action {
  public:
-  explicit CheckpointAction(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "Checkpoint";
+  static constexpr const char* kTypeDoc =
+      "Writes the complete state to a checkpoint file (atomically), from which 'sudodem-run --resume' continues or "
+      "a scene starts.";
+  static void declare(Declaration<CheckpointAction>& d);
+  void configure() override;
   void setSimulation(Simulation* sim) { sim_ = sim; }
   void check(const Scene& scene) const override;
   void apply(Scene& scene) override;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sudodem/Action.hpp"
+#include "sudodem/Declaration.hpp"
 
 namespace sudodem {
 
@@ -15,8 +16,11 @@ namespace sudodem {
 /// never removed; removing bodies renumbers the others and drops their contacts.
 class DeleteOutsideWalls : public Action {
  public:
-  explicit DeleteOutsideWalls(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "DeleteOutsideWalls";
+  static constexpr const char* kTypeDoc =
+      "Removes the bodies whose centre lies outside the box spanned by the walls (all plane-shaped bodies, or the "
+      "labelled ones), with their contacts.";
+  static void declare(Declaration<DeleteOutsideWalls>& d);
   void check(const Scene& scene) const override;
   void apply(Scene& scene) override;
 

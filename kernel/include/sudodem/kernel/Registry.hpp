@@ -23,6 +23,7 @@ class Registry : public Registrar {
   /// The plugin that subsequent add() calls belong to.
   void setCurrentPlugin(std::string name) { currentPlugin_ = std::move(name); }
 
+  using Registrar::add;
   void add(TypeInfo info) override;
   void declareType(const std::string& name, std::vector<std::string> bases) override;
 

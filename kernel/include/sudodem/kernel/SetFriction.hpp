@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sudodem/Action.hpp"
+#include "sudodem/Declaration.hpp"
 
 namespace sudodem {
 
@@ -13,8 +14,10 @@ namespace sudodem {
 /// wall's for superquadric-wall contacts). New contacts take it from the material.
 class SetFriction : public Action {
  public:
-  explicit SetFriction(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "SetFriction";
+  static constexpr const char* kTypeDoc =
+      "Gives a material a new friction angle and updates the friction of the existing contacts that involve it.";
+  static void declare(Declaration<SetFriction>& d);
   void check(const Scene& scene) const override;
   void apply(Scene& scene) override;
 
@@ -24,7 +27,7 @@ class SetFriction : public Action {
  private:
   int findMaterial(const Scene& scene) const;
   std::string material_;
-  Real frictionAngle_;
+  Real frictionAngle_ = 0;
   std::size_t lastUpdated_ = 0;
 };
 

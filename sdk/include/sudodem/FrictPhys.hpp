@@ -7,8 +7,12 @@
 
 namespace sudodem {
 
+/// Elastic-frictional contact physics: normal and shear stiffness (in IPhys) and the
+/// tangent of the friction angle. The physics of every linear law here derives from it.
 class FrictPhys : public IPhys {
  public:
+  static constexpr const char* kTypeName = "FrictPhys";
+
   Real tangensOfFrictionAngle = std::numeric_limits<Real>::quiet_NaN();
 
   void saveState(nlohmann::json& out) const override {

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sudodem/Shape.hpp"
+
+namespace sudodem {
+
+/// A bounded convex shape seen through its support mapping, in the body's frame (the
+/// body's orientation turns it into the scene). Contact searches on support functions
+/// (common normal, GJK) work on any shape of this kind.
+class ConvexShape : public Shape {
+ public:
+  static constexpr const char* kTypeName = "ConvexShape";
+
+  /// The surface point farthest along the unit direction n (body frame); h = n . p. J, if
+  /// given, receives the derivative of the point with respect to n.
+  virtual Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const = 0;
+  /// h(n) alone.
+  virtual Real supportValue(const Vector3r& n) const {
+    Real h = 0;
+    supportPoint(n, h, nullptr);
+    return h;
+  }
+  /// An upper bound of h(n), cheaper than h itself where the shape has one (separation tests).
+  virtual Real supportBound(const Vector3r& n) const { return supportValue(n); }
+  /// Radius of a ball about the body's position that lies inside the shape.
+  virtual Real inscribedRadius() const = 0;
+  /// Inside-outside function of a point in the body frame: < 1 inside, 1 on the surface.
+  virtual Real insideFunction(const Vector3r& x) const = 0;
+  bool aspherical() const override { return true; }
+};
+
+}  // namespace sudodem
