@@ -26,36 +26,32 @@ constexpr std::size_t kParallelSweep = 2048;
 // for any number of threads.
 constexpr std::size_t kBlock = 256;
 
-Real paramReal(const Params& p, const char* key, Real def) { return p.has(key) ? p.real(key) : def; }
-long long paramInt(const Params& p, const char* key, long long def) { return p.has(key) ? p.integer(key) : def; }
-
 Real maxNorm(const Vector3r& d) { return std::max(std::abs(d[0]), std::max(std::abs(d[1]), std::abs(d[2]))); }
 
 }  // namespace
 
-InsertionSortCollider::InsertionSortCollider(const Params& p)
-    : Engine(p),
-      verletDistParam_(paramReal(p, "verletDist", -0.5)),
-      sortAxis_(static_cast<int>(paramInt(p, "sortAxis", 0))) {
-  if (sortAxis_ < 0 || sortAxis_ > 2) {
-    throw ParamError("/sortAxis", "sortAxis must be 0, 1 or 2, not " + std::to_string(sortAxis_));
-  }
-  if (!std::isfinite(verletDistParam_)) throw ParamError("/verletDist", "verletDist must be finite");
-}
-
-Schema InsertionSortCollider::schema() {
-  Schema s = Engine::baseSchema();
-  s.components("bounders", Kind::BoundFunctor,
+void InsertionSortCollider::declare(Declaration<InsertionSortCollider>& d) {
+  d.components("bounders", &InsertionSortCollider::bounders, Kind::BoundFunctor,
                "Bo1 functors computing the exact bounds of each shape type, as in SudoDEM's constructor list; left "
                "out, the kernel picks registered ones covering the shapes present");
-  s.real("verletDist", -0.5,
+  d.real("verletDist", &InsertionSortCollider::verletDistParam_, -0.5,
          "Verlet margin added to every side of each body's bounding box; the broad phase runs again only when some "
          "body moved (or, if aspherical, turned) so far that its surface may leave the enlarged box. A negative value "
          "means |verletDist| times the smallest finite bounding radius among the bodies; 0 runs the broad phase "
          "at every step")
       .units("m");
-  s.integer("sortAxis", 0, "axis (0 = x, 1 = y, 2 = z) along which the bounds are sorted and swept").range(0, 2);
-  return s;
+  d.integer("sortAxis", &InsertionSortCollider::sortAxis_, 0,
+            "axis (0 = x, 1 = y, 2 = z) along which the bounds are sorted and swept")
+      .range(0, 2);
+  d.attribute("verletDist", &InsertionSortCollider::verletDist_, "the Verlet distance in use (resolved at setup)");
+  d.attribute("numRuns", &InsertionSortCollider::numRuns_, "how many times the broad phase ran");
+}
+
+void InsertionSortCollider::configure() {
+  if (sortAxis_ < 0 || sortAxis_ > 2) {
+    throw ParamError("/sortAxis", "sortAxis must be 0, 1 or 2, not " + std::to_string(sortAxis_));
+  }
+  if (!std::isfinite(verletDistParam_)) throw ParamError("/verletDist", "verletDist must be finite");
 }
 
 void InsertionSortCollider::setup(Scene& scene) {
@@ -93,19 +89,6 @@ void InsertionSortCollider::loadState(const nlohmann::json& in) {
   for (const char* k : {"bodies", "refPos", "refOri", "numRuns", "verletDist", "built"}) (void)state::at(in, k);
   pendingState_ = in;
 }
-
-bool InsertionSortCollider::attribute(std::string_view name, double& out) const {
-  if (name == "numRuns") {
-    out = static_cast<double>(numRuns_);
-  } else if (name == "verletDist") {
-    out = verletDist_;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-std::vector<std::string> InsertionSortCollider::attributeNames() const { return {"numRuns", "verletDist"}; }
 
 bool InsertionSortCollider::needsRun(const Scene& scene) const {
   const BodyStore& bodies = scene.bodies;
@@ -259,7 +242,7 @@ void InsertionSortCollider::updateBounds(Scene& scene) {
   const Vector3r margin = Vector3r::Constant(v);
   auto update = [&](long long ii) {
     const auto i = static_cast<std::size_t>(ii);
-    scene.boundFunctors[static_cast<std::size_t>(bodies.shapeType[i])]->go(scene, static_cast<BodyId>(ii));
+    scene.boundFunctors[static_cast<std::size_t>(bodies.shapeType[i])]->invoke(scene, static_cast<BodyId>(ii));
     // Infinite bounds (walls) stay infinite: -inf - v = -inf.
     lo_[i] = bodies.aabbMin[i] - margin;
     hi_[i] = bodies.aabbMax[i] + margin;

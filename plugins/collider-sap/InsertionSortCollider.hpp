@@ -4,12 +4,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "sudodem/Engine.hpp"
+#include "sudodem/Functors.hpp"
 #include "sudodem/Params.hpp"
 #include "sudodem/Scene.hpp"
 #include "sudodem/Schema.hpp"
@@ -25,11 +27,15 @@ namespace sudodem {
 /// Between runs the collider only checks, in O(N), whether some body moved (or, if it is
 /// aspherical, turned) far enough to leave its enlarged box; until then every pair that can
 /// touch is already in the contact container.
-class InsertionSortCollider : public Engine {
+class InsertionSortCollider final : public Engine {
  public:
-  explicit InsertionSortCollider(const Params& p);
-
-  static Schema schema();
+  static constexpr const char* kTypeName = "InsertionSortCollider";
+  static constexpr const char* kTypeDoc =
+      "Sweep-and-prune broad phase: computes every body's bounds with its Bo1 functor, enlarges them by a Verlet "
+      "margin and adds a potential contact for every pair of overlapping boxes (except two fixed bodies); runs only "
+      "when some body may have left its enlarged box";
+  static void declare(Declaration<InsertionSortCollider>& d);
+  void configure() override;
 
   void setup(Scene& scene) override;
   void run(Scene& scene) override;
@@ -40,8 +46,6 @@ class InsertionSortCollider : public Engine {
   void saveState(nlohmann::json& out) const override;
   void loadState(const nlohmann::json& in) override;
 
-  bool attribute(std::string_view name, double& out) const override;
-  std::vector<std::string> attributeNames() const override;
 
   /// Whether the broad phase has to run at this step (first run, bodies added or removed,
   /// or some body may have left its enlarged box). O(N), no allocation.
@@ -51,6 +55,9 @@ class InsertionSortCollider : public Engine {
   Real effectiveVerletDist() const { return verletDist_; }
   /// How many times the broad phase ran.
   long long numRuns() const { return numRuns_; }
+
+  /// The Bo1 functors listed in the scene (the dispatcher builds its table from them).
+  std::vector<std::shared_ptr<BoundFunctor>> bounders;
 
  private:
   /// An entry of the persistent array sorted along the sort axis.
@@ -77,8 +84,8 @@ class InsertionSortCollider : public Engine {
   static constexpr Real kInf = std::numeric_limits<Real>::infinity();
 
   // Parameters.
-  Real verletDistParam_;
-  int sortAxis_;
+  Real verletDistParam_ = -0.5;
+  int sortAxis_ = 0;
 
   // State.
   Real verletDist_ = 0;

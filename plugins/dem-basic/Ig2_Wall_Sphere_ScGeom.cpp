@@ -17,7 +17,7 @@ bool Ig2_Wall_Sphere_ScGeom::go(const Scene& scene, const Wall& wall, const Sphe
   const Real r = sphere.radius;
   const int ax = wall.axis;
   const Real s = b.pos[is][ax] - b.pos[iw][ax];
-  const Real side = wall.side(s);
+  const Real side = wall.side(s, geom);
   const Real dist = side * s;  // signed distance of the centre in front of the active side
   const bool isNew = geom == nullptr;
   if (isNew) {

@@ -20,23 +20,22 @@ std::string describe(const nlohmann::json& v) {
 
 }  // namespace
 
-Schema Grid::schema() {
-  Schema s = Component::baseSchema();
-  s.json("counts", nullptr,
+void Grid::declare(Declaration<Grid>& d) {
+  d.json("counts", &Grid::countsGiven_, nullptr,
          "nodes along each axis, [nx, ny, nz] (positive integers; [nx, ny] in a 2D scene); bodies are made with i "
          "fastest, then j, then k, and the template may use the variables i, j, k (0-based node indices) and n "
          "(0-based body number)")
       .required();
-  s.vector3("spacing", {0, 0, 0},
+  d.vector3("spacing", &Grid::spacing_, {0, 0, 0},
             "distance between neighbouring nodes along x, y, z: node (i, j, k) is at origin + (i*sx, j*sy, k*sz), "
             "added to the template's 'pos' (with [0, 0, 0] the template places the bodies itself from i, j, k)")
       .units("m");
-  s.vector3("origin", {0, 0, 0}, "position of node (0, 0, 0), added to the template's 'pos'").units("m");
-  return s;
+  d.vector3("origin", &Grid::origin_, {0, 0, 0}, "position of node (0, 0, 0), added to the template's 'pos'")
+      .units("m");
 }
 
-Grid::Grid(const Params& p) : Generator(p), spacing_(p.vector3("spacing")), origin_(p.vector3("origin")) {
-  const nlohmann::json& c = p.json("counts");
+void Grid::configure() {
+  const nlohmann::json& c = countsGiven_;
   if (!c.is_array() || (c.size() != 2 && c.size() != 3)) {
     throw ParamError(
         "/counts", "'counts' must be an array [nx, ny, nz] of positive integers ([nx, ny] in 2D), not " + describe(c));

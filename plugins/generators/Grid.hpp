@@ -3,16 +3,21 @@
 
 #include <array>
 
+#include "sudodem/Declaration.hpp"
 #include "sudodem/Generator.hpp"
 
 namespace sudodem {
 
 /// Places one body at every node of a regular lattice (nx × ny × nz nodes), i fastest,
 /// then j, then k: layer by layer from the bottom, as SudoDEM's nested loops do.
-class Grid : public Generator {
+class Grid final : public Generator {
  public:
-  explicit Grid(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "Grid";
+  static constexpr const char* kTypeDoc =
+      "One body at every node of a regular nx × ny × nz lattice (i fastest, then j, then k); the body template may "
+      "use i, j, k and n.";
+  static void declare(Declaration<Grid>& d);
+  void configure() override;
 
   void generate(GeneratorContext& ctx) const override;
 
@@ -22,8 +27,9 @@ class Grid : public Generator {
  private:
   std::array<long long, 3> counts_{1, 1, 1};
   std::size_t given_ = 3;  ///< how many entries 'counts' had (2 or 3)
-  Vector3r spacing_;
-  Vector3r origin_;
+  nlohmann::json countsGiven_;  ///< 'counts' as written (checked in configure())
+  Vector3r spacing_ = Vector3r::Zero();
+  Vector3r origin_ = Vector3r::Zero();
 };
 
 }  // namespace sudodem

@@ -110,32 +110,24 @@ class PlacedSpheres {
 
 }  // namespace
 
-Schema RandomBox::schema() {
-  Schema s = Component::baseSchema();
-  s.integer("count", 1, "number of bodies to place; the template may use the variable n (0-based body number)")
+void RandomBox::declare(Declaration<RandomBox>& d) {
+  d.integer("count", &RandomBox::count_, 1, "number of bodies to place; the template may use the variable n (0-based body number)")
       .min(1)
       .required();
-  s.vector3("min", {0, 0, 0}, "lower corner of the box (the z component is ignored in a 2D scene)")
+  d.vector3("min", &RandomBox::min_, {0, 0, 0}, "lower corner of the box (the z component is ignored in a 2D scene)")
       .units("m")
       .required();
-  s.vector3("max", {0, 0, 0}, "upper corner of the box; larger than 'min' on every axis used").units("m").required();
-  s.real("minGap", -1,
+  d.vector3("max", &RandomBox::max_, {0, 0, 0}, "upper corner of the box; larger than 'min' on every axis used").units("m").required();
+  d.real("minGap", &RandomBox::minGap_, -1,
          "smallest allowed distance between the bounding spheres of two placed bodies; negative: overlaps allowed "
          "(positions are then not tested at all)")
       .units("m");
-  s.integer("maxAttempts", 1000, "candidate positions tried per body before placement fails").min(1);
-  s.boolean("keepInside", true, "keep each body's bounding sphere inside the box (else only its centre)");
-  return s;
+  d.integer("maxAttempts", &RandomBox::maxAttempts_, 1000, "candidate positions tried per body before placement fails").min(1);
+  d.boolean("keepInside", &RandomBox::keepInside_, true,
+            "keep each body's bounding sphere inside the box (else only its centre)");
 }
 
-RandomBox::RandomBox(const Params& p)
-    : Generator(p),
-      count_(p.integer("count")),
-      min_(p.vector3("min")),
-      max_(p.vector3("max")),
-      minGap_(p.real("minGap")),
-      maxAttempts_(p.integer("maxAttempts")),
-      keepInside_(p.boolean("keepInside")) {
+void RandomBox::configure() {
   static const char* axes[3] = {"x", "y", "z"};
   std::string problems, pointer;
   int bad = 0;

@@ -141,34 +141,29 @@ void Recorder::FileCloser::operator()(std::FILE* f) const {
   if (f != nullptr) std::fclose(f);
 }
 
-Schema Recorder::schema() {
-  Schema s = PeriodicEngine::baseSchema();
-  s.string("file", "",
+void Recorder::declare(Declaration<Recorder>& d) {
+  d.string("file", &Recorder::file_, "",
            "the data file to write; a relative path resolves under the output directory (--out); missing parent "
            "directories are created")
       .required();
-  s.string("header", "", "written verbatim as the first line of the file when not empty (e.g. \"iter, x, y, z\")");
-  s.strings("columns", {},
+  d.string("header", &Recorder::header_, "", "written verbatim as the first line of the file when not empty (e.g. \"iter, x, y, z\")");
+  d.strings("columns", &Recorder::specs_, {},
             std::string("what each row holds, in order; accepted: ") + kAcceptedForms +
                 " (a whole vector expands to 3 values, an orientation to 4)")
       .required();
-  s.string("separator", " ", "text written between two values of a row");
-  s.integer("precision", 0,
+  d.string("separator", &Recorder::separator_, " ", "text written between two values of a row");
+  d.integer("precision", &Recorder::precision_, 0,
             "significant digits of real numbers; 0 writes the shortest text that reads back as the same double")
       .range(0, 17);
-  s.boolean("append", false,
+  d.boolean("append", &Recorder::append_, false,
             "append to an existing file instead of truncating it (the header is written only if the file is empty)");
-  return s;
+  d.attribute("rows", &Recorder::rows_, "rows written so far");
 }
 
-Recorder::Recorder(const Params& p)
-    : PeriodicEngine(p),
-      file_(p.string("file")),
-      header_(p.string("header")),
-      specs_(p.strings("columns")),
-      separator_(p.string("separator")),
-      precision_(static_cast<int>(p.integer("precision"))),
-      append_(p.boolean("append")) {
+Recorder::Recorder() = default;
+
+void Recorder::configure() {
+  columns_.clear();
   std::vector<Problem> problems;
   if (trim(file_).empty()) problems.push_back({"/file", "'file' must name a file", "'file' must name a file"});
   if (separator_.empty()) {
@@ -582,16 +577,6 @@ void Recorder::loadState(const nlohmann::json& in) {
   rows_ = in.at("rows").get<long long>();
   resumeBytes_ = in.at("bytes").get<long long>();
 }
-
-bool Recorder::attribute(std::string_view name, double& value) const {
-  if (name == "rows") {
-    value = static_cast<double>(rows_);
-    return true;
-  }
-  return false;
-}
-
-std::vector<std::string> Recorder::attributeNames() const { return {"rows"}; }
 
 void Recorder::appendNumber(std::string& out, double value, int precision) {
   if (value == 0) value = 0;  // -0 is written as 0

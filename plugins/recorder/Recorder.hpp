@@ -15,14 +15,19 @@ namespace sudodem {
 
 /// Writes one row of numbers to a text file each time it runs: step, time, body state,
 /// contact forces, counts and attributes of other engines (SudoDEM's recorder/plot data).
-class Recorder : public PeriodicEngine {
+class Recorder final : public PeriodicEngine {
  public:
-  explicit Recorder(const Params& p);
+  static constexpr const char* kTypeName = "Recorder";
+  static constexpr const char* kTypeDoc =
+      "Writes a text table, one row each time it runs: step, time, body state, contact forces, counts and attributes "
+      "of labelled engines.";
+  static void declare(Declaration<Recorder>& d);
+  Recorder();
   ~Recorder() override;
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
-
-  static Schema schema();
+  /// Checks the parameters and parses the columns.
+  void configure() override;
 
   void setup(Scene& scene) override;
   void run(Scene& scene) override;
@@ -32,8 +37,6 @@ class Recorder : public PeriodicEngine {
   void saveState(nlohmann::json& out) const override;
   void loadState(const nlohmann::json& in) override;
 
-  bool attribute(std::string_view name, double& value) const override;
-  std::vector<std::string> attributeNames() const override;
 
   /// Number of values in a row (whole vectors count as 3, orientations as 4).
   std::size_t columnCount() const { return columns_.size(); }
@@ -83,9 +86,9 @@ class Recorder : public PeriodicEngine {
   std::string file_;
   std::string header_;
   std::vector<std::string> specs_;
-  std::string separator_;
-  int precision_;
-  bool append_;
+  std::string separator_ = " ";
+  int precision_ = 0;
+  bool append_ = false;
   std::vector<Column> columns_;
   std::filesystem::path path_;
   std::unique_ptr<std::FILE, FileCloser> out_;

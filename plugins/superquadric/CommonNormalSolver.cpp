@@ -226,13 +226,14 @@ const std::array<Vector3r, 26>& latticeDirections() {
 /// an axis the symmetric normal is the physical one, though tilting it over an edge of
 /// the tip gives a slightly smaller projection.)
 bool isBlocky(const ConvexBody& b) {
-  return b.shape != nullptr && !b.shape->isSphere && std::max(b.shape->eps1, b.shape->eps2) < 0.5;
+  return b.sq != nullptr && !b.sq->isSphere && std::max(b.sq->eps1, b.sq->eps2) < 0.5;
 }
 
 /// No exponent below 0.5: f has no near-kinks (the support point of a flat face or a sharp
 /// edge jumps across it), so a short Newton step is a reliable sign of convergence.
+/// Of the other convex shapes only the sphere reaches this search (Ig2_Sphere_Superquadrics).
 bool isSmooth(const ConvexBody& b) {
-  return b.shape == nullptr || b.shape->isSphere || std::min(b.shape->eps1, b.shape->eps2) >= 0.5;
+  return b.sq == nullptr || b.sq->isSphere || std::min(b.sq->eps1, b.sq->eps2) >= 0.5;
 }
 
 /// For a new contact with a box-like body: f has a local minimum near each face normal
@@ -250,7 +251,7 @@ bool keepShallowestMinimum(const Pair& P, Eval& best, Real angleTol, int maxIter
   if (!isBlocky(P.A) && !isBlocky(P.B)) return true;
   for (const ConvexBody* body : {&P.A, &P.B}) {
     const std::size_t count = isBlocky(*body) ? 26 : 6;
-    if (body->shape == nullptr) continue;  // a sphere has no preferred directions
+    if (body->sq == nullptr) continue;  // the face directions of a superquadric (a sphere has none)
     for (std::size_t k = 0; k < count; ++k) {
       P.evaluate(body->R * latticeDirections()[k], e, false);
       if (e.f < 0) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ConvexBody.hpp"
+#include "sudodem/Declaration.hpp"
 
 namespace sudodem {
 
@@ -59,5 +60,20 @@ class CommonNormalSolver {
   /// bodies probably touch, so the Hessian is computed at once).
   CommonNormalResult solve(const ConvexBody& A, const ConvexBody& B, const Vector3r& guess, bool warm) const;
 };
+
+/// The search parameters of a contact functor T that holds a CommonNormalSolver `solver`
+/// (the functors of this plugin share them: declared here once).
+template <class T>
+void declareSolverParams(Declaration<T>& d) {
+  d.real(
+       "angleTolerance", [](T& t) -> Real& { return t.solver.angleTolerance; }, 1e-10,
+       "the search stops when the Newton step turns the normal by less than this")
+      .range(1e-15, 1e-2)
+      .units("rad");
+  d.integer(
+       "maxIterations", [](T& t) -> int& { return t.solver.maxIterations; }, 50,
+       "Newton iterations per attempt before the robust fallback")
+      .range(1, 1000);
+}
 
 }  // namespace sudodem

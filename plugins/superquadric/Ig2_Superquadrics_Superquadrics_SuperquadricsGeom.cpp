@@ -1,42 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.hpp"
 
-#include <memory>
-
 #include "SeparationHint.hpp"
-#include "Superquadrics.hpp"
-#include "SuperquadricsGeom.hpp"
 
 namespace sudodem {
 
-Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::Ig2_Superquadrics_Superquadrics_SuperquadricsGeom(const Params& p)
-    : GeomFunctor(p), solver(solverFrom(p)) {}
-
-void Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::addSolverParams(Schema& s) {
-  s.real("angleTolerance", 1e-10, "the search stops when the Newton step turns the normal by less than this")
-      .range(1e-15, 1e-2)
-      .units("rad");
-  s.integer("maxIterations", 50, "Newton iterations per attempt before the robust fallback").range(1, 1000);
-}
-
-CommonNormalSolver Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::solverFrom(const Params& p) {
-  CommonNormalSolver s;
-  s.angleTolerance = p.real("angleTolerance");
-  s.maxIterations = static_cast<int>(p.integer("maxIterations"));
-  return s;
-}
-
-Schema Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::schema() {
-  Schema s = Component::baseSchema();
-  addSolverParams(s);
-  return s;
-}
-
-bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, Contact& c) const {
+bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const Superquadrics& s1,
+                                                           const Superquadrics& s2, Contact& c,
+                                                           SuperquadricsGeom* geom) const {
   const auto& b = scene.bodies;
   const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
-  const auto& s1 = static_cast<const Superquadrics&>(*b.shape[i1]);
-  const auto& s2 = static_cast<const Superquadrics&>(*b.shape[i2]);
   const Vector3r d = b.pos[i2] - b.pos[i1];
   const Real reach = s1.boundingRadius() + s2.boundingRadius();
   if (d.squaredNorm() > reach * reach) return false;
@@ -52,13 +25,13 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, C
     p1 = b.pos[i1] + s1.rx * n;
     p2 = b.pos[i2] - s2.rx * n;
   } else {
-    const bool warm = c.geom != nullptr;
+    const bool warm = geom != nullptr;
     if (!warm && separation_hint::provesSeparationQuick(c, s1, b.pos[i1], b.ori[i1], s2, b.pos[i2], b.ori[i2]))
       return false;
     const ConvexBody A = ConvexBody::superquadric(s1, b.pos[i1], b.ori[i1]);
     const ConvexBody B = ConvexBody::superquadric(s2, b.pos[i2], b.ori[i2]);
     if (!warm && separation_hint::provesSeparation(c, A, B, true)) return false;
-    const Vector3r guess = warm ? predictedNormal(static_cast<const SuperquadricsGeom&>(*c.geom)) : d;
+    const Vector3r guess = warm ? predictedNormal(*geom) : d;
     const CommonNormalResult r = solver.solve(A, B, guess, warm);
     if (!r.touching) separation_hint::store(c, r.normal);
     if (!r.touching || !(r.depth > 0)) return false;
@@ -68,9 +41,8 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, C
     p2 = r.point2;
     iterations = r.iterations;
   }
-  const bool isNew = !c.geom;
-  if (isNew) c.geom = std::make_unique<SuperquadricsGeom>();
-  auto& g = static_cast<SuperquadricsGeom&>(*c.geom);
+  const bool isNew = geom == nullptr;
+  SuperquadricsGeom& g = isNew ? create(c) : *geom;
   g.point1 = p1;
   g.point2 = p2;
   g.contactPoint = 0.5 * (p1 + p2);

@@ -1,25 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_Wall_Superquadrics_SuperquadricsGeom.hpp"
 
-#include <memory>
-
-#include "Superquadrics.hpp"
-#include "SuperquadricsGeom.hpp"
-#include "sudodem/PlaneShape.hpp"
-
 namespace sudodem {
 
-bool Ig2_Wall_Superquadrics_SuperquadricsGeom::go(const Scene& scene, Contact& c) const {
+bool Ig2_Wall_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const PlaneShape& wall, const Superquadrics& s,
+                                                  Contact& c, SuperquadricsGeom* geom) const {
   const auto& b = scene.bodies;
   const auto iw = static_cast<std::size_t>(c.id1), ip = static_cast<std::size_t>(c.id2);
-  const auto& wall = static_cast<const PlaneShape&>(*b.shape[iw]);
-  const auto& s = static_cast<const Superquadrics&>(*b.shape[ip]);
   const int ax = wall.axis;
   const Real offset = b.pos[ip][ax] - b.pos[iw][ax];  // centre in front of the plane
-  // A one-sided wall pushes towards its active side; a two-sided one towards the side the
-  // particle's centre is on.
-  const Real side = wall.sense != 0 ? static_cast<Real>(wall.sense) : (offset > 0 ? 1.0 : -1.0);
-  const bool isNew = !c.geom;
+  const Real side = wall.side(offset);
+  const bool isNew = geom == nullptr;
   if (side * offset > s.boundingRadius()) return false;  // cannot reach the plane
   Vector3r n = Vector3r::Zero();
   n[ax] = side;
@@ -37,8 +28,7 @@ bool Ig2_Wall_Superquadrics_SuperquadricsGeom::go(const Scene& scene, Contact& c
   // A new contact needs part of the particle on the active side (not a particle that is
   // wholly behind a one-sided wall).
   if (isNew && side * offset < -s.boundingRadius()) return false;
-  if (isNew) c.geom = std::make_unique<SuperquadricsGeom>();
-  auto& g = static_cast<SuperquadricsGeom&>(*c.geom);
+  SuperquadricsGeom& g = isNew ? create(c) : *geom;
   Vector3r p1 = p2;
   p1[ax] = b.pos[iw][ax];
   g.point1 = p1;

@@ -1,23 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <memory>
-
+#include "SuperquadricsMat.hpp"
 #include "SuperquadricsPhys.hpp"
-
 #include "sudodem/Functors.hpp"
 
 namespace sudodem {
 
 /// Particle-particle: harmonic-mean stiffnesses, the smaller friction angle. A contact with
-/// an unbounded shape (a wall, recognised by its infinite bounding radius, not by its body
-/// id) takes the wall's material alone. Damping ratios: the larger of the two.
-class Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys : public PhysFunctor {
+/// a wall (a PlaneShape, recognised by its shape, not by its body id) takes the wall's
+/// material alone. Damping ratios: the larger of the two.
+class Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys final
+    : public Ip2For<SuperquadricsMat, SuperquadricsMat, SuperquadricsPhys> {
  public:
-  explicit Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys(const Params& p) : PhysFunctor(p) {}
-  static Schema schema() { return Component::baseSchema(); }
-  void go(const Scene& scene, const Material& m1, const Material& m2, Contact& c) const override;
-  std::unique_ptr<IPhys> newPhys() const override { return std::make_unique<SuperquadricsPhys>(); }
+  static constexpr const char* kTypeName = "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys";
+  static constexpr const char* kTypeDoc =
+      "Harmonic-mean stiffnesses and the smaller friction angle; a wall contact takes the wall's material; "
+      "the larger damping ratios.";
+  void go(const Scene& scene, const SuperquadricsMat& m1, const SuperquadricsMat& m2, const Contact& c,
+          SuperquadricsPhys& phys) const override;
 };
 
 }  // namespace sudodem

@@ -162,15 +162,22 @@ inline Real dualExponent(Real eps) { return eps >= 2 ? std::numeric_limits<Real>
 
 }  // namespace
 
-Superquadrics::Superquadrics(const Params& p)
-    : Shape(p),
-      rx(p.real("rx")),
-      ry(p.real("ry")),
-      rz(p.real("rz")),
-      eps1(p.real("eps1")),
-      eps2(p.real("eps2")),
-      isSphere(p.boolean("isSphere")) {
-  // The schema checks the ranges; these guard direct construction (tests, other plugins).
+void Superquadrics::declare(Declaration<Superquadrics>& d) {
+  d.real("rx", &Superquadrics::rx, 0, "semi-axis along the local x axis").required().min(0, true).units("m");
+  d.real("ry", &Superquadrics::ry, 0, "semi-axis along the local y axis").required().min(0, true).units("m");
+  d.real("rz", &Superquadrics::rz, 0, "semi-axis along the local z axis").required().min(0, true).units("m");
+  d.real("eps1", &Superquadrics::eps1, 1,
+         "shape exponent of the xy cross-sections (1 ellipse, < 1 boxy, > 1 pointed); in [0.1, 2]")
+      .range(0.1, 2);
+  d.real("eps2", &Superquadrics::eps2, 1, "shape exponent along z (1 ellipse, < 1 boxy, > 1 pointed); in [0.1, 2]")
+      .range(0.1, 2);
+  d.boolean("isSphere", &Superquadrics::isSphere, false,
+            "treat the body as a sphere of radius rx (needs rx = ry = rz, eps1 = eps2 = 1)");
+}
+
+void Superquadrics::configure() {
+  // The schema checks the ranges; these guard construction without the kernel's validation
+  // (make() and construct() in tests and tools).
   for (auto [v, key] : {std::pair{rx, "/rx"}, std::pair{ry, "/ry"}, std::pair{rz, "/rz"}}) {
     if (!(v > 0) || !std::isfinite(v)) throw ParamError(key, "semi-axis must be a positive finite length");
   }
@@ -219,18 +226,6 @@ Superquadrics::Superquadrics(const Params& p)
   // support function). A hair less for the rounding.
   auto k = [](Real q) { return q > 2 ? std::pow(2.0, (std::isinf(q) ? 0.0 : 1 / q) - 0.5) : 1.0; };
   rMin_ = std::min({rx, ry, rz}) * (isSphere ? 1.0 : k(q1_) * k(q2_)) * (1 - 1e-12);
-}
-
-Schema Superquadrics::schema() {
-  Schema s = Component::baseSchema();
-  s.real("rx", 0, "semi-axis along the local x axis").required().min(0, true).units("m");
-  s.real("ry", 0, "semi-axis along the local y axis").required().min(0, true).units("m");
-  s.real("rz", 0, "semi-axis along the local z axis").required().min(0, true).units("m");
-  s.real("eps1", 1, "shape exponent of the xy cross-sections (1 ellipse, < 1 boxy, > 1 pointed); in [0.1, 2]")
-      .range(0.1, 2);
-  s.real("eps2", 1, "shape exponent along z (1 ellipse, < 1 boxy, > 1 pointed); in [0.1, 2]").range(0.1, 2);
-  s.boolean("isSphere", false, "treat the body as a sphere of radius rx (needs rx = ry = rz, eps1 = eps2 = 1)");
-  return s;
 }
 
 MassProperties Superquadrics::massProperties(Real density) const {

@@ -3,7 +3,8 @@
 
 #include <array>
 
-#include "sudodem/Shape.hpp"
+#include "sudodem/ConvexShape.hpp"
+#include "sudodem/Declaration.hpp"
 
 namespace sudodem {
 
@@ -16,13 +17,21 @@ namespace sudodem {
 ///   h(n) = max over the body of n . x = || ( ||(rx nx, ry ny)||_q1 , rz nz ) ||_q2,
 /// q_i = 2 / (2 - eps_i) (the dual exponents of 2/eps_i), whose gradient is the support point
 /// and whose Hessian is the derivative of the support point with respect to n.
-class Superquadrics final : public Shape {
+///
+/// Final, so that calls on a Superquadrics (the contact search's fast path) are not virtual.
+class Superquadrics final : public ConvexShape {
  public:
-  explicit Superquadrics(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "Superquadrics";
+  static constexpr const char* kTypeDoc =
+      "Superellipsoid with semi-axes rx, ry, rz and exponents eps1, eps2 in [0.1, 2]; "
+      "exact volume and inertia (Beta-function closed forms).";
+  using Super = ConvexShape;
+  static void declare(Declaration<Superquadrics>& d);
+  /// Checks the parameters and computes the derived constants (throws ParamError).
+  void configure() override;
 
-  Real rx, ry, rz, eps1, eps2;
-  bool isSphere;
+  Real rx = 0, ry = 0, rz = 0, eps1 = 1, eps2 = 1;
+  bool isSphere = false;
 
   Real volume() const override { return volume_; }
   MassProperties massProperties(Real density) const override;
@@ -32,16 +41,16 @@ class Superquadrics final : public Shape {
   /// inside the body): min(rx, ry, rz) times 2^(1/q - 1/2) for each dual exponent q > 2,
   /// by the norm inequalities of the support function (exact for eps <= 1 and on the
   /// diagonal of a pointed cross-section).
-  Real inscribedRadius() const { return rMin_; }
+  Real inscribedRadius() const override { return rMin_; }
 
   /// Principal moments of inertia per unit density (closed forms, Jaklic et al. 2000).
   const Vector3r& unitInertia() const { return unitInertia_; }
 
   /// Support function in a local direction n (any length; h is positively homogeneous).
-  Real supportValue(const Vector3r& n) const;
+  Real supportValue(const Vector3r& n) const override;
   /// Support point (local) in direction n; writes h(n) and, when J is given, the 3x3
   /// derivative of the support point with respect to n (symmetric, J n = 0).
-  Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J = nullptr) const;
+  Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J = nullptr) const override;
   /// h(n_k) for the three local directions n_k = rows of R, evaluated together (the
   /// half-extents of the bounding box of a body turned by R).
   Vector3r supportValues(const Matrix3r& R) const;
@@ -50,14 +59,14 @@ class Superquadrics final : public Shape {
   /// local axes, at most 1.6 % too large per q-norm elsewhere (3.2 % for
   /// both); lets the contact search prove
   /// separation cheaply.
-  Real supportBound(const Vector3r& n) const;
+  Real supportBound(const Vector3r& n) const override;
   /// The inside-outside function F (F < 1 inside, 1 on the surface) of a local point.
-  Real insideFunction(const Vector3r& x) const;
+  Real insideFunction(const Vector3r& x) const override;
   /// Surface point of the parametrisation (phi1 longitude, phi2 latitude).
   Vector3r surfacePoint(Real phi1, Real phi2) const;
 
   /// Largest distance of a surface point from the centre, found by a grid search over the
-  /// parametrisation refined by a pattern search (computed once, at construction).
+  /// parametrisation refined by a pattern search (computed once, in configure()).
   static Real farthestSurfaceDistance(const Superquadrics& s);
 
   /// An upper bound of a q-norm of 2-vectors by linear pieces (see normBound in the .cpp);

@@ -43,125 +43,203 @@ void CompressionEngine::FileCloser::operator()(std::FILE* f) const {
   if (f != nullptr) std::fclose(f);
 }
 
-Schema CompressionEngine::schema() {
-  Schema s = Engine::baseSchema();
-  s.strings("walls", {},
+void CompressionEngine::declare(Declaration<CompressionEngine>& d) {
+  // The strain references in use: declared before the parameters width0, depth0, height0
+  // (the references given for continueFlag), so that "<label>.height0" reads the height
+  // the strains refer to (docs/components/CompressionEngine.md, Attributes).
+  d.attribute(
+      "width0", [](const CompressionEngine& e) { return e.ref_.x(); },
+      "reference width of the strains (m): the width at the start of the run or of shear, or the one given");
+  d.attribute(
+      "depth0", [](const CompressionEngine& e) { return e.ref_.y(); },
+      "reference depth of the strains (m): the depth at the start of the run or of shear, or the one given");
+  d.attribute(
+      "height0", [](const CompressionEngine& e) { return e.ref_.z(); },
+      "reference height of the axial strain (m): the height at the start of the run or of shear, or the one given");
+
+  d.strings("walls", &CompressionEngine::walls, {},
             "labels of the six walls in the order x-, x+, y-, y+, z-, z+ (left, right, front, back, bottom, top); "
             "empty: the scene's walls, two per axis, the lower one first (walls need not be bodies 0-5)");
-  s.boolean("cubic_specimen", true,
+  d.boolean("cubic_specimen", &CompressionEngine::cubic_specimen, true,
             "cuboid specimen between six walls (the only kind implemented; SudoDEM's "
             "cylindrical specimen is not)");
-  s.boolean("z_servo", true,
+  d.boolean("z_servo", &CompressionEngine::z_servo, true,
             "true: consolidation, all six walls servo-controlled to goalx/goaly/goalz; false: shear, the axial (z) "
             "walls move at the strain rate goalz while the lateral walls follow shearMode");
-  s.boolean("continueFlag", false,
+  d.boolean("continueFlag", &CompressionEngine::continueFlag, false,
             "continue an earlier run: keep the reference sizes (height0, width0, depth0, or those of the "
             "checkpoint) instead of taking the current box, and skip the shear ramp");
-  s.integer("shearMode", 1, "lateral walls during shear: 1 drained (servo to goalx, goaly), 2 constant volume")
+  d.integer("shearMode", &CompressionEngine::shearMode, 1,
+            "lateral walls during shear: 1 drained (servo to goalx, goaly), 2 constant volume")
       .range(1, 2);
-  s.real("gain_alpha", 0.5,
+  d.real("gain_alpha", &CompressionEngine::gain_alpha, 0.5,
          "servo gain factor alpha: a wall moves by alpha (F_wall - F_goal) / Σkn per step (Σkn: stiffness of its "
          "contacts)")
       .min(0, true);
-  s.real("target_strain", 0.15, "shear ends when the axial logarithmic strain ln(height0/height) exceeds this")
+  d.real("target_strain", &CompressionEngine::target_strain, 0.15,
+         "shear ends when the axial logarithmic strain ln(height0/height) exceeds this")
       .min(0, true);
-  s.integer("iterate_num_max", 100, "steps between updates of the servo gains").min(1);
-  s.integer("solve_num_max", 2000, "steps between checks of the consolidation criteria").min(1);
-  s.integer("echo_interval", 1000, "steps between progress lines (Iter ... Ubf ...) in the log; 0: none").min(0);
-  s.integer("ramp_interval", 10000, "steps over which the axial strain rate ramps up at the start of shear; 0: none")
+  d.integer("iterate_num_max", &CompressionEngine::iterate_num_max, 100, "steps between updates of the servo gains")
+      .min(1);
+  d.integer("solve_num_max", &CompressionEngine::solve_num_max, 2000,
+            "steps between checks of the consolidation criteria")
+      .min(1);
+  d.integer("echo_interval", &CompressionEngine::echo_interval, 1000,
+            "steps between progress lines (Iter ... Ubf ...) in the log; 0: none")
       .min(0);
-  s.integer("ramp_chunks", 400, "number of increments of the ramp").min(1);
-  s.integer("savedata_interval", 12, "steps between rows of the data file; 0: no data file").min(0);
-  s.real("f_threshold", 0.01, "consolidation ends only when |p - goal| < goal * f_threshold").min(0, true);
-  s.real("fmin_threshold", 0.01, "consolidation ends only when q / p < fmin_threshold").min(0, true);
-  s.real("unbf_tol", 0.01, "consolidation ends only when the unbalanced force ratio is below this").min(0, true);
-  for (int k = 0; k < 6; ++k) {
-    s.boolean(kActivated[k], true,
-              std::string("whether the ") + BoxWalls::kNames[k] + " wall is servo-controlled (false: it stays put)");
+  d.integer("ramp_interval", &CompressionEngine::ramp_interval, 10000,
+            "steps over which the axial strain rate ramps up at the start of shear; 0: none")
+      .min(0);
+  d.integer("ramp_chunks", &CompressionEngine::ramp_chunks, 400, "number of increments of the ramp").min(1);
+  d.integer("savedata_interval", &CompressionEngine::savedata_interval, 12,
+            "steps between rows of the data file; 0: no data file")
+      .min(0);
+  d.real("f_threshold", &CompressionEngine::f_threshold, 0.01,
+         "consolidation ends only when |p - goal| < goal * f_threshold")
+      .min(0, true);
+  d.real("fmin_threshold", &CompressionEngine::fmin_threshold, 0.01,
+         "consolidation ends only when q / p < fmin_threshold")
+      .min(0, true);
+  d.real("unbf_tol", &CompressionEngine::unbf_tol, 0.01,
+         "consolidation ends only when the unbalanced force ratio is below this")
+      .min(0, true);
+  for (std::size_t k = 0; k < 6; ++k) {
+    d.boolean(
+        kActivated[k], [k](CompressionEngine& e) -> bool& { return e.activated[k]; }, true,
+        std::string("whether the ") + BoxWalls::kNames[k] + " wall is servo-controlled (false: it stays put)");
   }
-  s.boolean("hydroStrain", false,
+  d.boolean("hydroStrain", &CompressionEngine::hydroStrain, false,
             "consolidate by moving under-stressed walls inwards at most hydroStrainRate (SudoDEM's "
             "hydroConsolidation) instead of the two-sided servo");
-  s.real("hydroStrainRate", 0, "largest inward strain rate of a wall with hydroStrain").min(0).units("1/s");
-  s.real("goalx", 0, "target stress on the x walls (consolidation and drained shear)").min(0).units("Pa");
-  s.real("goaly", 0, "target stress on the y walls (consolidation and drained shear)").min(0).units("Pa");
-  s.real("goalz", 0,
+  d.real("hydroStrainRate", &CompressionEngine::hydroStrainRate, 0,
+         "largest inward strain rate of a wall with hydroStrain")
+      .min(0)
+      .units("1/s");
+  d.real("goalx", &CompressionEngine::goalx, 0, "target stress on the x walls (consolidation and drained shear)")
+      .min(0)
+      .units("Pa");
+  d.real("goaly", &CompressionEngine::goaly, 0, "target stress on the y walls (consolidation and drained shear)")
+      .min(0)
+      .units("Pa");
+  d.real("goalz", &CompressionEngine::goalz, 0,
          "consolidation: target stress on the z walls [Pa]; shear: speed of each axial wall per unit height [1/s], "
          "so the axial strain rate is 2 goalz (SudoDEM)")
       .min(0);
-  s.real("max_vel", 1, "largest speed of a servo-controlled wall").min(0, true).units("m/s");
-  s.real("free_wall_step", 0.01,
+  d.real("max_vel", &CompressionEngine::max_vel, 1, "largest speed of a servo-controlled wall")
+      .min(0, true)
+      .units("m/s");
+  d.real("free_wall_step", &CompressionEngine::free_wall_step, 0.01,
          "a wall without contacts (infinite gain) moves towards the specimen at max_vel, but by at most this "
          "fraction of the smallest particle bounding radius per step; 0: max_vel alone, as SudoDEM, whose free walls "
          "then jump into the specimen (the seed's max_vel = 10 m/s and dt = 1e-4 s move them 1 mm per step, a "
          "particle's size)")
       .min(0);
-  s.string("file", "recordData",
+  d.string("file", &CompressionEngine::file, "recordData",
            "data file (AxialStrain VolStrain meanStress deviatorStress every savedata_interval steps); a relative "
            "path resolves under the output directory");
-  s.real("height0", 0, "reference height for strains with continueFlag (0: the current height)").min(0).units("m");
-  s.real("width0", 0, "reference width for strains with continueFlag (0: the current width)").min(0).units("m");
-  s.real("depth0", 0, "reference depth for strains with continueFlag (0: the current depth)").min(0).units("m");
-  s.boolean("stopOnDone", true,
+  d.real("height0", &CompressionEngine::height0Param, 0,
+         "reference height for strains with continueFlag (0: the current height)")
+      .min(0)
+      .units("m");
+  d.real("width0", &CompressionEngine::width0Param, 0,
+         "reference width for strains with continueFlag (0: the current width)")
+      .min(0)
+      .units("m");
+  d.real("depth0", &CompressionEngine::depth0Param, 0,
+         "reference depth for strains with continueFlag (0: the current depth)")
+      .min(0)
+      .units("m");
+  d.boolean("stopOnDone", &CompressionEngine::stopOnDone, true,
             "end the run when consolidation completes or the target strain is reached (SudoDEM's stopAtIter); "
             "false: only raise the event <label>.consolidated or <label>.targetStrainReached, for stages");
-  s.boolean("quietOnDone", true,
+  d.boolean("quietOnDone", &CompressionEngine::quietOnDone, true,
             "set every particle's velocity and angular velocity to zero when consolidation completes (SudoDEM's "
             "quiet_system_flag)");
-  return s;
-}
+  d.changeableWhileRunning();
 
-CompressionEngine::CompressionEngine(const Params& p) : Engine(p) {
-  readParams(p);
-  if (!p.boolean("cubic_specimen")) {
-    throw ParamError("/cubic_specimen",
-                     "the cylindrical specimen of SudoDEM (cubic_specimen = false) is not implemented; use six walls");
+  d.attribute(
+      "p", [](const CompressionEngine& e) { return e.pq().first; },
+      "mean stress tr(s)/3 of the Love-Weber stress tensor, wall branches at the wall bodies (Pa)");
+  d.attribute(
+      "q", [](const CompressionEngine& e) { return e.pq().second; },
+      "deviatoric stress sqrt(3/2 s':s') of the Love-Weber stress tensor (Pa)");
+  d.attribute(
+      "e",
+      [](const CompressionEngine& e) {
+        return e.solidVolume_ > 0 ? e.boxVolume() / e.solidVolume_ - 1 : std::numeric_limits<double>::quiet_NaN();
+      },
+      "void ratio of the box");
+  d.attribute(
+      "porosity",
+      [](const CompressionEngine& e) {
+        const Real v = e.boxVolume();
+        return v > 0 ? 1 - e.solidVolume_ / v : std::numeric_limits<double>::quiet_NaN();
+      },
+      "porosity of the box");
+  d.attribute(
+      "unbalanced", [](const CompressionEngine& e) { return e.unbalanced(); }, "unbalanced force ratio");
+  for (Eigen::Index a = 0; a < 3; ++a) {
+    d.attribute(
+        std::string("s") + static_cast<char>('x' + a) + static_cast<char>('x' + a),
+        [a](const CompressionEngine& e) { return e.stress_[a]; },
+        "wall stress along the axis: the average of the two opposite walls (Pa, compression positive)");
+  }
+  // The six independent components first, then the transposed ones (the sum need not be symmetric).
+  constexpr int kPairs[9][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}, {1, 0}, {2, 0}, {2, 1}};
+  for (const auto& ij : kPairs) {
+    const int i = ij[0], j = ij[1];
+    d.attribute(
+        std::string("stress.") + static_cast<char>('x' + i) + static_cast<char>('x' + j),
+        [i, j](const CompressionEngine& e) {
+          const Real v = e.boxVolume();
+          return v > 0 ? e.stressSum()(i, j) / v : 0;
+        },
+        "component of the Love-Weber stress tensor over the box volume (Pa, compression positive)");
+  }
+  d.attribute(
+      "strain", [](const CompressionEngine& e) { return e.axialStrain(); }, "axial strain ln(height0/height)");
+  d.attribute(
+      "volStrain", [](const CompressionEngine& e) { return e.volumetricStrain(); }, "volumetric strain ln(V0/V)");
+  d.attribute(
+      "width", [](const CompressionEngine& e) { return e.size_.x(); }, "width of the box (m)");
+  d.attribute(
+      "depth", [](const CompressionEngine& e) { return e.size_.y(); }, "depth of the box (m)");
+  d.attribute(
+      "height", [](const CompressionEngine& e) { return e.size_.z(); }, "height of the box (m)");
+  d.attribute(
+      "volume", [](const CompressionEngine& e) { return e.boxVolume(); }, "volume of the box (m^3)");
+  d.attribute("solidVolume", &CompressionEngine::solidVolume_, "volume of the particles (m^3)");
+  d.attribute("rampNum", &CompressionEngine::rampNum_, "steps of the shear ramp done");
+  d.attribute("consolidated", &CompressionEngine::consolidated_, "1 once consolidation has completed, else 0");
+  d.attribute("targetStrainReached", &CompressionEngine::targetReached_,
+              "1 once the shear has reached target_strain, else 0");
+  for (std::size_t k = 0; k < 6; ++k) {
+    d.attribute(
+        std::string("stress.") + kWallKeys[k], [k](const CompressionEngine& e) { return e.wallStress_[k]; },
+        std::string("stress on the ") + BoxWalls::kNames[k] + " wall (Pa, compression positive)");
+  }
+  for (std::size_t k = 0; k < 6; ++k) {
+    d.attribute(
+        std::string("gain.") + kWallKeys[k], [k](const CompressionEngine& e) { return e.gains_[k]; },
+        std::string("servo gain of the ") + BoxWalls::kNames[k] + " wall (m/Pa; infinite without contacts)");
   }
 }
 
 CompressionEngine::~CompressionEngine() = default;
 
-void CompressionEngine::readParams(const Params& p) {
-  walls = p.strings("walls");
-  z_servo = p.boolean("z_servo");
-  continueFlag = p.boolean("continueFlag");
-  shearMode = p.integer("shearMode");
-  gain_alpha = p.real("gain_alpha");
-  target_strain = p.real("target_strain");
-  iterate_num_max = p.integer("iterate_num_max");
-  solve_num_max = p.integer("solve_num_max");
-  echo_interval = p.integer("echo_interval");
-  ramp_interval = p.integer("ramp_interval");
-  ramp_chunks = p.integer("ramp_chunks");
-  savedata_interval = p.integer("savedata_interval");
-  f_threshold = p.real("f_threshold");
-  fmin_threshold = p.real("fmin_threshold");
-  unbf_tol = p.real("unbf_tol");
-  for (std::size_t k = 0; k < 6; ++k) activated[k] = p.boolean(kActivated[k]);
-  hydroStrain = p.boolean("hydroStrain");
-  hydroStrainRate = p.real("hydroStrainRate");
-  goalx = p.real("goalx");
-  goaly = p.real("goaly");
-  goalz = p.real("goalz");
-  max_vel = p.real("max_vel");
-  free_wall_step = p.real("free_wall_step");
-  file = p.string("file");
-  height0Param = p.real("height0");
-  width0Param = p.real("width0");
-  depth0Param = p.real("depth0");
-  stopOnDone = p.boolean("stopOnDone");
-  quietOnDone = p.boolean("quietOnDone");
+void CompressionEngine::configure() {
+  if (!cubic_specimen) {
+    throw ParamError("/cubic_specimen",
+                     "the cylindrical specimen of SudoDEM (cubic_specimen = false) is not implemented; use six walls");
+  }
 }
 
 bool CompressionEngine::applyParams(const Params& merged) {
   const bool wasServo = z_servo;
   const std::string oldFile = file;
   const auto oldWalls = walls;
-  readParams(merged);
-  if (merged.has("dead")) dead = merged.boolean("dead");
-  if (!merged.boolean("cubic_specimen")) {
-    throw ParamError("/cubic_specimen", "the cylindrical specimen (cubic_specimen = false) is not implemented");
-  }
+  declaration->fill(*this, merged);
+  configure();
   if (wasServo && !z_servo) {
     // A new shear stage: references and ramp restart at its first step (SudoDEM reloads the
     // consolidated state, which re-initialises the engine, to the same effect).
@@ -515,90 +593,6 @@ void CompressionEngine::echo(const Scene& scene) {
   }
   line += ", e:" + fmt(e);
   log::info(line);
-}
-
-std::vector<std::string> CompressionEngine::attributeNames() const {
-  std::vector<std::string> n = {"p",
-                                "q",
-                                "e",
-                                "porosity",
-                                "unbalanced",
-                                "sxx",
-                                "syy",
-                                "szz",
-                                "stress.xx",
-                                "stress.yy",
-                                "stress.zz",
-                                "stress.xy",
-                                "stress.xz",
-                                "stress.yz",
-                                "strain",
-                                "volStrain",
-                                "width",
-                                "depth",
-                                "height",
-                                "width0",
-                                "depth0",
-                                "height0",
-                                "volume",
-                                "solidVolume",
-                                "rampNum",
-                                "consolidated",
-                                "targetStrainReached"};
-  for (const char* w : kWallKeys) n.push_back(std::string("stress.") + w);
-  for (const char* w : kWallKeys) n.push_back(std::string("gain.") + w);
-  return n;
-}
-
-bool CompressionEngine::attribute(std::string_view name, double& out) const {
-  const Real v = boxVolume();
-  if (name == "p" || name == "q") {
-    const auto [p, q] = pq();
-    out = name == "p" ? p : q;
-  } else if (name == "e") {
-    out = solidVolume_ > 0 ? v / solidVolume_ - 1 : std::numeric_limits<double>::quiet_NaN();
-  } else if (name == "porosity") {
-    out = v > 0 ? 1 - solidVolume_ / v : std::numeric_limits<double>::quiet_NaN();
-  } else if (name == "unbalanced") {
-    out = unbalanced();
-  } else if (name == "sxx" || name == "syy" || name == "szz") {
-    out = stress_[name[1] - 'x'];
-  } else if (name.size() == 9 && name.substr(0, 7) == "stress." &&
-             std::string_view("xyz").find(name[7]) != std::string_view::npos &&
-             std::string_view("xyz").find(name[8]) != std::string_view::npos) {
-    out = v > 0 ? stressSum()(name[7] - 'x', name[8] - 'x') / v : 0;
-  } else if (name == "strain") {
-    out = axialStrain();
-  } else if (name == "volStrain") {
-    out = volumetricStrain();
-  } else if (name == "width" || name == "depth" || name == "height") {
-    out = size_[name == "width" ? 0 : name == "depth" ? 1 : 2];
-  } else if (name == "width0" || name == "depth0" || name == "height0") {
-    out = ref_[name == "width0" ? 0 : name == "depth0" ? 1 : 2];
-  } else if (name == "volume") {
-    out = v;
-  } else if (name == "solidVolume") {
-    out = solidVolume_;
-  } else if (name == "rampNum") {
-    out = static_cast<double>(rampNum_);
-  } else if (name == "consolidated") {
-    out = consolidated_ ? 1 : 0;
-  } else if (name == "targetStrainReached") {
-    out = targetReached_ ? 1 : 0;
-  } else {
-    for (std::size_t k = 0; k < 6; ++k) {
-      if (name == std::string("stress.") + kWallKeys[k]) {
-        out = wallStress_[k];
-        return true;
-      }
-      if (name == std::string("gain.") + kWallKeys[k]) {
-        out = gains_[k];
-        return true;
-      }
-    }
-    return false;
-  }
-  return true;
 }
 
 void CompressionEngine::saveState(nlohmann::json& out) const {

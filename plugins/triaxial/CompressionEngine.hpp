@@ -19,22 +19,26 @@ namespace sudodem::triaxial {
 /// Walls are moved by editing their positions (SudoDEM's SOLE_GAIN servo).
 class CompressionEngine : public Engine {
  public:
-  explicit CompressionEngine(const Params& p);
+  static constexpr const char* kTypeName = "CompressionEngine";
+  static constexpr const char* kTypeDoc =
+      "SudoDEM's true-triaxial servo for a cuboid specimen between six walls: isotropic consolidation to goalx, "
+      "goaly, goalz, then axial compression at strain rate 2 goalz, drained or at constant volume.";
+  static void declare(Declaration<CompressionEngine>& d);
+
+  CompressionEngine() = default;
   ~CompressionEngine() override;
   CompressionEngine(const CompressionEngine&) = delete;
   CompressionEngine& operator=(const CompressionEngine&) = delete;
 
-  static Schema schema();
-
+  void configure() override;
   void setup(Scene& scene) override;
   void run(Scene& scene) override;
   void finish(Scene& scene) override;
 
-  bool attribute(std::string_view name, double& out) const override;
-  std::vector<std::string> attributeNames() const override;
-
   void saveState(nlohmann::json& out) const override;
   void loadState(const nlohmann::json& in) override;
+  /// New parameters from a stage's `set`; switching z_servo starts a new stage, a new
+  /// `file` a new data file, new `walls` are looked up again (the run state is kept).
   bool applyParams(const Params& merged) override;
 
   /// Speed of each of the two axial walls at ramp step `rampNum` (1-based, after SudoDEM's
@@ -44,8 +48,9 @@ class CompressionEngine : public Engine {
   /// Servo gain of a wall: wall displacement per pascal of stress error, alpha A / Σkn.
   static Real gain(Real alpha, Real area, Real sumKn);
 
-  // Parameters (SudoDEM's names; see schema()).
+  // Parameters (SudoDEM's names; see declare()).
   std::vector<std::string> walls;
+  bool cubic_specimen = true;
   bool z_servo = true, continueFlag = false, hydroStrain = false, stopOnDone = true, quietOnDone = true;
   long long shearMode = 1;
   Real gain_alpha = 0.5, target_strain = 0.15, f_threshold = 0.01, fmin_threshold = 0.01, unbf_tol = 0.01;
@@ -57,7 +62,6 @@ class CompressionEngine : public Engine {
   Real height0Param = 0, width0Param = 0, depth0Param = 0;
 
  private:
-  void readParams(const Params& p);
   void initialize(Scene& scene);
   void measure(const Scene& scene);
   void updateGains(const Scene& scene);

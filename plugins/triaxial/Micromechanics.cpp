@@ -3,49 +3,98 @@
 
 #include <limits>
 
-#include "ContactStress.hpp"
 #include "sudodem/ParamError.hpp"
 
 namespace sudodem::triaxial {
 
-namespace {
-constexpr const char* kPairs[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-}
+void Micromechanics::declare(Declaration<Micromechanics>& d) {
+  // The volume in use, declared before the parameter 'volume' (0: the box of the walls), so
+  // that "<label>.volume" reads the volume the averages divide by
+  // (docs/components/Micromechanics.md, Attributes).
+  d.attribute(
+      "volume", [](const Micromechanics& m) { return m.volume(); },
+      "the volume the averages divide by (m^3): 'volume' if given, else the box of the walls");
 
-Micromechanics::Micromechanics(const Params& p) : Engine(p) { readParams(p); }
-
-void Micromechanics::readParams(const Params& p) {
-  walls_ = p.strings("walls");
-  volume_ = p.real("volume");
-  wallContacts_ = p.boolean("wallContacts");
-  contactPlane_ = p.string("wallBranch") == "contactPoint";
-}
-
-bool Micromechanics::applyParams(const Params& merged) {
-  readParams(merged);
-  if (merged.has("dead")) dead = merged.boolean("dead");
-  if (scene_ != nullptr) box_ = volume_ > 0 && walls_.empty() ? BoxWalls() : BoxWalls::find(*scene_, walls_, "/walls");
-  iter_ = -1;
-  return true;
-}
-
-Schema Micromechanics::schema() {
-  Schema s = Engine::baseSchema();
-  s.real("volume", 0, "volume the stress and porosity refer to; 0: the box of the six walls (current positions)")
+  d.real("volume", &Micromechanics::volume_, 0,
+         "volume the stress and porosity refer to; 0: the box of the six walls (current positions)")
       .min(0)
       .units("m^3");
-  s.strings("walls", {},
+  d.strings("walls", &Micromechanics::walls_, {},
             "labels of the six walls (x-, x+, y-, y+, z-, z+) whose box gives the volume; empty: the scene's walls, "
             "two per axis (needed only when 'volume' is 0)");
-  s.boolean("wallContacts", true,
+  d.boolean("wallContacts", &Micromechanics::wallContacts_, true,
             "include particle-wall contacts in the stress tensor (their branch vector ends at the wall's plane); the "
             "fabric tensor and coordination numbers always count particle-particle contacts only");
-  s.string("wallBranch", "contactPoint",
+  d.choice("wallBranch", &Micromechanics::wallBranch_,
+           std::vector<std::pair<std::string, WallBranch>>{{"contactPoint", WallBranch::ContactPlane},
+                                                           {"wallPosition", WallBranch::BodyPosition}},
+           "contactPoint",
            "where the branch vector of a particle-wall contact ends: 'contactPoint' (the contact point projected onto "
            "the wall plane: the exact boundary average, couples of uneven wall pressure included) or 'wallPosition' "
-           "(the wall body's position, as SudoDEM and the CompressionEngine)")
-      .choices({"contactPoint", "wallPosition"});
-  return s;
+           "(the wall body's position, as SudoDEM and the CompressionEngine)");
+  d.changeableWhileRunning();
+
+  // The six independent components first, then the transposed ones.
+  constexpr int kPairs[9][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}, {1, 0}, {2, 0}, {2, 1}};
+  const auto pairName = [](const int ij[2]) {
+    return std::string{static_cast<char>('x' + ij[0]), static_cast<char>('x' + ij[1])};
+  };
+  for (const auto& ij : kPairs) {
+    const int i = ij[0], j = ij[1];
+    d.attribute(
+        "stress." + pairName(ij), [i, j](const Micromechanics& m) { return m.stress()(i, j); },
+        "component of the Love-Weber stress tensor over the volume (Pa, compression positive)");
+  }
+  for (const auto& ij : kPairs) {
+    const int i = ij[0], j = ij[1];
+    d.attribute(
+        "fabric." + pairName(ij), [i, j](const Micromechanics& m) { return m.values().fabric(i, j); },
+        "component of the fabric tensor: the mean of n n over the particle-particle contacts");
+  }
+  d.attribute(
+      "p", [](const Micromechanics& m) { return meanAndDeviatoric(m.stress()).first; }, "mean stress tr(s)/3 (Pa)");
+  d.attribute(
+      "q", [](const Micromechanics& m) { return meanAndDeviatoric(m.stress()).second; },
+      "deviatoric stress sqrt(3/2 s':s') (Pa)");
+  d.attribute(
+      "coordination", [](const Micromechanics& m) { return m.values().coordination; },
+      "coordination number 2 Nc / Np (particle-particle contacts)");
+  d.attribute(
+      "mechanicalCoordination", [](const Micromechanics& m) { return m.values().mechanicalCoordination; },
+      "Thornton's mechanical coordination number: particles with fewer than two contacts left out");
+  d.attribute(
+      "rattlers", [](const Micromechanics& m) { return m.values().rattlers; },
+      "particles with fewer than two contacts");
+  d.attribute(
+      "contacts", [](const Micromechanics& m) { return m.values().contacts; },
+      "force-carrying particle-particle contacts");
+  d.attribute(
+      "wallContacts", [](const Micromechanics& m) { return m.values().wallContacts; },
+      "force-carrying particle-wall contacts");
+  d.attribute(
+      "particles", [](const Micromechanics& m) { return m.values().particles; },
+      "particles (bodies that are not walls)");
+  d.attribute(
+      "porosity",
+      [](const Micromechanics& m) {
+        const Real vol = m.volume();
+        return vol > 0 ? 1 - m.values().solidVolume / vol : std::numeric_limits<double>::quiet_NaN();
+      },
+      "porosity 1 - solidVolume / volume");
+  d.attribute(
+      "voidRatio",
+      [](const Micromechanics& m) {
+        const Real vs = m.values().solidVolume;
+        return vs > 0 ? m.volume() / vs - 1 : std::numeric_limits<double>::quiet_NaN();
+      },
+      "void ratio volume / solidVolume - 1");
+  d.attribute(
+      "solidVolume", [](const Micromechanics& m) { return m.values().solidVolume; }, "volume of the particles (m^3)");
+}
+
+void Micromechanics::configure() {
+  if (scene_ != nullptr) box_ = volume_ > 0 && walls_.empty() ? BoxWalls() : BoxWalls::find(*scene_, walls_, "/walls");
+  iter_ = -1;
 }
 
 void Micromechanics::setup(Scene& scene) {
@@ -91,7 +140,7 @@ void Micromechanics::update() const {
     }
   }
   if (v.contacts > 0) v.fabric /= static_cast<Real>(v.contacts);
-  v.stressSum = loveWeberSum(s, wallContacts_, contactPlane_ ? WallBranch::ContactPlane : WallBranch::BodyPosition);
+  v.stressSum = loveWeberSum(s, wallContacts_, wallBranch_);
   long long n0 = 0, n1 = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!isParticle(s, i)) continue;
@@ -109,58 +158,15 @@ void Micromechanics::update() const {
   v_ = v;
 }
 
-std::vector<std::string> Micromechanics::attributeNames() const {
-  std::vector<std::string> n;
-  for (const char* k : kPairs) n.push_back(std::string("stress.") + k);
-  for (const char* k : kPairs) n.push_back(std::string("fabric.") + k);
-  for (const char* k : {"p", "q", "coordination", "mechanicalCoordination", "rattlers", "contacts", "wallContacts",
-                        "particles", "porosity", "voidRatio", "volume", "solidVolume"})
-    n.emplace_back(k);
-  return n;
+const Micromechanics::Values& Micromechanics::values() const {
+  update();
+  return v_;
 }
 
-bool Micromechanics::attribute(std::string_view name, double& out) const {
-  update();
+Matrix3r Micromechanics::stress() const {
   const Real vol = volume();
-  const auto comp = [](std::string_view s, int& i, int& j) {
-    if (s.size() != 2 || s[0] < 'x' || s[0] > 'z' || s[1] < 'x' || s[1] > 'z') return false;
-    i = s[0] - 'x';
-    j = s[1] - 'x';
-    return true;
-  };
-  int i = 0, j = 0;
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  if (name.substr(0, 7) == "stress." && comp(name.substr(7), i, j)) {
-    out = vol > 0 ? v_.stressSum(i, j) / vol : nan;
-  } else if (name.substr(0, 7) == "fabric." && comp(name.substr(7), i, j)) {
-    out = v_.fabric(i, j);
-  } else if (name == "p" || name == "q") {
-    const auto [p, q] = vol > 0 ? meanAndDeviatoric(v_.stressSum / vol) : std::pair<Real, Real>{nan, nan};
-    out = name == "p" ? p : q;
-  } else if (name == "coordination") {
-    out = v_.coordination;
-  } else if (name == "mechanicalCoordination") {
-    out = v_.mechanicalCoordination;
-  } else if (name == "rattlers") {
-    out = static_cast<double>(v_.rattlers);
-  } else if (name == "contacts") {
-    out = static_cast<double>(v_.contacts);
-  } else if (name == "wallContacts") {
-    out = static_cast<double>(v_.wallContacts);
-  } else if (name == "particles") {
-    out = static_cast<double>(v_.particles);
-  } else if (name == "porosity") {
-    out = vol > 0 ? 1 - v_.solidVolume / vol : nan;
-  } else if (name == "voidRatio") {
-    out = v_.solidVolume > 0 ? vol / v_.solidVolume - 1 : nan;
-  } else if (name == "volume") {
-    out = vol;
-  } else if (name == "solidVolume") {
-    out = v_.solidVolume;
-  } else {
-    return false;
-  }
-  return true;
+  const Matrix3r& sum = values().stressSum;
+  return vol > 0 ? Matrix3r(sum / vol) : Matrix3r::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace sudodem::triaxial

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "BoxWalls.hpp"
+#include "ContactStress.hpp"
 #include "sudodem/Engine.hpp"
 
 namespace sudodem::triaxial {
@@ -14,27 +15,32 @@ namespace sudodem::triaxial {
 /// coordination numbers and the porosity. Computed when read, once per step.
 class Micromechanics : public Engine {
  public:
-  explicit Micromechanics(const Params& p);
-  static Schema schema();
+  static constexpr const char* kTypeName = "Micromechanics";
+  static constexpr const char* kTypeDoc =
+      "Packing measures for recorders: Love-Weber stress tensor, fabric tensor, coordination numbers, porosity.";
+  static void declare(Declaration<Micromechanics>& d);
 
+  /// After the parameters are filled (again after a stage's `set`): the box of the walls is
+  /// looked up again once the scene is known, and the measures are recomputed when next read.
+  void configure() override;
   void setup(Scene& scene) override;
   void run(Scene&) override {}
-
-  bool attribute(std::string_view name, double& out) const override;
-  std::vector<std::string> attributeNames() const override;
-  bool applyParams(const Params& merged) override;
 
   /// The volume the averages divide by: `volume` if given, else the box of the walls.
   Real volume() const;
 
  private:
-  void readParams(const Params& p);
+  struct Values;
   void update() const;
+  /// The measures of the current step.
+  const Values& values() const;
+  /// Love–Weber stress tensor over volume() (NaN without a volume).
+  Matrix3r stress() const;
 
   std::vector<std::string> walls_;
   Real volume_ = 0;
   bool wallContacts_ = true;
-  bool contactPlane_ = true;  ///< wall branch ends at the contact point, else at the wall body
+  WallBranch wallBranch_ = WallBranch::ContactPlane;
   const Scene* scene_ = nullptr;
   BoxWalls box_;
 

@@ -3,18 +3,13 @@
 
 #include "CompressionEngine.hpp"
 #include "Micromechanics.hpp"
+#include "sudodem/Registrar.hpp"
 
 namespace {
 
 void registerTypes(sudodem::Registrar& reg) {
-  using sudodem::Kind;
-  reg.component<sudodem::triaxial::CompressionEngine>(
-      Kind::Engine, "CompressionEngine",
-      "SudoDEM's true-triaxial servo for a cuboid specimen between six walls: isotropic consolidation to goalx, "
-      "goaly, goalz, then axial compression at strain rate 2 goalz, drained or at constant volume.");
-  reg.component<sudodem::triaxial::Micromechanics>(
-      Kind::Engine, "Micromechanics",
-      "Packing measures for recorders: Love-Weber stress tensor, fabric tensor, coordination numbers, porosity.");
+  reg.add<sudodem::triaxial::CompressionEngine>();
+  reg.add<sudodem::triaxial::Micromechanics>();
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ ContactProbe::ContactProbe(std::shared_ptr<Shape> s1, std::shared_ptr<Material> 
 
 ContactProbe::Result ContactProbe::evaluate(Contact& c, bool fresh) {
   Result r;
-  if (!ig2_.go(scene_, c) || c.geom == nullptr) {
+  if (!ig2_.invoke(scene_, c) || c.geom == nullptr) {
     c.reset();
     return r;
   }
@@ -57,14 +57,14 @@ ContactProbe::Result ContactProbe::evaluate(Contact& c, bool fresh) {
     const Material& b =
         *scene_.materials[static_cast<std::size_t>(scene_.bodies.material[static_cast<std::size_t>(c.id2)])];
     if (ip2Swapped_) {
-      ip2_.go(scene_, b, a, c);
+      ip2_.invoke(scene_, b, a, c);
     } else {
-      ip2_.go(scene_, a, b, c);
+      ip2_.invoke(scene_, a, b, c);
     }
   }
   r.depth = c.geom->penetrationDepth;
   r.normal = c.geom->normal;
-  if (!law_.go(scene_, c)) {
+  if (!law_.invoke(scene_, c)) {
     c.reset();
     return r;
   }

@@ -4,10 +4,8 @@
 # the stiffer one must be found. Never installed.
 unset(SUDODEM_PLUGIN_INSTALL_DIR)
 set(_hm ${PROJECT_SOURCE_DIR}/sdk/examples/hertz-mindlin)
-set(_hm_sources HertzMindlinMat.cpp HertzGeom.cpp HertzMindlinPhys.cpp Ig2_Sphere_Sphere_HertzGeom.cpp
-  Ig2_Wall_Sphere_HertzGeom.cpp Ip2_HertzMindlinMat_HertzMindlinMat_HertzMindlinPhys.cpp
-  Law2_HertzGeom_HertzMindlinPhys.cpp Plugin.cpp)
-list(TRANSFORM _hm_sources PREPEND ${_hm}/)
+# The example's own sources, whatever they are (its CMakeLists.txt lists the same files).
+file(GLOB _hm_sources CONFIGURE_DEPENDS ${_hm}/*.cpp)
 
 set(_compare_targets "")
 foreach(_variant same stiffer)

@@ -19,22 +19,19 @@ namespace {
 /// Raises "<label>.hit" at the step given by `at`.
 class EventAt : public Engine {
  public:
-  explicit EventAt(const Params& p) : Engine(p), at(p.integer("at")) {}
-  static Schema schema() {
-    Schema s = Engine::baseSchema();
-    s.integer("at", 0, "step at which the event is raised");
-    return s;
+  static void declare(Declaration<EventAt>& d) {
+    d.integer("at", &EventAt::at, 0, "step at which the event is raised");
   }
   void run(Scene& scene) override {
     if (scene.iter == at) scene.raise(label + ".hit");
   }
-  long long at;
+  long long at = 0;
 };
 
 Kernel& kernelWithEventEngine() {
   static std::once_flag once;
   std::call_once(once, [] {
-    stagedKernel().registry().component<EventAt>(Kind::Engine, "TestEventAt", "Raises <label>.hit at step 'at'.");
+    fakes::component<EventAt>(stagedKernel().registry(), Kind::Engine, "TestEventAt", "Raises <label>.hit at step 'at'.");
   });
   return stagedKernel();
 }

@@ -343,11 +343,8 @@ TEST_F(DispatchFixture, AllFixedBodiesNeedNoFunctors) {
 /// An Ip2 functor whose stiffness has no default.
 class Ip2NeedsKn : public fakes::FakeIp2 {
  public:
-  using FakeIp2::FakeIp2;
-  static Schema schema() {
-    Schema s = Component::baseSchema();
-    s.real("kn", 0, "normal stiffness").required().units("N/m");
-    return s;
+  static void declare(Declaration<Ip2NeedsKn>& d) {
+    d.real("kn", &Ip2NeedsKn::kn, 0, "normal stiffness").required().units("N/m");
   }
 };
 
@@ -355,7 +352,7 @@ TEST_F(DispatchFixture, AutoPickedFunctorWithARequiredParameterIsAnInputError) {
   // Auto-picking cannot invent a required value: that must be an input error naming the
   // functor and the parameter (list it with a value), not an exception from deep inside.
   fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
-  reg().physFunctor<Ip2NeedsKn>("Ip2_NeedsKn", "MatA", "MatA", "PhysX", "an Ip2 without defaults");
+  fakes::physFunctor<Ip2NeedsKn>(reg(), "Ip2_NeedsKn", "MatA", "MatA", "PhysX", "an Ip2 without defaults");
   fakes::addLaw(reg(), "Law_X_X", "GeomX", "PhysX");
   bodies({{"ShapeA", "a"}, {"ShapeA", "a"}});
   std::vector<Problem> ps;

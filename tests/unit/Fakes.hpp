@@ -22,6 +22,7 @@
 #include "sudodem/Material.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/PeriodicEngine.hpp"
+#include "sudodem/Registrar.hpp"
 #include "sudodem/Shape.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/Kernel.hpp"
@@ -33,13 +34,10 @@ using nlohmann::json;
 /// A shape of size `radius`: volume r^3, principal inertia m r^2 (1, 2, 3).
 class FakeBall : public Shape {
  public:
-  explicit FakeBall(const Params& p) : Shape(p), radius(p.real("radius")) {}
-  static Schema schema() {
-    Schema s = Component::baseSchema();
-    s.real("radius", 0, "size of the fake shape").required().min(0, true).units("m");
-    return s;
+  static void declare(Declaration<FakeBall>& d) {
+    d.real("radius", &FakeBall::radius, 0, "size of the fake shape").required().min(0, true).units("m");
   }
-  Real radius;
+  Real radius = 0;
   Real volume() const override { return radius * radius * radius; }
   MassProperties massProperties(Real density) const override {
     MassProperties mp;
@@ -53,8 +51,6 @@ class FakeBall : public Shape {
 /// A massless, unbounded shape that is fixed by default (like a wall).
 class FakeWall : public Shape {
  public:
-  explicit FakeWall(const Params& p) : Shape(p) {}
-  static Schema schema() { return Component::baseSchema(); }
   Real volume() const override { return 0; }
   MassProperties massProperties(Real) const override { return {}; }
   bool fixedByDefault() const override { return true; }
@@ -63,20 +59,15 @@ class FakeWall : public Shape {
 
 class FakeMat : public Material {
  public:
-  explicit FakeMat(const Params& p) : Material(p), stiffness(p.real("stiffness")) {}
-  static Schema schema() {
-    Schema s = Material::baseSchema();
-    s.real("stiffness", 1e5, "a stiffness nobody uses").min(0).units("N/m");
-    return s;
+  static void declare(Declaration<FakeMat>& d) {
+    d.real("stiffness", &FakeMat::stiffness, 1e5, "a stiffness nobody uses").min(0).units("N/m");
   }
-  Real stiffness;
+  Real stiffness = 1e5;
 };
 
 class FakeBound : public BoundFunctor {
  public:
-  explicit FakeBound(const Params& p) : BoundFunctor(p) {}
-  static Schema schema() { return Component::baseSchema(); }
-  void go(Scene& scene, BodyId id) const override {
+  void invoke(Scene& scene, BodyId id) const override {
     const auto i = static_cast<std::size_t>(id);
     const Real r = scene.bodies.shape[i]->boundingRadius();
     scene.bodies.aabbMin[i] = scene.bodies.pos[i] - Vector3r::Constant(r);
@@ -100,9 +91,8 @@ class FakePhys : public IPhys {
 /// Ig2: two bodies touch when their centres are closer than the sum of their bounding radii.
 class FakeIg2 : public GeomFunctor {
  public:
-  explicit FakeIg2(const Params& p) : GeomFunctor(p) {}
-  static Schema schema() { return Component::baseSchema(); }
-  bool go(const Scene& scene, Contact& c) const override {
+  std::unique_ptr<IGeom> newGeom() const override { return std::make_unique<FakeGeom>(); }
+  bool invoke(const Scene& scene, Contact& c) const override {
     const auto& b = scene.bodies;
     const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
     const Vector3r d = b.pos[i2] - b.pos[i1];
@@ -123,14 +113,12 @@ class FakeIg2 : public GeomFunctor {
 /// Ip2: constant normal stiffness `kn`.
 class FakeIp2 : public PhysFunctor {
  public:
-  explicit FakeIp2(const Params& p) : PhysFunctor(p), kn(p.real("kn")) {}
-  static Schema schema() {
-    Schema s = Component::baseSchema();
-    s.real("kn", 1000, "normal stiffness of every contact").min(0).units("N/m");
-    return s;
+  static void declare(Declaration<FakeIp2>& d) {
+    d.real("kn", &FakeIp2::kn, 1000, "normal stiffness of every contact").min(0).units("N/m");
   }
-  Real kn;
-  void go(const Scene&, const Material& m1, const Material& m2, Contact& c) const override {
+  Real kn = 1000;
+  std::unique_ptr<IPhys> newPhys() const override { return std::make_unique<FakePhys>(); }
+  void invoke(const Scene&, const Material& m1, const Material& m2, Contact& c) const override {
     auto phys = std::make_unique<FakePhys>();
     phys->kn = kn;
     phys->mat1 = m1.typeName + ":" + m1.label;
@@ -143,14 +131,13 @@ class FakeIp2 : public PhysFunctor {
 /// (-3, -2, -1) * overlap on body 2. Ends the contact when the overlap exceeds maxOverlap.
 class FakeLaw : public LawFunctor {
  public:
-  explicit FakeLaw(const Params& p) : LawFunctor(p), maxOverlap(p.real("maxOverlap")) {}
-  static Schema schema() {
-    Schema s = Component::baseSchema();
-    s.real("maxOverlap", 1e9, "the law drops contacts that overlap more than this").min(0).units("m");
-    return s;
+  static void declare(Declaration<FakeLaw>& d) {
+    d.real("maxOverlap", &FakeLaw::maxOverlap, 1e9, "the law drops contacts that overlap more than this")
+        .min(0)
+        .units("m");
   }
-  Real maxOverlap;
-  bool go(const Scene&, Contact& c) const override {
+  Real maxOverlap = 1e9;
+  bool invoke(const Scene&, Contact& c) const override {
     const Real delta = c.geom->penetrationDepth;
     if (delta > maxOverlap) return false;
     IPhys& p = *c.phys;
@@ -165,16 +152,12 @@ class FakeLaw : public LawFunctor {
 /// Counts its runs and remembers at which iterations it ran; can stop the run.
 class CountingEngine : public Engine {
  public:
-  explicit CountingEngine(const Params& p)
-      : Engine(p), stopAt(p.integer("stopAt")), failSetup(p.boolean("failSetup")) {}
-  static Schema schema() {
-    Schema s = Engine::baseSchema();
-    s.integer("stopAt", -1, "request a stop at this iteration (-1: never)").min(-1);
-    s.boolean("failSetup", false, "setup() throws an InputError about /stopAt");
-    return s;
+  static void declare(Declaration<CountingEngine>& d) {
+    d.integer("stopAt", &CountingEngine::stopAt, -1, "request a stop at this iteration (-1: never)").min(-1);
+    d.boolean("failSetup", &CountingEngine::failSetup, false, "setup() throws an InputError about /stopAt");
   }
-  long long stopAt;
-  bool failSetup;
+  long long stopAt = -1;
+  bool failSetup = false;
   std::vector<long long> iters;
   int setups = 0, finishes = 0;
   void setup(Scene&) override {
@@ -190,8 +173,6 @@ class CountingEngine : public Engine {
 
 class FakeResetter : public Engine {
  public:
-  explicit FakeResetter(const Params& p) : Engine(p) {}
-  static Schema schema() { return Engine::baseSchema(); }
   void run(Scene& scene) override {
     for (auto& f : scene.bodies.force) f.setZero();
     for (auto& t : scene.bodies.torque) t.setZero();
@@ -201,8 +182,6 @@ class FakeResetter : public Engine {
 /// A periodic engine that remembers at which iterations it was activated.
 class FakePeriodic : public PeriodicEngine {
  public:
-  explicit FakePeriodic(const Params& p) : PeriodicEngine(p) {}
-  static Schema schema() { return PeriodicEngine::baseSchema(); }
   std::vector<long long> iters;
   void run(Scene& scene) override { iters.push_back(scene.iter); }
 };
@@ -210,44 +189,51 @@ class FakePeriodic : public PeriodicEngine {
 /// Has a 'verletDist' and a list of bound functors, like a collider (does nothing).
 class FakeCollider : public Engine {
  public:
-  explicit FakeCollider(const Params& p) : Engine(p), verletDist(p.real("verletDist")) {}
-  static Schema schema() {
-    Schema s = Engine::baseSchema();
-    s.real("verletDist", 0.05, "margin added to the bounds").min(0).units("m");
-    s.components("bounders", Kind::BoundFunctor, "bound functors");
-    return s;
+  static void declare(Declaration<FakeCollider>& d) {
+    d.real("verletDist", &FakeCollider::verletDist, 0.05, "margin added to the bounds").min(0).units("m");
+    d.components("bounders", &FakeCollider::bounders, Kind::BoundFunctor, "bound functors");
   }
-  Real verletDist;
+  Real verletDist = 0.05;
+  std::vector<std::shared_ptr<BoundFunctor>> bounders;
   void run(Scene&) override {}
 };
 
 /// One parameter of every kind, for the schema and factory tests.
 class FakeEngine : public Engine {
  public:
-  explicit FakeEngine(const Params& p) : Engine(p), params(p) {
-    if (p.boolean("explode")) throw std::invalid_argument("'explode' was set");
-    if (p.boolean("complain")) throw InputError("", "/gain", "the gain does not suit me");
-    if (p.boolean("badTag")) throw ParamError("/tags/1", "the second tag is not a word");
+  static void declare(Declaration<FakeEngine>& d) {
+    d.real("gain", &FakeEngine::gain, 0.5, "a ratio").range(0, 1);
+    d.integer("count", &FakeEngine::count, 3, "a positive count").min(1);
+    d.real("stiff", &FakeEngine::stiff, 2.5, "a strictly positive number").min(0, true).units("N/m");
+    d.real("cap", &FakeEngine::cap, 1, "a number at most 10").max(10);
+    d.choice("mode", &FakeEngine::mode, std::vector<std::pair<std::string, int>>{{"fast", 0}, {"slow", 1}, {"careful", 2}},
+             "fast", "how to run");
+    d.boolean("on", &FakeEngine::on, true, "a switch");
+    d.vector3("gravity", &FakeEngine::gravity, {0, 0, -9.81}, "a vector").units("m/s^2");
+    d.vector2("offset", &FakeEngine::offset, {1.0, 2.0}, "a 2-vector");
+    d.quaternion("ori", &FakeEngine::ori, {1.0, 0.0, 0.0, 0.0}, "a quaternion w, x, y, z");
+    d.strings("tags", &FakeEngine::tags, {}, "some words");
+    d.json("extra", &FakeEngine::extra, nullptr, "anything");
+    d.real("size", &FakeEngine::size, 0, "a required size").required();
+    d.boolean("explode", &FakeEngine::explode, false, "configure() throws std::invalid_argument");
+    d.boolean("complain", &FakeEngine::complain, false, "configure() throws an InputError about /gain");
+    d.boolean("badTag", &FakeEngine::badTag, false, "configure() throws a ParamError about /tags/1");
   }
-  static Schema schema() {
-    Schema s = Engine::baseSchema();
-    s.real("gain", 0.5, "a ratio").range(0, 1);
-    s.integer("count", 3, "a positive count").min(1);
-    s.real("stiff", 2.5, "a strictly positive number").min(0, true).units("N/m");
-    s.real("cap", 1, "a number at most 10").max(10);
-    s.string("mode", "fast", "how to run").choices({"fast", "slow", "careful"});
-    s.boolean("on", true, "a switch");
-    s.vector3("gravity", {0, 0, -9.81}, "a vector").units("m/s^2");
-    s.add("offset", ParamType::Vector2, json::array({1.0, 2.0}), "a 2-vector");
-    s.add("ori", ParamType::Quaternion, json::array({1.0, 0.0, 0.0, 0.0}), "a quaternion w, x, y, z");
-    s.strings("tags", {}, "some words");
-    s.json("extra", nullptr, "anything");
-    s.add("size", ParamType::Float, nullptr, "a required size").required();
-    s.boolean("explode", false, "the constructor throws std::invalid_argument");
-    s.boolean("complain", false, "the constructor throws an InputError about /gain");
-    s.boolean("badTag", false, "the constructor throws a ParamError about /tags/1");
-    return s;
+  void configure() override {
+    if (explode) throw std::invalid_argument("'explode' was set");
+    if (complain) throw InputError("", "/gain", "the gain does not suit me");
+    if (badTag) throw ParamError("/tags/1", "the second tag is not a word");
   }
+  Real gain = 0.5, stiff = 2.5, cap = 1, size = 0;
+  long long count = 3;
+  int mode = 0;
+  bool on = true, explode = false, complain = false, badTag = false;
+  Vector3r gravity = Vector3r::Zero();
+  Vector2r offset = Vector2r::Zero();
+  Quaternionr ori = Quaternionr::Identity();
+  std::vector<std::string> tags;
+  json extra;
+  /// The validated parameters the factory passed (set by the registration's factory).
   Params params;
   void run(Scene&) override {}
 };
@@ -255,18 +241,14 @@ class FakeEngine : public Engine {
 /// Emits n bodies along x (spacing apart) with the variable i; may retract the odd ones.
 class FakeLine : public Generator {
  public:
-  explicit FakeLine(const Params& p)
-      : Generator(p), n(p.integer("n")), spacing(p.real("spacing")), retractOdd(p.boolean("retractOdd")) {}
-  static Schema schema() {
-    Schema s = Component::baseSchema();
-    s.integer("n", 1, "how many bodies").min(0);
-    s.real("spacing", 1, "distance between bodies").units("m");
-    s.boolean("retractOdd", false, "retract every body with an odd index");
-    return s;
+  static void declare(Declaration<FakeLine>& d) {
+    d.integer("n", &FakeLine::n, 1, "how many bodies").min(0);
+    d.real("spacing", &FakeLine::spacing, 1, "distance between bodies").units("m");
+    d.boolean("retractOdd", &FakeLine::retractOdd, false, "retract every body with an odd index");
   }
-  long long n;
-  Real spacing;
-  bool retractOdd;
+  long long n = 1;
+  Real spacing = 1;
+  bool retractOdd = false;
   void generate(GeneratorContext& ctx) const override {
     for (long long i = 0; i < n; ++i) {
       ctx.emit(Vector3r(static_cast<Real>(i) * spacing, 0, 0), {{"i", static_cast<double>(i)}});
@@ -275,42 +257,81 @@ class FakeLine : public Generator {
   }
 };
 
+/// Test-only registration of a C++ type under any name with string dispatch types (the
+/// fakes stand in for many types; plugins register with Registrar::add<T>()).
+template <class T>
+void component(Registrar& r, Kind kind, std::string name, std::string doc, std::vector<std::string> bases = {},
+               std::vector<std::string> dispatch = {}, std::string produces = "") {
+  TypeInfo t;
+  t.kind = kind;
+  t.name = std::move(name);
+  t.doc = std::move(doc);
+  t.schema = declarationOf<T>().schema();
+  t.factory = [](const Params& p) -> std::shared_ptr<Component> {
+    auto c = construct<T>(p);
+    if constexpr (requires { c->params; }) c->params = p;
+    return c;
+  };
+  t.bases = std::move(bases);
+  t.dispatchTypes = std::move(dispatch);
+  t.produces = std::move(produces);
+  r.add(std::move(t));
+}
+template <class T>
+void boundFunctor(Registrar& r, std::string name, std::string shape, std::string doc) {
+  component<T>(r, Kind::BoundFunctor, std::move(name), std::move(doc), {}, {std::move(shape)});
+}
+template <class T>
+void geomFunctor(Registrar& r, std::string name, std::string s1, std::string s2, std::string geom, std::string doc) {
+  component<T>(r, Kind::GeomFunctor, std::move(name), std::move(doc), {}, {std::move(s1), std::move(s2)},
+               std::move(geom));
+}
+template <class T>
+void physFunctor(Registrar& r, std::string name, std::string m1, std::string m2, std::string phys, std::string doc) {
+  component<T>(r, Kind::PhysFunctor, std::move(name), std::move(doc), {}, {std::move(m1), std::move(m2)},
+               std::move(phys));
+}
+template <class T>
+void lawFunctor(Registrar& r, std::string name, std::string geom, std::string phys, std::string doc) {
+  component<T>(r, Kind::LawFunctor, std::move(name), std::move(doc), {}, {std::move(geom), std::move(phys)});
+}
+
 /// Shapes A, B, C (C stands in for A), a wall; materials MatA, MatB (stands in for MatA),
 /// MatC; bound functors; the geometry/physics types GeomX, GeomY, PhysX, PhysY (PhysY stands
 /// in for PhysX); engines and a generator. No Ig2/Ip2/Law functors.
 inline void registerFakes(Registrar& r) {
-  r.component<FakeBall>(Kind::Shape, "ShapeA", "fake shape A");
-  r.component<FakeBall>(Kind::Shape, "ShapeB", "fake shape B");
-  r.component<FakeBall>(Kind::Shape, "ShapeC", "fake shape C, a kind of A", {"ShapeA"});
-  r.component<FakeWall>(Kind::Shape, "FakeWall", "fake wall, fixed by default");
-  r.component<FakeMat>(Kind::Material, "MatA", "fake material A");
-  r.component<FakeMat>(Kind::Material, "MatB", "fake material B, a kind of A", {"MatA"});
-  r.component<FakeMat>(Kind::Material, "MatC", "fake material C");
-  r.boundFunctor<FakeBound>("Bo1_A", "ShapeA", "bounds of A (and C)");
-  r.boundFunctor<FakeBound>("Bo1_B", "ShapeB", "bounds of B");
-  r.boundFunctor<FakeBound>("Bo1_Wall", "FakeWall", "bounds of the wall");
+  component<FakeBall>(r, Kind::Shape, "ShapeA", "fake shape A");
+  component<FakeBall>(r, Kind::Shape, "ShapeB", "fake shape B");
+  component<FakeBall>(r, Kind::Shape, "ShapeC", "fake shape C, a kind of A", {"ShapeA"});
+  component<FakeWall>(r, Kind::Shape, "FakeWall", "fake wall, fixed by default");
+  component<FakeMat>(r, Kind::Material, "MatA", "fake material A");
+  component<FakeMat>(r, Kind::Material, "MatB", "fake material B, a kind of A", {"MatA"});
+  component<FakeMat>(r, Kind::Material, "MatC", "fake material C");
+  boundFunctor<FakeBound>(r, "Bo1_A", "ShapeA", "bounds of A (and C)");
+  boundFunctor<FakeBound>(r, "Bo1_B", "ShapeB", "bounds of B");
+  boundFunctor<FakeBound>(r, "Bo1_Wall", "FakeWall", "bounds of the wall");
   r.declareType("GeomX", {});
   r.declareType("GeomY", {});
   r.declareType("PhysX", {});
   r.declareType("PhysY", {"PhysX"});
-  r.component<CountingEngine>(Kind::Engine, "CountingEngine", "counts its runs");
-  r.component<FakeResetter>(Kind::Engine, "FakeResetter", "zeroes forces and torques");
-  r.component<FakePeriodic>(Kind::Engine, "FakePeriodic", "a periodic engine");
-  r.component<FakeCollider>(Kind::Engine, "FakeCollider", "a collider that does nothing");
-  r.component<FakeEngine>(Kind::Engine, "FakeEngine", "one parameter of every kind");
-  r.component<FakeLine>(Kind::Generator, "FakeLine", "bodies in a line");
+  component<CountingEngine>(r, Kind::Engine, "CountingEngine", "counts its runs");
+  component<FakeResetter>(r, Kind::Engine, "FakeResetter", "zeroes forces and torques");
+  component<FakePeriodic>(r, Kind::Engine, "FakePeriodic", "a periodic engine");
+  component<FakeCollider>(r, Kind::Engine, "FakeCollider", "a collider that does nothing");
+  component<FakeEngine>(r, Kind::Engine, "FakeEngine", "one parameter of every kind");
+  component<FakeLine>(r, Kind::Generator, "FakeLine", "bodies in a line");
 }
 
 inline void addIg2(Registrar& r, const std::string& name, const std::string& s1, const std::string& s2,
                    const std::string& produces = "GeomX") {
-  r.geomFunctor<FakeIg2>(name, s1, s2, produces, "fake Ig2");
+  geomFunctor<FakeIg2>(r, name, s1, s2, produces, "fake Ig2");
 }
 inline void addIp2(Registrar& r, const std::string& name, const std::string& m1, const std::string& m2,
                    const std::string& produces = "PhysX") {
-  r.physFunctor<FakeIp2>(name, m1, m2, produces, "fake Ip2");
+  physFunctor<FakeIp2>(r, name, m1, m2, produces, "fake Ip2");
 }
 inline void addLaw(Registrar& r, const std::string& name, const std::string& geom, const std::string& phys) {
-  r.lawFunctor<FakeLaw>(name, geom, phys, "fake law");
+  lawFunctor<FakeLaw>(r, name, geom, phys, "fake law");
 }
 
 /// Ig2 for (A, A) and (wall, A), Ip2 for (MatA, MatA), the law for (GeomX, PhysX).

@@ -100,7 +100,7 @@ TEST(PluginLoader, GoodPluginLoadsWithItsRecord) {
   EXPECT_EQ(shape->volume(), 8.0);
   EXPECT_EQ(shape->massProperties(10).mass, 80.0);
   // Registration is back to the kernel's own name afterwards.
-  k.registry().component<fakes::FakeBall>(Kind::Shape, "AfterThePlugin", "a shape");
+  fakes::component<fakes::FakeBall>(k.registry(), Kind::Shape, "AfterThePlugin", "a shape");
   EXPECT_EQ(fakes::deref(k.registry().find("AfterThePlugin")).plugin, "core");
 }
 

@@ -17,9 +17,9 @@ using fakes::contains;
 TEST(Registry, AddFindAndOfKind) {
   Registry r;
   r.setCurrentPlugin("p1");
-  r.component<fakes::FakeBall>(Kind::Shape, "Zed", "a shape");
-  r.component<fakes::FakeBall>(Kind::Shape, "Alpha", "another shape");
-  r.component<fakes::FakeMat>(Kind::Material, "M", "a material");
+  fakes::component<fakes::FakeBall>(r, Kind::Shape, "Zed", "a shape");
+  fakes::component<fakes::FakeBall>(r, Kind::Shape, "Alpha", "another shape");
+  fakes::component<fakes::FakeMat>(r, Kind::Material, "M", "a material");
 
   const TypeInfo* t = r.find("Zed");
   ASSERT_NE(t, nullptr);
@@ -45,7 +45,7 @@ TEST(Registry, AddFindAndOfKind) {
 
 TEST(Registry, FactoryBuildsTheRegisteredClass) {
   Registry r;
-  r.component<fakes::FakeBall>(Kind::Shape, "Ball", "a shape");
+  fakes::component<fakes::FakeBall>(r, Kind::Shape, "Ball", "a shape");
   const TypeInfo* t = r.find("Ball");
   ASSERT_NE(t, nullptr);
   auto c = t->factory(Params(nlohmann::json{{"radius", 2.0}, {"label", ""}}));
@@ -60,7 +60,7 @@ TEST(Registry, FunctorHelpersRecordDispatchTypes) {
   fakes::addIg2(r, "Ig2_P_Q", "P", "Q", "GeomPQ");
   fakes::addIp2(r, "Ip2_M_N", "M", "N", "PhysMN");
   fakes::addLaw(r, "Law_G_P", "G", "P");
-  r.boundFunctor<fakes::FakeBound>("Bo1_P", "P", "bounds");
+  fakes::boundFunctor<fakes::FakeBound>(r, "Bo1_P", "P", "bounds");
   const TypeInfo* g = r.find("Ig2_P_Q");
   ASSERT_NE(g, nullptr);
   EXPECT_EQ(g->kind, Kind::GeomFunctor);
@@ -84,11 +84,11 @@ TEST(Registry, FunctorHelpersRecordDispatchTypes) {
 TEST(Registry, DuplicateTypeNameNamesBothPlugins) {
   Registry r;
   r.setCurrentPlugin("first-plugin");
-  r.component<fakes::FakeBall>(Kind::Shape, "Dup", "a shape");
+  fakes::component<fakes::FakeBall>(r, Kind::Shape, "Dup", "a shape");
   r.setCurrentPlugin("second-plugin");
   try {
     // Names are unique across kinds: a material may not take a shape's name either.
-    r.component<fakes::FakeMat>(Kind::Material, "Dup", "a material");
+    fakes::component<fakes::FakeMat>(r, Kind::Material, "Dup", "a material");
     FAIL() << "a duplicate type name must be refused";
   } catch (const RegistryError& e) {
     const std::string m = e.what();
@@ -104,19 +104,18 @@ TEST(Registry, DuplicateTypeNameNamesBothPlugins) {
 
 class Undocumented : public fakes::FakeBall {
  public:
-  using FakeBall::FakeBall;
-  static Schema schema() {
-    Schema s = FakeBall::schema();
-    s.real("mystery", 1, "");
-    return s;
+  static void declare(Declaration<Undocumented>& d) {
+    d.real("radius", &Undocumented::radius, 0, "size of the fake shape").required();
+    d.real("mystery", &Undocumented::mystery, 1, "");
   }
+  Real mystery = 1;
 };
 
 TEST(Registry, ParameterWithoutDocStringIsRefused) {
   Registry r;
   r.setCurrentPlugin("sloppy");
   try {
-    r.component<Undocumented>(Kind::Shape, "Undocumented", "a shape with an undocumented parameter");
+    fakes::component<Undocumented>(r, Kind::Shape, "Undocumented", "a shape with an undocumented parameter");
     FAIL() << "a parameter without a doc string must be refused";
   } catch (const RegistryError& e) {
     const std::string m = e.what();
@@ -185,7 +184,7 @@ TEST(Registry, KernelHasItsOwnRegistryWithTheInteractionLoop) {
   EXPECT_EQ(il->plugin, "core");
   EXPECT_FALSE(il->doc.empty());
   // No global singleton: registering into one kernel leaves the other alone.
-  a.registry().component<fakes::FakeBall>(Kind::Shape, "OnlyInA", "a shape");
+  fakes::component<fakes::FakeBall>(a.registry(), Kind::Shape, "OnlyInA", "a shape");
   EXPECT_NE(a.registry().find("OnlyInA"), nullptr);
   EXPECT_EQ(b.registry().find("OnlyInA"), nullptr);
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "InsertionSortCollider.hpp"
+#include "sudodem/Registrar.hpp"
 #include "sudodem/Functors.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/Scene.hpp"
@@ -86,7 +87,7 @@ struct World {
   /// Every pair whose exact boxes (enlarged by `margin`) overlap, except two fixed bodies.
   std::set<std::pair<BodyId, BodyId>> bruteForce(Real margin) {
     auto& b = scene.bodies;
-    for (std::size_t i = 0; i < b.size(); ++i) bo1.go(scene, static_cast<BodyId>(i));
+    for (std::size_t i = 0; i < b.size(); ++i) bo1.invoke(scene, static_cast<BodyId>(i));
     std::set<std::pair<BodyId, BodyId>> s;
     for (std::size_t i = 0; i < b.size(); ++i) {
       for (std::size_t j = i + 1; j < b.size(); ++j) {
@@ -112,7 +113,7 @@ struct World {
 
 InsertionSortCollider makeCollider(Real verletDist, int sortAxis = 0) {
   nlohmann::json j = {{"verletDist", verletDist}, {"sortAxis", sortAxis}, {"label", "collider"}, {"dead", false}};
-  return InsertionSortCollider(Params(j));
+  return *make<InsertionSortCollider>(j);
 }
 
 /// Random boxes in a 10 m cube plus a floor slab (fixed, infinite in x and y).
@@ -128,7 +129,7 @@ void randomScene(World& w, int n, unsigned seed) {
 }
 
 TEST(InsertionSortCollider, SchemaDeclaresParameters) {
-  const Schema s = InsertionSortCollider::schema();
+  const Schema& s = declarationOf<InsertionSortCollider>().schema();
   for (const char* name : {"label", "dead", "bounders", "verletDist", "sortAxis"}) {
     const ParamSpec* p = s.find(name);
     ASSERT_NE(p, nullptr) << name;
@@ -279,7 +280,9 @@ TEST(InsertionSortCollider, RunsOnlyWhenSomeBodyLeavesItsMargin) {
   EXPECT_FALSE(col.attribute("nonsense", v));
   EXPECT_EQ(runs, 3.0);
   EXPECT_EQ(v, 0.1);
-  EXPECT_EQ(col.attributeNames(), (std::vector<std::string>{"numRuns", "verletDist"}));
+  // The numeric parameters and the declared attributes, in declaration order; verletDist
+  // reports the distance in use.
+  EXPECT_EQ(col.attributeNames(), (std::vector<std::string>{"verletDist", "sortAxis", "numRuns"}));
 }
 
 TEST(InsertionSortCollider, ZeroVerletDistRunsEveryStep) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Grid.hpp"
+#include "sudodem/Registrar.hpp"
 #include "RandomBox.hpp"
 #include "sudodem/ParamError.hpp"
 
@@ -88,8 +89,10 @@ Params params(const Schema& schema, json given) {
   return Params(v);
 }
 
-Grid grid(json given) { return Grid(params(Grid::schema(), std::move(given))); }
-RandomBox randomBox(json given) { return RandomBox(params(RandomBox::schema(), std::move(given))); }
+Grid grid(json given) { return *sudodem::construct<Grid>(params(sudodem::declarationOf<Grid>().schema(), std::move(given))); }
+RandomBox randomBox(json given) {
+  return *sudodem::construct<RandomBox>(params(sudodem::declarationOf<RandomBox>().schema(), std::move(given)));
+}
 
 /// The message of the ParamError `f` throws ("" if none).
 template <class F>
@@ -114,10 +117,10 @@ std::string pointerOf(F&& f) {
 }
 
 TEST(GeneratorSchemas, EveryParameterIsDocumented) {
-  for (const Schema& s : {Grid::schema(), RandomBox::schema()}) {
+  for (const Schema& s : {sudodem::declarationOf<Grid>().schema(), sudodem::declarationOf<RandomBox>().schema()}) {
     for (const auto& p : s.params()) EXPECT_FALSE(p.doc.empty()) << p.name;
   }
-  const Schema g = Grid::schema(), r = RandomBox::schema();
+  const Schema g = sudodem::declarationOf<Grid>().schema(), r = sudodem::declarationOf<RandomBox>().schema();
   for (const char* n : {"spacing", "origin"}) EXPECT_EQ(spec(g, n).units, "m") << n;
   for (const char* n : {"min", "max", "minGap"}) EXPECT_EQ(spec(r, n).units, "m") << n;
   EXPECT_TRUE(spec(g, "counts").required);

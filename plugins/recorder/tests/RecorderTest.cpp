@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "Recorder.hpp"
+#include "sudodem/Registrar.hpp"
 #include "sudodem/Engine.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/Shape.hpp"
@@ -36,7 +37,7 @@ class FakeShape : public sudodem::Shape {
 /// An engine with one attribute, for "<label>.<attr>" columns.
 class FakeEngine : public sudodem::Engine {
  public:
-  explicit FakeEngine(const std::string& l) : Engine(Params(json{{"label", l}})) { label = l; }
+  explicit FakeEngine(const std::string& l) { label = l; }
   void run(Scene&) override {}
   bool attribute(std::string_view name, double& v) const override {
     if (name == "energy") {
@@ -56,7 +57,7 @@ class FakeEngine : public sudodem::Engine {
 /// The parameters as the kernel would pass them: every schema default filled in.
 Params params(json given) {
   json v = json::object();
-  const sudodem::Schema schema = Recorder::schema();
+  const sudodem::Schema schema = sudodem::declarationOf<Recorder>().schema();
   for (const auto& p : schema.params()) {
     if (given.contains(p.name))
       v[p.name] = given[p.name];
@@ -69,7 +70,7 @@ Params params(json given) {
   return Params(v);
 }
 
-std::shared_ptr<Recorder> recorder(json given) { return std::make_shared<Recorder>(params(std::move(given))); }
+std::shared_ptr<Recorder> recorder(json given) { return sudodem::construct<Recorder>(params(std::move(given))); }
 
 /// The constructor's error as "<pointer>: <message>", or "" if it accepts the parameters.
 std::string errorOf(json given) {
@@ -144,7 +145,7 @@ class RecorderTest : public ::testing::Test {
 };
 
 TEST(RecorderSchema, EveryParameterIsDocumented) {
-  const auto s = Recorder::schema();
+  const auto s = sudodem::declarationOf<Recorder>().schema();
   for (const auto& p : s.params()) EXPECT_FALSE(p.doc.empty()) << p.name;
   for (const char* n : {"file", "header", "columns", "separator", "precision", "append", "iterPeriod", "virtPeriod"}) {
     EXPECT_NE(s.find(n), nullptr) << n;

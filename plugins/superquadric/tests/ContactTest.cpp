@@ -23,13 +23,15 @@
 #include "SuperquadricsMat.hpp"
 #include "SuperquadricsPhys.hpp"
 #include "sudodem/PlaneShape.hpp"
+#include "sudodem/Registrar.hpp"
+#include "sudodem/SphereShape.hpp"
 
 namespace sudodem {
 namespace {
 
 Superquadrics make(double rx, double ry, double rz, double e1, double e2) {
-  return Superquadrics(
-      Params(nlohmann::json{{"rx", rx}, {"ry", ry}, {"rz", rz}, {"eps1", e1}, {"eps2", e2}, {"isSphere", false}}));
+  return *sudodem::make<Superquadrics>(
+      nlohmann::json{{"rx", rx}, {"ry", ry}, {"rz", rz}, {"eps1", e1}, {"eps2", e2}, {"isSphere", false}});
 }
 
 TEST(CommonNormal, IdenticalBodiesAlongPrincipalAxesAreExact) {
@@ -319,7 +321,9 @@ TEST(CommonNormal, SphereAgainstSuperquadricIsExact) {
   // e_z, depth 1e-3, contact point midway (rounding, 1e-12).
   const CommonNormalSolver solver;
   const auto s = make(0.3, 0.2, 0.1, 0.4, 1.7);
-  const auto A = ConvexBody::sphere(0.05, Vector3r(0, 0, 0.149));
+  SphereShape ball;
+  ball.radius = 0.05;
+  const auto A = ConvexBody::unturned(ball, Vector3r(0, 0, 0.149));
   const auto B = ConvexBody::superquadric(s, Vector3r::Zero(), Quaternionr::Identity());
   const auto r = solver.solve(B, A, A.pos, false);
   ASSERT_TRUE(r.touching);
@@ -329,22 +333,23 @@ TEST(CommonNormal, SphereAgainstSuperquadricIsExact) {
 }
 
 TEST(SuperquadricsIp2, WallContactTakesTheWallMaterialByShape) {
-  // SUDODEM-REFERENCE §3.3, decided by shape (infinite bounding radius), not body id.
+  // docs/shapes/superquadrics.md: decided by shape (a PlaneShape), not body id, and
+  // independent of the order in which the kernel passes the materials.
   Scene scene;
   auto mat = [](double kn, double ks, double phi, double bn) {
-    return std::make_shared<SuperquadricsMat>(Params(nlohmann::json{
-        {"density", 1000}, {"Kn", kn}, {"Ks", ks}, {"frictionAngle", phi}, {"betan", bn}, {"betas", 0.0}}));
+    return sudodem::make<SuperquadricsMat>(nlohmann::json{
+        {"density", 1000}, {"Kn", kn}, {"Ks", ks}, {"frictionAngle", phi}, {"betan", bn}, {"betas", 0.0}});
   };
   scene.materials = {mat(1e5, 7e4, 0.3, 0.1), mat(1e6, 7e5, 0.7, 0.0), mat(3e5, 1e5, 0.2, 0.3)};
   auto sq = std::make_shared<Superquadrics>(make(0.1, 0.1, 0.1, 1, 1));
-  scene.bodies.add(sq, 0, Vector3r::Zero());                                                              // id 0
-  scene.bodies.add(std::make_shared<PlaneShape>(Params(nlohmann::json::object())), 1, Vector3r::Zero());  // id 1
-  scene.bodies.add(sq, 2, Vector3r::Zero());                                                              // id 2
-  const Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys ip2(Params(nlohmann::json::object()));
+  scene.bodies.add(sq, 0, Vector3r::Zero());                              // id 0
+  scene.bodies.add(std::make_shared<PlaneShape>(), 1, Vector3r::Zero());  // id 1
+  scene.bodies.add(sq, 2, Vector3r::Zero());                              // id 2
+  const auto ip2 = sudodem::make<Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys>();
   Contact wall;
   wall.id1 = 1;
   wall.id2 = 0;
-  ip2.go(scene, *scene.materials[1], *scene.materials[0], wall);
+  ip2->invoke(scene, *scene.materials[1], *scene.materials[0], wall);
   const auto& pw = static_cast<const SuperquadricsPhys&>(*wall.phys);
   EXPECT_EQ(pw.kn, 1e6);
   EXPECT_EQ(pw.ks, 7e5);
@@ -353,12 +358,22 @@ TEST(SuperquadricsIp2, WallContactTakesTheWallMaterialByShape) {
   Contact pair;
   pair.id1 = 0;
   pair.id2 = 2;
-  ip2.go(scene, *scene.materials[0], *scene.materials[2], pair);
+  ip2->invoke(scene, *scene.materials[0], *scene.materials[2], pair);
   const auto& pp = static_cast<const SuperquadricsPhys&>(*pair.phys);
   EXPECT_DOUBLE_EQ(pp.kn, 2 * 1e5 * 3e5 / 4e5);
   EXPECT_DOUBLE_EQ(pp.ks, 2 * 7e4 * 1e5 / 1.7e5);
   EXPECT_DOUBLE_EQ(pp.tangensOfFrictionAngle, std::tan(0.2));
   EXPECT_EQ(pp.betan, 0.3);
+  // The kernel passes the materials in the functor's order, which may be swapped: the same
+  // physics to the last bit.
+  Contact swapped;
+  swapped.id1 = 0;
+  swapped.id2 = 2;
+  ip2->invoke(scene, *scene.materials[2], *scene.materials[0], swapped);
+  const auto& ps = static_cast<const SuperquadricsPhys&>(*swapped.phys);
+  EXPECT_EQ(ps.kn, pp.kn);
+  EXPECT_EQ(ps.ks, pp.ks);
+  EXPECT_EQ(ps.tangensOfFrictionAngle, pp.tangensOfFrictionAngle);
 }
 
 }  // namespace

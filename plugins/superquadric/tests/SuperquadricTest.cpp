@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The superquadric shape against closed forms and brute force:
-// - volume and principal inertia against the Beta-function values of SUDODEM-REFERENCE
-//   §15 and an independent Monte-Carlo integration of the inside-outside function;
+// - volume and principal inertia against reference values of the Beta-function closed
+//   forms (docs/shapes/superquadrics.md) and an independent Monte-Carlo integration of the
+//   inside-outside function;
 // - the support point maximises n . x over a dense sampling of the surface, lies on the
 //   surface, and its derivative matches finite differences;
 // - the bounding radius and the AABB bound every sampled surface point and are tight;
@@ -19,14 +20,15 @@
 #include "ConvexBody.hpp"
 #include "Superquadrics.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Registrar.hpp"
 #include "sudodem/Scene.hpp"
 
 namespace sudodem {
 namespace {
 
 Superquadrics make(double rx, double ry, double rz, double e1, double e2, bool sphere = false) {
-  return Superquadrics(
-      Params(nlohmann::json{{"rx", rx}, {"ry", ry}, {"rz", rz}, {"eps1", e1}, {"eps2", e2}, {"isSphere", sphere}}));
+  return *sudodem::make<Superquadrics>(
+      nlohmann::json{{"rx", rx}, {"ry", ry}, {"rz", rz}, {"eps1", e1}, {"eps2", e2}, {"isSphere", sphere}});
 }
 
 /// Surface points: the parametrisation (dense at edges and corners) and radial projections
@@ -48,7 +50,8 @@ std::vector<Vector3r> surfaceSamples(const Superquadrics& s, int n) {
 }
 
 TEST(SuperquadricsMass, ClosedFormsMatchReferenceValues) {
-  // SUDODEM-REFERENCE §15 (closed forms, printed to 5 decimals): tolerance 6e-6.
+  // Reference values of the closed forms (docs/shapes/superquadrics.md), printed to 5
+  // decimals: tolerance 6e-6.
   const auto a = make(1, 0.7, 0.5, 1.4, 0.6);
   EXPECT_NEAR(a.volume(), 1.55172, 6e-6);
   EXPECT_NEAR(a.unitInertia()[0], 0.24497, 6e-6);
@@ -189,7 +192,7 @@ TEST(SuperquadricsSupport, DerivativeMatchesFiniteDifferences) {
 }
 
 TEST(SuperquadricsBounds, BoundingRadiusIsTightAndConservative) {
-  // The farthest surface point of the unit superquadric: SUDODEM-REFERENCE §4.3 gives 1.39
+  // The farthest surface point of the unit superquadric: docs/shapes/superquadrics.md gives 1.39
   // (eps 0.4), 1.55 (0.2), 1.64 (0.1), all beyond SudoDEM's sqrt(2) bound (2 decimals: 6e-3).
   EXPECT_NEAR(make(1, 1, 1, 0.4, 0.4).boundingRadius(), 1.39, 6e-3);
   EXPECT_NEAR(make(1, 1, 1, 0.2, 0.2).boundingRadius(), 1.55, 6e-3);
@@ -216,7 +219,7 @@ TEST(SuperquadricsBounds, AabbIsExactForEveryOrientation) {
     const BodyId id = scene.bodies.add(s, 0, Vector3r(0.3, -0.2, 1.0));
     const Quaternionr q = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
     scene.bodies.ori[0] = q;
-    Bo1_Superquadrics_Aabb(Params(nlohmann::json::object())).go(scene, id);
+    sudodem::make<Bo1_Superquadrics_Aabb>()->invoke(scene, id);
     const Matrix3r R = q.toRotationMatrix();
     Vector3r lo = Vector3r::Constant(1e300), hi = Vector3r::Constant(-1e300);
     for (const auto& x : surfaceSamples(*s, 150)) {

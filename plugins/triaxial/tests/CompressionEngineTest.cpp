@@ -21,6 +21,7 @@
 #include "ContactStress.hpp"
 #include "TestScene.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Registrar.hpp"
 
 namespace triaxial_test {
 namespace {
@@ -31,8 +32,8 @@ using sudodem::triaxial::BoxWalls;
 using sudodem::triaxial::CompressionEngine;
 namespace fs = std::filesystem;
 
-std::unique_ptr<CompressionEngine> engine(const nlohmann::json& given) {
-  auto e = std::make_unique<CompressionEngine>(paramsFor(CompressionEngine::schema(), given));
+std::shared_ptr<CompressionEngine> engine(const nlohmann::json& given) {
+  auto e = sudodem::make<CompressionEngine>(given);
   e->label = "triax";
   return e;
 }
@@ -418,13 +419,13 @@ TEST(CompressionEngineParams, StageSetSwitchesConsolidationToShear) {
   e->run(s);
   ++s.iter;
   s.bodies.pos[1].z() = 0.9;  // the top wall moved during consolidation: height 0.9
-  auto merged = paramsFor(CompressionEngine::schema(), {{"z_servo", false},
-                                                        {"goalx", 1e5},
-                                                        {"goaly", 1e5},
-                                                        {"goalz", 0.01},
-                                                        {"ramp_interval", 0},
-                                                        {"savedata_interval", 0},
-                                                        {"dead", false}});
+  auto merged = paramsFor(sudodem::declarationOf<CompressionEngine>().schema(), {{"z_servo", false},
+                                                                                 {"goalx", 1e5},
+                                                                                 {"goaly", 1e5},
+                                                                                 {"goalz", 0.01},
+                                                                                 {"ramp_interval", 0},
+                                                                                 {"savedata_interval", 0},
+                                                                                 {"dead", false}});
   ASSERT_TRUE(e->applyParams(merged));
   EXPECT_FALSE(e->z_servo);
   e->run(s);

@@ -10,6 +10,7 @@
 #include "Micromechanics.hpp"
 #include "TestScene.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Registrar.hpp"
 
 namespace triaxial_test {
 namespace {
@@ -34,39 +35,39 @@ TEST(Micromechanics, FabricCoordinationAndPorosityOfAKnownNetwork) {
   addContact(s, 0, 2, Vector3r::UnitY(), Vector3r(0, 1, 0), 2);
   addContact(s, 0, 3, Vector3r::UnitZ(), Vector3r(0, 0, 1), 2);
   addContact(s, w, 1, -Vector3r::UnitX(), Vector3r(3, 0, 0), 2);
-  Micromechanics m(paramsFor(Micromechanics::schema(), {{"volume", 100.0}}));
-  m.setup(s);
-  EXPECT_NEAR(attr(m, "fabric.xx"), 1.0 / 3, 1e-15);
-  EXPECT_NEAR(attr(m, "fabric.yy"), 1.0 / 3, 1e-15);
-  EXPECT_NEAR(attr(m, "fabric.zz"), 1.0 / 3, 1e-15);
-  EXPECT_EQ(attr(m, "fabric.xy"), 0);
-  EXPECT_EQ(attr(m, "contacts"), 3);
-  EXPECT_EQ(attr(m, "wallContacts"), 1);
-  EXPECT_EQ(attr(m, "particles"), 5);
-  EXPECT_NEAR(attr(m, "coordination"), 2.0 * 3 / 5, 1e-15);
+  const auto m = sudodem::make<Micromechanics>({{"volume", 100.0}});
+  m->setup(s);
+  EXPECT_NEAR(attr(*m, "fabric.xx"), 1.0 / 3, 1e-15);
+  EXPECT_NEAR(attr(*m, "fabric.yy"), 1.0 / 3, 1e-15);
+  EXPECT_NEAR(attr(*m, "fabric.zz"), 1.0 / 3, 1e-15);
+  EXPECT_EQ(attr(*m, "fabric.xy"), 0);
+  EXPECT_EQ(attr(*m, "contacts"), 3);
+  EXPECT_EQ(attr(*m, "wallContacts"), 1);
+  EXPECT_EQ(attr(*m, "particles"), 5);
+  EXPECT_NEAR(attr(*m, "coordination"), 2.0 * 3 / 5, 1e-15);
   // Balls 1, 2, 3 have one contact, ball 4 none: four rattlers; ball 0 alone keeps
   // (2 Nc - N1) / (Np - N0 - N1) = (6 - 3) / 1.
-  EXPECT_EQ(attr(m, "rattlers"), 4);
-  EXPECT_NEAR(attr(m, "mechanicalCoordination"), 3, 1e-15);
+  EXPECT_EQ(attr(*m, "rattlers"), 4);
+  EXPECT_NEAR(attr(*m, "mechanicalCoordination"), 3, 1e-15);
   const double vs = 5 * 4.0 / 3 * std::numbers::pi;
-  EXPECT_NEAR(attr(m, "solidVolume"), vs, 1e-12);
-  EXPECT_NEAR(attr(m, "porosity"), 1 - vs / 100, 1e-15);
-  EXPECT_NEAR(attr(m, "voidRatio"), 100 / vs - 1, 1e-13);
+  EXPECT_NEAR(attr(*m, "solidVolume"), vs, 1e-12);
+  EXPECT_NEAR(attr(*m, "porosity"), 1 - vs / 100, 1e-15);
+  EXPECT_NEAR(attr(*m, "voidRatio"), 100 / vs - 1, 1e-13);
   // Stress: three particle contacts of 2 N over branch 2 m, and the wall contact with
   // branch 1 m (wall plane to the centre of ball 1): xx = (4 + 2) / V.
-  EXPECT_NEAR(attr(m, "stress.xx"), 6.0 / 100, 1e-15);
-  EXPECT_NEAR(attr(m, "stress.yy"), 4.0 / 100, 1e-15);
-  Micromechanics noWalls(paramsFor(Micromechanics::schema(), {{"volume", 100.0}, {"wallContacts", false}}));
-  noWalls.setup(s);
-  EXPECT_NEAR(attr(noWalls, "stress.xx"), 4.0 / 100, 1e-15);
+  EXPECT_NEAR(attr(*m, "stress.xx"), 6.0 / 100, 1e-15);
+  EXPECT_NEAR(attr(*m, "stress.yy"), 4.0 / 100, 1e-15);
+  const auto noWalls = sudodem::make<Micromechanics>({{"volume", 100.0}, {"wallContacts", false}});
+  noWalls->setup(s);
+  EXPECT_NEAR(attr(*noWalls, "stress.xx"), 4.0 / 100, 1e-15);
 }
 
 TEST(Micromechanics, VolumeFromTheWallBoxOrAnError) {
   Scene s;
   addBall(s, 0.5, Vector3r(0.5, 0.5, 0.5));
-  Micromechanics none(paramsFor(Micromechanics::schema(), {}));
+  const auto none = sudodem::make<Micromechanics>();
   try {
-    none.setup(s);
+    none->setup(s);
     FAIL() << "no error";
   } catch (const sudodem::ParamError& e) {
     EXPECT_EQ(e.pointer(), "/volume");
@@ -77,10 +78,10 @@ TEST(Micromechanics, VolumeFromTheWallBoxOrAnError) {
   addWall(s, 1, -1, Vector3r(0, 3, 0));
   addWall(s, 2, 1, Vector3r(0, 0, -1));
   addWall(s, 2, -1, Vector3r(0, 0, 1));
-  Micromechanics box(paramsFor(Micromechanics::schema(), {}));
-  box.setup(s);
-  EXPECT_DOUBLE_EQ(box.volume(), 12);
-  EXPECT_NEAR(attr(box, "porosity"), 1 - std::numbers::pi / 6 / 12, 1e-15);
+  const auto box = sudodem::make<Micromechanics>();
+  box->setup(s);
+  EXPECT_DOUBLE_EQ(box->volume(), 12);
+  EXPECT_NEAR(attr(*box, "porosity"), 1 - std::numbers::pi / 6 / 12, 1e-15);
 }
 
 }  // namespace

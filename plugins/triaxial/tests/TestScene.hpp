@@ -86,7 +86,7 @@ inline void gatherForces(Scene& s) {
   }
 }
 
-/// Parameters as the kernel passes them: the schema's defaults, then `given`.
+/// Parameters as the kernel passes them to applyParams: the schema's defaults, then `given`.
 inline sudodem::Params paramsFor(const sudodem::Schema& schema, const nlohmann::json& given) {
   nlohmann::json v = nlohmann::json::object();
   for (const auto& p : schema.params()) {

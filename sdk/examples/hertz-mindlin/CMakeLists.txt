@@ -12,16 +12,8 @@ endif()
 
 find_package(SudoDEM 0.1 REQUIRED)
 
-sudodem_add_plugin(hertz-mindlin VERSION 1.0.0
-  SOURCES
-    HertzMindlinMat.cpp
-    HertzGeom.cpp
-    HertzMindlinPhys.cpp
-    Ig2_Sphere_Sphere_HertzGeom.cpp
-    Ig2_Wall_Sphere_HertzGeom.cpp
-    Ip2_HertzMindlinMat_HertzMindlinMat_HertzMindlinPhys.cpp
-    Law2_HertzGeom_HertzMindlinPhys.cpp
-    Plugin.cpp)
+# The component classes are header-only; Plugin.cpp registers them.
+sudodem_add_plugin(hertz-mindlin VERSION 1.0.0 SOURCES Plugin.cpp)
 
 # The warnings the SudoDEM tree builds its own plugins with.
 option(HERTZ_MINDLIN_WARNINGS "Build with the SudoDEM tree's warning flags" ON)

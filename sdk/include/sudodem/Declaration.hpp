@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -106,6 +108,17 @@ class Declaration final : public DeclarationBase {
          [](const auto& m) { return nlohmann::json::array({m[0], m[1]}); });
     return schema_.add(std::move(name), ParamType::Vector2, nlohmann::json(def), std::move(doc));
   }
+  /// An orientation, w, x, y, z (the kernel normalises it).
+  template <class M>
+  Schema::Builder quaternion(std::string name, M member, std::array<double, 4> def, std::string doc) {
+    bind(
+        name, member,
+        [](auto& m, const nlohmann::json& v) {
+          m = Quaternionr(v.at(0).get<Real>(), v.at(1).get<Real>(), v.at(2).get<Real>(), v.at(3).get<Real>());
+        },
+        [](const auto& m) { return nlohmann::json::array({m.w(), m.x(), m.y(), m.z()}); });
+    return schema_.add(std::move(name), ParamType::Quaternion, nlohmann::json(def), std::move(doc));
+  }
   template <class M>
   Schema::Builder strings(std::string name, M member, std::vector<std::string> def, std::string doc) {
     bind(name, member, [](auto& m, const nlohmann::json& v) { m = v.get<std::vector<std::string>>(); },
@@ -143,13 +156,19 @@ class Declaration final : public DeclarationBase {
     return b;
   }
   /// A read-only number for recorders ("<label>.<name>"), e.g. a measured stress: a member
-  /// or a function `double (const T&)`.
+  /// or a function `double (const T&)`. Given a parameter's name, it reports the value in
+  /// use instead of the parameter (a Verlet distance resolved from a relative one).
   template <class M>
   void attribute(std::string name, M member, std::string doc) {
-    numbers_.push_back({name, [member](const T& t, double& out) {
-                          out = static_cast<double>(std::invoke(member, t));
-                          return true;
-                        }});
+    Number n{name, [member](const T& t, double& out) {
+               out = static_cast<double>(std::invoke(member, t));
+               return true;
+             }};
+    auto it = std::find_if(numbers_.begin(), numbers_.end(), [&](const Number& x) { return x.name == name; });
+    if (it != numbers_.end())
+      *it = std::move(n);
+    else
+      numbers_.push_back(std::move(n));
     attributeDocs_.emplace_back(std::move(name), std::move(doc));
   }
   /// The default of an inherited parameter (a material's density).
@@ -214,6 +233,8 @@ class Declaration final : public DeclarationBase {
         name, member,
         [](auto& m, const nlohmann::json& v) { m = static_cast<std::remove_reference_t<decltype(m)>>(v.get<Wire>()); },
         [](const auto& m) { return nlohmann::json(static_cast<Wire>(m)); });
+    // A declared attribute of the same name (the value in use) takes precedence.
+    if (std::any_of(numbers_.begin(), numbers_.end(), [&](const Number& x) { return x.name == name; })) return;
     numbers_.push_back({name, [member](const T& t, double& out) {
                           out = static_cast<double>(access(const_cast<T&>(t), member));
                           return true;

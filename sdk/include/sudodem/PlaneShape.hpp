@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "sudodem/IGeom.hpp"
 #include "sudodem/Shape.hpp"
 
 namespace sudodem {
@@ -18,10 +19,13 @@ class PlaneShape : public Shape {
   int sense = 0;  ///< -1 or +1: only that side interacts; 0: both sides
 
   /// The one rule for which way a wall pushes a body whose centre is `offset` in front of
-  /// the plane (along +axis): a one-sided wall always towards its active side, a two-sided
-  /// wall towards the side the centre is on (a centre exactly on the plane: -1).
-  Real side(Real offset) const {
+  /// the plane (along +axis): a one-sided wall always towards its active side; a two-sided
+  /// wall towards the side the centre is on when the contact starts (a centre exactly on
+  /// the plane: -1), and a running contact (`running`, its geometry) keeps its side, so a
+  /// body pushed through a two-sided wall is pushed back rather than across.
+  Real side(Real offset, const IGeom* running = nullptr) const {
     if (sense != 0) return static_cast<Real>(sense);
+    if (running != nullptr && running->normal[axis] != 0) return running->normal[axis] > 0 ? 1.0 : -1.0;
     return offset > 0 ? 1.0 : -1.0;
   }
   /// The one test for "is a wall".
