@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Suggest.hpp"
 
 namespace sudodem {
 
@@ -107,12 +108,9 @@ std::optional<std::vector<double>> ComponentFactory::numbers(const json& v, cons
 const TypeInfo* ComponentFactory::lookup(Kind kind, const std::string& name, const std::string& ptr) {
   const TypeInfo* t = registry_.find(name);
   if (t == nullptr) {
-    auto names = registry_.namesOfKind(kind);
-    std::string msg = "unknown " + std::string(kindName(kind)) + " type '" + name + "';" + didYouMean(name, names);
-    if (msg.back() == ';') msg.pop_back();
-    msg += names.empty() ? " (no " + std::string(kindName(kind)) + " types are registered: is the plugin path right?)"
-                         : " (registered: " + joinNames(names) + ")";
-    diag_.error(ptr, msg);
+    const std::string k = kindName(kind);
+    diag_.error(ptr, unknownNameMessage("unknown " + k + " type", name, "", registry_.namesOfKind(kind), "registered",
+                                        "(no " + k + " types are registered: is the plugin path right?)"));
     return nullptr;
   }
   if (t->kind != kind) {
@@ -248,47 +246,110 @@ std::optional<json> ComponentFactory::checkValue(const ParamSpec& spec, const js
   return std::nullopt;
 }
 
-std::optional<Params> ComponentFactory::validate(const TypeInfo& type, const json& obj, const std::string& ptr,
-                                                 const std::set<std::string>& extraKeys) {
+std::optional<json> ComponentFactory::value(const ParamSpec& spec, const json& v, const std::string& ptr) {
+  Params unused;
+  return checkValue(spec, v, ptr, unused);
+}
+
+std::optional<Params> ComponentFactory::checkObject(const Schema& schema, const Wording& wording, const json& obj,
+                                                    const std::string& ptr, const std::set<std::string>& extraKeys,
+                                                    const std::map<std::string, Check>& checks,
+                                                    const std::set<std::string>& deferred, const SceneSchema* scene) {
   Params params;
   bool ok = true;
   std::vector<std::string> valid;
-  for (const auto& p : type.schema.params()) valid.push_back(p.name);
+  for (const auto& p : schema.params()) valid.push_back(p.name);
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     const std::string& key = it.key();
-    if (key == "type" || extraKeys.count(key)) continue;
-    if (type.schema.find(key) == nullptr) {
-      std::string msg = "unknown parameter '" + key + "' of " + type.name + ";" + didYouMean(key, valid);
-      if (msg.back() == ';') msg.pop_back();
-      msg += " (valid: " + joinNames(valid) + ")";
-      diag_.error(ptr + "/" + pointerEscape(key), msg);
+    if ((scene == nullptr && key == "type") || extraKeys.count(key)) continue;
+    if (schema.find(key) == nullptr) {
+      diag_.error(ptr + "/" + pointerEscape(key), unknownNameMessage(wording.unknown, key, wording.context, valid));
       ok = false;
     }
   }
-  for (const auto& spec : type.schema.params()) {
+  for (const auto& spec : schema.params()) {
     const std::string p = ptr + "/" + pointerEscape(spec.name);
     auto it = obj.find(spec.name);
-    if (it == obj.end()) {
-      if (spec.required || spec.defaultValue.is_null()) {
-        if (spec.type == ParamType::Json && !spec.required) {
-          params.values()[spec.name] = nullptr;
-          continue;
-        }
-        diag_.error(ptr, "missing required parameter '" + spec.name + "' of " + type.name + " (" + spec.doc + ")");
-        ok = false;
+    const bool present = it != obj.end();
+    if (!present && (spec.required || spec.defaultValue.is_null())) {
+      if (!spec.required && (spec.type == ParamType::Json || wording.nullDefaultIsOptional)) {
+        params.values()[spec.name] = nullptr;
         continue;
       }
-      auto v = checkValue(spec, spec.defaultValue, p, params);
-      if (v) params.values()[spec.name] = *v;
+      std::string why = spec.doc;
+      if (!spec.units.empty()) why += " in " + spec.units;
+      if (spec.type == ParamType::Component || spec.type == ParamType::ComponentList)
+        why += "; registered: " + joinNames(registry_.namesOfKind(spec.componentKind));
+      diag_.error(ptr, wording.missing + " '" + spec.name + "'" + wording.context + " (" + why + ")");
+      ok = false;
       continue;
     }
-    auto v = checkValue(spec, *it, p, params);
-    if (v)
-      params.values()[spec.name] = *v;
+    if (deferred.count(spec.name)) continue;
+    const json& v = present ? *it : spec.defaultValue;
+    std::optional<json> checked;
+    const SceneSchema::Nested* nested = nullptr;
+    if (scene != nullptr) {
+      if (auto n = scene->nested.find(spec.name); n != scene->nested.end()) nested = &n->second;
+    }
+    if (auto c = checks.find(spec.name); c != checks.end()) {
+      checked = c->second(v, p);
+    } else if (nested != nullptr) {
+      auto inner = validateObject(*nested->schema, v, p);
+      if (inner) checked = inner->values();
+    } else {
+      checked = checkValue(spec, v, p, params);
+    }
+    // A refused default (a plugin's, or one an expression default evaluates to) is reported
+    // like a refused value: the component must not be built without the key.
+    if (checked)
+      params.values()[spec.name] = *checked;
     else
       ok = false;
   }
   if (!ok) return std::nullopt;
+  return params;
+}
+
+std::optional<Params> ComponentFactory::validate(const TypeInfo& type, const json& obj, const std::string& ptr,
+                                                 const std::set<std::string>& extraKeys) {
+  const Wording w{"unknown parameter", " of " + type.name, "missing required parameter", false};
+  return checkObject(type.schema, w, obj, ptr, extraKeys, {}, {}, nullptr);
+}
+
+std::optional<Params> ComponentFactory::validateObject(const SceneSchema& schema, const json& obj,
+                                                       const std::string& ptr,
+                                                       const std::map<std::string, Check>& checks,
+                                                       const std::set<std::string>& deferred) {
+  if (!obj.is_object()) {
+    diag_.error(ptr, schema.what + " must be " + schema.expectedShape() + ", not " + jsonTypeName(obj));
+    return std::nullopt;
+  }
+  const std::size_t before = diag_.problems().size();
+  const Wording w{"unknown " + schema.keyWord, "", "missing required key", true};
+  auto params = checkObject(schema.schema, w, obj, ptr, {}, checks, deferred, &schema);
+  auto quoted = [](const std::vector<std::string>& names, const std::string& sep) {
+    std::string s;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (i != 0) s += i + 1 == names.size() ? sep : ", ";
+      s += "'" + names[i] + "'";
+    }
+    return s;
+  };
+  if (!schema.oneOf.empty()) {
+    std::vector<std::string> present;
+    for (const auto& k : schema.oneOf) {
+      if (obj.contains(k)) present.push_back(k);
+    }
+    const std::string doc = schema.oneOfDoc.empty() ? "" : " (" + schema.oneOfDoc + ")";
+    if (present.empty())
+      diag_.error(ptr, "missing key " + quoted(schema.oneOf, " or ") + doc);
+    else if (present.size() > 1)
+      diag_.error(ptr + "/" + pointerEscape(present[0]), "either " + quoted(schema.oneOf, " or ") + ", not " +
+                                                             (present.size() == 2 ? "both" : "several") + doc);
+  }
+  if (schema.nonEmpty && obj.empty())
+    diag_.error(ptr, schema.what + " needs at least one of " + quoted(schema.keys(), " or "));
+  if (diag_.problems().size() != before) return std::nullopt;
   return params;
 }
 

@@ -52,7 +52,9 @@ Match bestPair(const Registry& reg, const std::vector<std::shared_ptr<Component>
 
 }  // namespace
 
-void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagnostics& diag, const Where& where) {
+void Dispatcher::build(const Registry& reg, ComponentFactory& factory, Scene& scene, Functors listed,
+                       const Where& where) {
+  Diagnostics& diag = factory.diagnostics();
   const auto& bodies = scene.bodies;
   const auto shapeTypes = reg.namesOfKind(Kind::Shape);
   nShapes_ = static_cast<int>(shapeTypes.size());
@@ -75,7 +77,6 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
     if (!list.empty()) return;
     for (const TypeInfo* t : reg.ofKind(kind)) {
       if (!needed(*t)) continue;
-      nlohmann::json vals = nlohmann::json::object();
       bool complete = true;
       for (const auto& p : t->schema.params()) {
         if (p.required) {
@@ -83,12 +84,18 @@ void Dispatcher::build(const Registry& reg, Scene& scene, Functors listed, Diagn
                               "' has no default: list it here with a value");
           complete = false;
         }
-        vals[p.name] = p.defaultValue;
       }
       if (!complete) continue;
-      auto c = t->factory(Params(vals));
-      c->typeName = t->name;
-      list.push_back(c);
+      // The defaults are the plugin's, not the scene's: their problems point at the list.
+      const std::size_t before = diag.problems().size();
+      auto c = factory.build(kind, nlohmann::json{{"type", t->name}}, ptr);
+      for (const auto& p : t->schema.params()) diag.repoint(before, ptr + "/" + pointerEscape(p.name), ptr);
+      if (c)
+        list.push_back(c);
+      else
+        diag.error(ptr, t->name +
+                            " would be picked automatically, but its defaults are refused: list it here with "
+                            "valid values");
     }
   };
   auto isPresentShape = [&](const std::string& name) {

@@ -3,6 +3,8 @@
 
 #include <sstream>
 
+#include "sudodem/kernel/SceneSchema.hpp"
+
 namespace sudodem {
 
 using nlohmann::json;
@@ -59,24 +61,68 @@ json paramSchema(const ParamSpec& p) {
   return s;
 }
 
+/// A scene object's keys, from the same SceneSchema the loader validates them with.
+json objectSchema(const SceneSchema& o) {
+  json props = json::object();
+  json required = json::array();
+  for (const auto& p : o.schema.params()) {
+    json s;
+    if (auto j = o.jsonSchema.find(p.name); j != o.jsonSchema.end()) {
+      s = j->second;
+      s["description"] = p.doc + (p.units.empty() ? "" : " [" + p.units + "]");
+      if (!p.defaultValue.is_null()) s["default"] = p.defaultValue;
+    } else if (auto n = o.nested.find(p.name); n != o.nested.end()) {
+      s = {{"$ref", "#/$defs/scene." + n->second.schema->name}, {"description", p.doc}};
+    } else {
+      s = paramSchema(p);
+    }
+    props[p.name] = s;
+    if (p.required) required.push_back(p.name);
+  }
+  json out = {{"type", "object"}, {"properties", props}, {"additionalProperties", false}};
+  if (!required.empty()) out["required"] = required;
+  if (!o.oneOf.empty()) {
+    json alternatives = json::array();
+    for (const auto& k : o.oneOf) alternatives.push_back(json{{"required", json::array({k})}});
+    out["oneOf"] = alternatives;
+  }
+  if (o.nonEmpty) out["minProperties"] = 1;
+  return out;
+}
+
 }  // namespace
 
 json sceneJsonSchema(const Registry& reg) {
   json defs = json::object();
   std::map<Kind, json> byKind;
+  json generators = json::array();
   for (const auto& [name, t] : reg.all()) {
     json props = json::object();
-    props["type"] = {{"const", name}};
-    json required = json::array({"type"});
+    json required = json::array();
+    // A generator entry of `bodies` names its type under 'generate' and holds a template.
+    const bool generator = t.kind == Kind::Generator;
+    if (generator) {
+      props["generate"] = {{"const", name}};
+      props["body"] = {{"$ref", "#/$defs/scene.bodyTemplate"}};
+      required = json::array({"generate", "body"});
+    } else {
+      props["type"] = {{"const", name}};
+      required.push_back("type");
+    }
     for (const auto& p : t.schema.params()) {
       props[p.name] = paramSchema(p);
       if (p.required) required.push_back(p.name);
     }
-    defs[name] = {{"type", "object"},
-                  {"description", t.doc + " (plugin " + t.plugin + ")"},
-                  {"properties", props},
-                  {"required", required},
-                  {"additionalProperties", false}};
+    json def = {{"type", "object"},
+                {"description", t.doc + " (plugin " + t.plugin + ")"},
+                {"properties", props},
+                {"required", required},
+                {"additionalProperties", false}};
+    if (generator) {
+      generators.push_back(def);
+      continue;
+    }
+    defs[name] = def;
     byKind[t.kind].push_back(json{{"$ref", "#/$defs/" + name}});
   }
   for (auto& [k, refs] : byKind) {
@@ -84,72 +130,19 @@ json sceneJsonSchema(const Registry& reg) {
     for (const auto& r : refs) names.push_back(r["$ref"].get<std::string>().substr(8));
     defs[std::string("kind.") + kindName(k)] = {{"anyOf", json::array({json{{"oneOf", refs}}, json{{"enum", names}}})}};
   }
-  json vec = {{"type", "array"}, {"items", numberOrExpression()}, {"minItems", 2}, {"maxItems", 3}};
-  json body = {{"type", "object"},
-               {"properties",
-                {{"shape", {{"$ref", "#/$defs/kind.Shape"}}},
-                 {"material", {{"anyOf", json::array({json{{"type", "string"}}, json{{"type", "integer"}}})}}},
-                 {"pos", vec},
-                 {"ori",
-                  {{"anyOf", json::array({json{{"type", "array"}, {"minItems", 4}, {"maxItems", 4}},
-                                          json{{"const", "randomOrientation()"}}})}}},
-                 {"vel", vec},
-                 {"angVel", vec},
-                 {"fixed", {{"type", "boolean"}}},
-                 {"blockedDOFs", {{"type", "string"}, {"pattern", "^[xyzXYZ]*$"}}},
-                 {"color", vec},
-                 {"label", {{"type", "string"}}}}},
-               {"additionalProperties", false}};
-  defs["body"] = body;
-  json schema = {
-      {"$schema", "https://json-schema.org/draft/2020-12/schema"},
-      {"title", "SudoDEM-NG scene"},
-      {"type", "object"},
-      {"required", json::array({"sudodem", "dt"})},
-      {"oneOf", json::array({json{{"required", json::array({"run"})}}, json{{"required", json::array({"stages"})}}})},
-      {"additionalProperties", false},
-      {"properties",
-       {{"sudodem", {{"const", 1}, {"description", "scene format version"}}},
-        {"description", {{"type", "string"}}},
-        {"dimension", {{"enum", json::array({2, 3})}, {"default", 3}}},
-        {"seed", {{"type", "integer"}, {"minimum", 0}, {"default", 0}}},
-        {"variables", {{"type", "object"}, {"additionalProperties", numberOrExpression()}}},
-        {"plugins", {{"type", "array"}, {"items", {{"type", "string"}}}}},
-        {"dt", numberOrExpression()},
-        {"materials", {{"type", "array"}, {"items", {{"$ref", "#/$defs/kind.Material"}}}}},
-        {"bodies", {{"type", "array"}, {"items", {{"type", "object"}}}}},
-        {"engines", {{"type", "array"}, {"items", {{"$ref", "#/$defs/kind.Engine"}}}}},
-        {"run", {{"type", "object"}}},
-        {"start",
-         {{"type", "object"},
-          {"required", json::array({"checkpoint"})},
-          {"additionalProperties", false},
-          {"properties",
-           {{"checkpoint", {{"type", "string"}, {"description", "checkpoint file (.sdck) to start from"}}}}}}},
-        {"stages",
-         {{"type", "array"},
-          {"minItems", 1},
-          {"items",
-           {{"type", "object"},
-            {"required", json::array({"until"})},
-            {"additionalProperties", false},
-            {"properties",
-             {{"label", {{"type", "string"}}},
-              {"description", {{"type", "string"}}},
-              {"set", {{"type", "object"}, {"description", "\"<engine label>.<parameter>\": value"}}},
-              {"actions", {{"type", "array"}, {"items", {{"$ref", "#/$defs/kind.Action"}}}}},
-              {"until",
-               {{"type", "object"},
-                {"minProperties", 1},
-                {"additionalProperties", false},
-                {"properties",
-                 {{"iterations", numberOrExpression()},
-                  {"time", numberOrExpression()},
-                  {"event",
-                   {{"anyOf", json::array({json{{"type", "string"}},
-                                           json{{"type", "array"}, {"items", {{"type", "string"}}}}})}}}}}}}}}}}}}}},
-      {"$defs", defs}};
-  if (!defs.contains("kind.Action")) schema["$defs"]["kind.Action"] = json::object();
+  // A kind no plugin provides still has a definition, so that references to it resolve.
+  for (Kind k : {Kind::Shape, Kind::Material, Kind::BoundFunctor, Kind::GeomFunctor, Kind::PhysFunctor,
+                 Kind::LawFunctor, Kind::Engine, Kind::Generator, Kind::Action}) {
+    const std::string key = std::string("kind.") + kindName(k);
+    if (!defs.contains(key)) defs[key] = json::object();
+  }
+  defs["generate"] = generators.empty() ? json(false) : json{{"oneOf", generators}};
+  for (const SceneSchema* o : SceneSchema::all()) defs["scene." + o->name] = objectSchema(*o);
+
+  json schema = objectSchema(SceneSchema::scene());
+  schema["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  schema["title"] = "SudoDEM-NG scene";
+  schema["$defs"] = defs;
   return schema;
 }
 

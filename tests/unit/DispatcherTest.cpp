@@ -93,6 +93,39 @@ TEST_F(DispatchFixture, AutoPickWhenTheListsAreEmpty) {
   EXPECT_TRUE(contains(d, "Bo1  ShapeA -> Bo1_A")) << d;
 }
 
+// An auto-picked functor is built by the ComponentFactory like a listed one: its defaults
+// are validated and evaluated (an expression default becomes a number, a default out of
+// range is an input error), and its parameters are recorded.
+TEST_F(DispatchFixture, AutoPickedFunctorsAreBuiltByTheFactory) {
+  fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
+  fakes::addLaw(reg(), "Law_X_X", "GeomX", "PhysX");
+  auto registerIp2WithDefault = [&](const json& kn) {
+    Registry scratch;
+    fakes::addIp2(scratch, "Ip2_A_A", "MatA", "MatA");
+    TypeInfo t = fakes::deref(scratch.find("Ip2_A_A"));
+    t.schema = Component::baseSchema();
+    t.schema.add("kn", ParamType::Float, kn, "normal stiffness").min(0);
+    reg().add(t);
+  };
+  registerIp2WithDefault("2*500");
+  bodies({{"ShapeA", "a"}, {"ShapeA", "a"}});
+  auto sim = load();
+  ASSERT_NE(sim, nullptr);
+  const auto& f = sim->dispatcher.functors();
+  ASSERT_EQ(f.phys.size(), 1u);
+  EXPECT_EQ(fakes::deref(std::dynamic_pointer_cast<fakes::FakeIp2>(f.phys[0])).kn, 1000.0);
+  EXPECT_EQ(f.phys[0]->parameters.value("type", ""), "Ip2_A_A");
+  EXPECT_EQ(f.phys[0]->parameters.value("kn", 0.0), 1000.0);
+
+  kernel = fakes::fakeKernel(false);
+  fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
+  fakes::addLaw(reg(), "Law_X_X", "GeomX", "PhysX");
+  registerIp2WithDefault(-1.0);
+  const auto ps = problems();
+  EXPECT_TRUE(hasProblem(ps, "/engines", {"'kn' must be >= 0, not -1"}));
+  EXPECT_TRUE(hasProblem(ps, "/engines", {"Ip2_A_A would be picked automatically, but its defaults are refused"}));
+}
+
 TEST_F(DispatchFixture, ListedFunctorsAreUsedInsteadOfTheRegisteredOnes) {
   fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
   fakes::addIp2(reg(), "Ip2_A_A", "MatA", "MatA");

@@ -231,7 +231,9 @@ TEST_F(SceneLoaderFixture, MalformedStagesAndStartAreErrors) {
 
 TEST_F(SceneLoaderFixture, PluginsMustBeAListOfNames) {
   doc["plugins"] = json::parse(R"(["dem-basic", 3])");
-  EXPECT_TRUE(hasProblem(problems(), "/plugins", {"array of plugin names"}));
+  EXPECT_TRUE(hasProblem(problems(), "/plugins/1", {"items of 'plugins' must be strings, not an integer"}));
+  doc["plugins"] = "dem-basic";
+  EXPECT_TRUE(hasProblem(problems(), "/plugins", {"'plugins' must be an array of strings"}));
   doc["plugins"] = json::parse(R"(["dem-basic"])");
   EXPECT_NE(load(), nullptr);
 }
@@ -499,7 +501,8 @@ TEST_F(SceneLoaderFixture, RunLength) {
 
 TEST_F(SceneLoaderFixture, RunProblems) {
   doc["run"] = json::parse(R"({"iterations": 10, "time": 1})");
-  EXPECT_TRUE(hasProblem(problems(), "/run", {"{\"iterations\": N} or {\"time\": T}"}));
+  EXPECT_TRUE(hasProblem(problems(), "/run/iterations",
+                         {"either 'iterations' or 'time', not both", "{\"iterations\": N} or {\"time\": T}"}));
   doc["run"] = json::parse(R"({"steps": 10})");
   EXPECT_TRUE(hasProblem(problems(), "/run", {"{\"iterations\": N} or {\"time\": T}"}));
   doc["run"] = 10;
@@ -621,14 +624,6 @@ TEST(SceneReadFile, MissingFile) {
   }
   EXPECT_EQ(SceneLoader::readFile(dir / "good.json")["dt"], 0.5);
   std::filesystem::remove_all(dir);
-}
-
-TEST(SceneLoaderKeys, TopLevelKeysOfTheFormat) {
-  const auto& keys = SceneLoader::topLevelKeys();
-  for (const char* k : {"sudodem", "description", "dimension", "seed", "variables", "plugins", "dt", "materials",
-                        "bodies", "engines", "run", "stages"}) {
-    EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
-  }
 }
 
 }  // namespace

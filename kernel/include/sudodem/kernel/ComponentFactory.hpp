@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/Expression.hpp"
 #include "sudodem/kernel/Registry.hpp"
+#include "sudodem/kernel/SceneSchema.hpp"
 
 namespace sudodem {
 
@@ -35,6 +37,17 @@ class ComponentFactory {
   std::optional<Params> validate(const TypeInfo& type, const nlohmann::json& obj, const std::string& pointer,
                                  const std::set<std::string>& extraKeys = {});
 
+  /// Validates a scene object (a body, a stage, the document...) against its schema with the
+  /// same rules as component parameters. `checks` replace the value check of a key (for values
+  /// a ParamType cannot describe, e.g. a material label); `deferred` keys are only checked to
+  /// be known and present: the caller validates their values later (when their context exists).
+  using Check = std::function<std::optional<nlohmann::json>(const nlohmann::json& value, const std::string& pointer)>;
+  std::optional<Params> validateObject(const SceneSchema& schema, const nlohmann::json& obj, const std::string& pointer,
+                                       const std::map<std::string, Check>& checks = {},
+                                       const std::set<std::string>& deferred = {});
+  /// One value checked as a parameter with this spec would be (expressions evaluated).
+  std::optional<nlohmann::json> value(const ParamSpec& spec, const nlohmann::json& v, const std::string& pointer);
+
   /// A number or an expression string; records a problem and returns nullopt otherwise.
   std::optional<double> number(const nlohmann::json& v, const std::string& pointer, const std::string& what);
   std::optional<long long> integer(const nlohmann::json& v, const std::string& pointer, const std::string& what);
@@ -54,6 +67,18 @@ class ComponentFactory {
   void setDimension(int d) { dimension_ = d; }
 
  private:
+  /// How a validated object names its keys in messages.
+  struct Wording {
+    std::string unknown;  ///< "unknown parameter", "unknown body key"
+    std::string context;  ///< " of Sphere", ""
+    std::string missing;  ///< "missing required parameter", "missing required key"
+    /// Scene objects: a key without a default may be left out (components: it is required).
+    bool nullDefaultIsOptional = false;
+  };
+  std::optional<Params> checkObject(const Schema& schema, const Wording& wording, const nlohmann::json& obj,
+                                    const std::string& pointer, const std::set<std::string>& extraKeys,
+                                    const std::map<std::string, Check>& checks, const std::set<std::string>& deferred,
+                                    const SceneSchema* scene);
   std::optional<nlohmann::json> checkValue(const ParamSpec& spec, const nlohmann::json& v, const std::string& pointer,
                                            Params& params);
   const Registry& registry_;

@@ -7,6 +7,7 @@
 
 #include "sudodem/Functors.hpp"
 #include "sudodem/Scene.hpp"
+#include "sudodem/kernel/ComponentFactory.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/Registry.hpp"
 
@@ -28,7 +29,9 @@ class Dispatcher {
   struct Where {
     std::string bound = "/engines", geom = "/engines", phys = "/engines", law = "/engines";
   };
-  void build(const Registry& registry, Scene& scene, Functors listed, Diagnostics& diag, const Where& where);
+  /// Auto-picked functors are built by `factory`, like listed ones: their defaults are
+  /// validated and evaluated by the same code, and problems go to its Diagnostics.
+  void build(const Registry& registry, ComponentFactory& factory, Scene& scene, Functors listed, const Where& where);
 
   /// Fixes the body order of a new contact and caches its functors. Returns false (and
   /// caches nothing) if the tables have no functors for the pair: such pairs cannot occur

@@ -12,11 +12,10 @@
 
 namespace sudodem {
 
-class ComponentFactory;
-class Diagnostics;
-
-/// Reads a scene document (SCENES.md, "Normative") into a Simulation. Every problem is
-/// collected with its JSON pointer and thrown together as one InputError.
+/// Reads a scene document (docs/user-guide.md, "The scene file") into a Simulation. Every problem is
+/// collected with its JSON pointer and thrown together as one InputError. The document's
+/// keys are checked against SceneSchema; VariableResolver, BodyBuilder and StageParser read
+/// the parts that need the scene built so far, in the order that makes it exist.
 class SceneLoader {
  public:
   explicit SceneLoader(const Registry& registry) : registry_(registry) {}
@@ -30,13 +29,9 @@ class SceneLoader {
   /// Reads and parses a file (InputError if it is missing or unreadable).
   static nlohmann::json readFile(const std::filesystem::path& file);
 
-  /// The top-level keys of a scene document.
-  static const std::vector<std::string>& topLevelKeys();
-
  private:
   std::unique_ptr<Simulation> build(const nlohmann::json& doc, const std::string& fileName,
                                     const nlohmann::json* resumeFrom) const;
-  void parseStages(const nlohmann::json& stages, ComponentFactory& factory, Simulation& sim, Diagnostics& diag) const;
   const Registry& registry_;
 };
 
