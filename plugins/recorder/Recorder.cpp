@@ -7,9 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
-#include <cstring>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -17,8 +15,6 @@
 namespace sudodem {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr const char* kAcceptedForms =
     "iter, time, count(bodies), count(contacts), body[i].<pos|vel|angVel|force|torque|inertia>[.x|.y|.z], "
@@ -137,10 +133,6 @@ void appendInteger(std::string& out, long long v) {
 
 }  // namespace
 
-void Recorder::FileCloser::operator()(std::FILE* f) const {
-  if (f != nullptr) std::fclose(f);
-}
-
 Schema Recorder::schema() {
   Schema s = PeriodicEngine::baseSchema();
   s.string("file", "",
@@ -239,9 +231,7 @@ std::string Recorder::parseColumn(const std::string& text, std::size_t index) {
     else if (attr == "torque")
       vec = &BodyStore::torque;
     else if (attr != "ori" && attr != "mass") {
-      std::string m = "unknown body attribute '" + std::string(attr) + "';" + didYouMean(std::string(attr), names);
-      if (m.back() == ';') m.pop_back();
-      return m + " (body attributes: " + joinNames(names) + ")";
+      return unknownNameMessage("unknown body attribute", std::string(attr), "", names, "body attributes");
     }
     std::string_view comp;
     if (sc.eat('.')) {
@@ -310,9 +300,7 @@ std::string Recorder::parseColumn(const std::string& text, std::size_t index) {
     else if (attr == "fs")
       col.field = ContactField::ShearForce;
     else if (attr != "depth") {
-      std::string m = "unknown contact attribute '" + std::string(attr) + "';" + didYouMean(std::string(attr), names);
-      if (m.back() == ';') m.pop_back();
-      return m + " (contact attributes: " + joinNames(names) + ")";
+      return unknownNameMessage("unknown contact attribute", std::string(attr), "", names, "contact attributes");
     }
     std::string_view comp;
     if (sc.eat('.')) {
@@ -359,7 +347,7 @@ std::string Recorder::parseColumn(const std::string& text, std::size_t index) {
 }
 
 void Recorder::setup(Scene& scene) {
-  out_.reset();
+  out_.close();
   rows_ = resumeBytes_ >= 0 ? rows_ : 0;  // a resumed recorder counts on
 
   // Check everything the scene decides before touching the file, so a bad scene does not
@@ -408,22 +396,18 @@ void Recorder::setup(Scene& scene) {
         }
         if (c.engine == nullptr) {
           const std::string wanted = spec.substr(0, spec.find('.'));
-          std::string m = "no engine is labelled '" + wanted + "';" + didYouMean(wanted, labels);
-          if (m.back() == ';') m.pop_back();
-          m += labels.empty() ? std::string(" (no engine has a label)") : " (engine labels: " + joinNames(labels) + ")";
-          report(c, m);
+          report(c, unknownNameMessage("no engine is labelled", wanted, "", labels, "engine labels",
+                                       "(no engine has a label)"));
           break;
         }
         const auto names = c.engine->attributeNames();
         double probe = 0;
         if (std::find(names.begin(), names.end(), c.attribute) == names.end() &&
             !c.engine->attribute(c.attribute, probe)) {
-          std::string m = "engine '" + c.engine->label + "' (" +
-                          (c.engine->typeName.empty() ? std::string("engine") : c.engine->typeName) +
-                          ") has no attribute '" + c.attribute + "';" + didYouMean(c.attribute, names);
-          if (m.back() == ';') m.pop_back();
-          m += names.empty() ? std::string(" (it has no attributes)") : " (attributes: " + joinNames(names) + ")";
-          report(c, m);
+          const std::string engine = "engine '" + c.engine->label + "' (" +
+                                     (c.engine->typeName.empty() ? std::string("engine") : c.engine->typeName) + ")";
+          report(c, unknownNameMessage(engine + " has no attribute", c.attribute, "", names, "attributes",
+                                       "(it has no attributes)"));
         }
         break;
       }
@@ -433,52 +417,17 @@ void Recorder::setup(Scene& scene) {
   }
   if (!problems.empty()) throwProblems(problems, "");
 
-  path_ = fs::path(file_);
-  if (path_.is_relative() && !scene.outputDir.empty()) path_ = scene.outputDir / path_;
-  if (path_.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(path_.parent_path(), ec);  // a failure shows up as fopen's error below
-  }
+  path_ = OutputFile::resolve(file_, scene.outputDir);
   if (resumeBytes_ >= 0) {
-    std::error_code ec;
-    const auto size = fs::file_size(path_, ec);
-    if (ec || static_cast<long long>(size) < resumeBytes_) {
-      throw std::runtime_error("Recorder: cannot resume '" + path_.string() + "': the checkpoint expects " +
-                               std::to_string(resumeBytes_) + " bytes of earlier output, the file " +
-                               (ec ? std::string("is missing") : "has " + std::to_string(size)));
-    }
-    fs::resize_file(path_, static_cast<std::uintmax_t>(resumeBytes_), ec);
-    if (ec) throw std::runtime_error("Recorder: cannot cut '" + path_.string() + "' back: " + ec.message());
-    errno = 0;
-    out_.reset(std::fopen(path_.c_str(), "a"));
-    if (!out_) {
-      const int err = errno;
-      throw std::runtime_error("Recorder: cannot open '" + path_.string() +
-                               "' for appending: " + (err != 0 ? std::strerror(err) : "unknown error"));
-    }
-    bytes_ = resumeBytes_;
-    row_.reserve(columns_.size() * 24 + 1);
-    return;
+    out_.resume(path_, resumeBytes_, header_);
+  } else {
+    out_.open(path_, append_ ? OutputFile::Mode::Append : OutputFile::Mode::Truncate, header_);
   }
-  errno = 0;
-  out_.reset(std::fopen(path_.c_str(), append_ ? "a" : "w"));
-  if (!out_) {
-    const int err = errno;
-    throw std::runtime_error("Recorder: cannot open '" + path_.string() +
-                             "' for writing: " + (err != 0 ? std::strerror(err) : "unknown error"));
-  }
-  bool empty = true;
-  if (append_ && std::fseek(out_.get(), 0, SEEK_END) == 0) {
-    const long at = std::ftell(out_.get());
-    empty = at <= 0;
-    bytes_ = at > 0 ? at : 0;
-  }
-  if (!header_.empty() && empty) writeOrThrow(header_ + "\n");
   row_.reserve(columns_.size() * 24 + 1);
 }
 
 void Recorder::run(Scene& scene) {
-  if (!out_) throw std::logic_error("Recorder::run() called before setup() (or after finish())");
+  if (!out_.isOpen()) throw std::logic_error("Recorder::run() called before setup() (or after finish())");
   row_.clear();
   const BodyStore& b = scene.bodies;
   const auto nBodies = static_cast<BodyId>(b.size());
@@ -548,33 +497,16 @@ void Recorder::run(Scene& scene) {
     appendNumber(row_, v, precision_);
   }
   row_ += '\n';
-  writeOrThrow(row_);
+  out_.write(row_);
   ++rows_;
 }
 
-void Recorder::finish(Scene&) {
-  if (!out_) return;
-  std::FILE* f = out_.release();
-  if (std::fclose(f) != 0) {
-    const int err = errno;
-    throw std::runtime_error("Recorder: cannot close '" + path_.string() + "': " + std::strerror(err));
-  }
-}
-
-void Recorder::writeOrThrow(const std::string& text) {
-  errno = 0;
-  if (std::fwrite(text.data(), 1, text.size(), out_.get()) != text.size() || std::fflush(out_.get()) != 0) {
-    const int err = errno;
-    throw std::runtime_error("Recorder: cannot write to '" + path_.string() +
-                             "': " + (err != 0 ? std::strerror(err) : "write error"));
-  }
-  bytes_ += static_cast<long long>(text.size());
-}
+void Recorder::finish(Scene&) { out_.close(); }
 
 void Recorder::saveState(nlohmann::json& out) const {
   PeriodicEngine::saveState(out);
   out["rows"] = rows_;
-  out["bytes"] = bytes_;
+  out["bytes"] = out_.length();
 }
 
 void Recorder::loadState(const nlohmann::json& in) {

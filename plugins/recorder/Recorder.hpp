@@ -2,13 +2,12 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "sudodem/OutputFile.hpp"
 #include "sudodem/PeriodicEngine.hpp"
 
 namespace sudodem {
@@ -74,11 +73,6 @@ class Recorder : public PeriodicEngine {
 
   /// Parses columns_[...] from one entry of 'columns'; returns an error message or "".
   std::string parseColumn(const std::string& spec, std::size_t index);
-  void writeOrThrow(const std::string& text);
-
-  struct FileCloser {
-    void operator()(std::FILE* f) const;
-  };
 
   std::string file_;
   std::string header_;
@@ -88,10 +82,9 @@ class Recorder : public PeriodicEngine {
   bool append_;
   std::vector<Column> columns_;
   std::filesystem::path path_;
-  std::unique_ptr<std::FILE, FileCloser> out_;
+  OutputFile out_{"Recorder"};
   std::string row_;
   long long rows_ = 0;
-  long long bytes_ = 0;         ///< length of the file written so far
   long long resumeBytes_ = -1;  ///< from loadState(): the length to cut the file back to
 };
 

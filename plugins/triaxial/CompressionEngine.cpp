@@ -2,10 +2,9 @@
 #include "CompressionEngine.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -14,8 +13,6 @@
 #include "sudodem/ParamError.hpp"
 
 namespace sudodem::triaxial {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -38,10 +35,6 @@ void appendNumber(std::string& out, double v) {
 }
 
 }  // namespace
-
-void CompressionEngine::FileCloser::operator()(std::FILE* f) const {
-  if (f != nullptr) std::fclose(f);
-}
 
 Schema CompressionEngine::schema() {
   Schema s = Engine::baseSchema();
@@ -174,7 +167,6 @@ bool CompressionEngine::applyParams(const Params& merged) {
   if (file != oldFile) {
     closeDataFile();
     resumeBytes_ = -1;
-    dataBytes_ = 0;
   }
   if (walls != oldWalls) wallsResolved_ = false;
   return true;
@@ -443,45 +435,22 @@ Real CompressionEngine::volumetricStrain() const {
 }
 
 void CompressionEngine::openDataFile(const Scene& scene) {
-  dataPath_ = fs::path(file);
-  if (dataPath_.is_relative() && !scene.outputDir.empty()) dataPath_ = scene.outputDir / dataPath_;
-  if (dataPath_.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(dataPath_.parent_path(), ec);  // a failure shows up as fopen's error
-  }
-  const char* mode = "w";
-  if (resumeBytes_ >= 0 && resumePath_ == dataPath_.string()) {
+  static constexpr const char* kHeader = "AxialStrain VolStrain meanStress deviatorStress";
+  const auto path = OutputFile::resolve(file, scene.outputDir);
+  if (resumeBytes_ >= 0 && resumePath_ == path.string()) {
     // Resuming from a checkpoint: keep the rows written up to it, drop any written after it
     // (they will be written again), and continue.
-    std::error_code ec;
-    const auto have = fs::file_size(dataPath_, ec);
-    if (!ec && static_cast<long long>(have) > resumeBytes_) {
-      fs::resize_file(dataPath_, static_cast<std::uintmax_t>(resumeBytes_), ec);
-    }
-    mode = "a";
+    out_.resume(path, resumeBytes_, kHeader);
+  } else {
+    out_.open(path, OutputFile::Mode::Truncate, kHeader);
   }
-  errno = 0;
-  out_.reset(std::fopen(dataPath_.c_str(), mode));
-  if (!out_) {
-    const int err = errno;
-    throw std::runtime_error("CompressionEngine: cannot open '" + dataPath_.string() +
-                             "' for writing: " + (err != 0 ? std::strerror(err) : "unknown error"));
-  }
-  std::fseek(out_.get(), 0, SEEK_END);
-  dataBytes_ = std::ftell(out_.get());
   resumeBytes_ = -1;
-  if (dataBytes_ <= 0) {
-    const std::string header = "AxialStrain VolStrain meanStress deviatorStress\n";
-    std::fwrite(header.data(), 1, header.size(), out_.get());
-    std::fflush(out_.get());
-    dataBytes_ = std::ftell(out_.get());
-  }
 }
 
-void CompressionEngine::closeDataFile() { out_.reset(); }
+void CompressionEngine::closeDataFile() { out_.close(); }
 
 void CompressionEngine::record(Scene& scene) {
-  if (!out_) openDataFile(scene);
+  if (!out_.isOpen()) openDataFile(scene);
   const auto [p, q] = pq();
   std::string row;
   appendNumber(row, axialStrain());
@@ -492,14 +461,8 @@ void CompressionEngine::record(Scene& scene) {
   row += ' ';
   appendNumber(row, q);
   row += '\n';
-  errno = 0;
-  // Flushed row by row: a run that is killed loses at most the row being written.
-  if (std::fwrite(row.data(), 1, row.size(), out_.get()) != row.size() || std::fflush(out_.get()) != 0) {
-    const int err = errno;
-    throw std::runtime_error("CompressionEngine: cannot write to '" + dataPath_.string() +
-                             "': " + (err != 0 ? std::strerror(err) : "write error"));
-  }
-  dataBytes_ += static_cast<long long>(row.size());
+  // Written row by row: a run that is killed loses at most the row being written.
+  out_.write(row);
 }
 
 void CompressionEngine::echo(const Scene& scene) {
@@ -618,9 +581,9 @@ void CompressionEngine::saveState(nlohmann::json& out) const {
   out["consolidated"] = consolidated_;
   out["targetStrainReached"] = targetReached_;
   out["unbalanced"] = std::isfinite(lastUnbalanced_) ? nlohmann::json(lastUnbalanced_) : nlohmann::json(nullptr);
-  if (out_ || resumeBytes_ >= 0) {
-    out["dataFile"] = out_ ? dataPath_.string() : resumePath_;
-    out["dataBytes"] = out_ ? dataBytes_ : resumeBytes_;
+  if (out_.isOpen() || resumeBytes_ >= 0) {
+    out["dataFile"] = out_.isOpen() ? out_.path().string() : resumePath_;
+    out["dataBytes"] = out_.isOpen() ? out_.length() : resumeBytes_;
   }
 }
 

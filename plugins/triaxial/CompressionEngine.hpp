@@ -2,14 +2,12 @@
 #pragma once
 
 #include <array>
-#include <cstdio>
-#include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "BoxWalls.hpp"
 #include "sudodem/Engine.hpp"
+#include "sudodem/OutputFile.hpp"
 
 namespace sudodem::triaxial {
 
@@ -109,13 +107,8 @@ class CompressionEngine : public Engine {
   mutable Real cachedUnbalanced_ = 0;
   mutable long long cachedUnbalancedIter_ = -1;
 
-  struct FileCloser {
-    void operator()(std::FILE* f) const;
-  };
-  std::unique_ptr<std::FILE, FileCloser> out_;
-  std::filesystem::path dataPath_;
-  long long dataBytes_ = 0;  ///< bytes in the data file after the last row (for checkpoints)
-  std::string resumePath_;   ///< from loadState: the file to continue and its length then
+  OutputFile out_{"CompressionEngine"};
+  std::string resumePath_;  ///< from loadState: the file to continue and its length then
   long long resumeBytes_ = -1;
 };
 
