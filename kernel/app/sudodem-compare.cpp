@@ -191,9 +191,7 @@ void applyTolOverride(std::map<std::string, Tolerance>& t, const std::string& ar
   std::vector<std::string> fields = ObservableComparison::fieldNames();
   fields.push_back("default");
   if (std::find(fields.begin(), fields.end(), field) == fields.end()) {
-    std::string msg = "--tol: unknown field '" + field + "';" + didYouMean(field, fields);
-    if (msg.back() == ';') msg.pop_back();
-    throw InputError("--tol", "", msg + " (fields: " + joinNames(fields) + ")");
+    throw InputError("--tol", "", unknownNameMessage("--tol: unknown field", field, "", fields, "fields"));
   }
   if (eq == std::string::npos || (which != "rtol" && which != "atol")) {
     throw InputError("--tol", "",
@@ -232,9 +230,7 @@ std::map<std::string, Tolerance> readTolerances(const json& ref, const std::stri
   for (const auto& [k, v] : j.items()) {
     const std::string ptr = "/tolerances/" + pointerEscape(k);
     if (std::find(fields.begin(), fields.end(), k) == fields.end()) {
-      std::string msg = "unknown field '" + k + "';" + didYouMean(k, fields);
-      if (msg.back() == ';') msg.pop_back();
-      problems.push_back({file, ptr, msg + " (fields: " + joinNames(fields) + ")"});
+      problems.push_back({file, ptr, unknownNameMessage("unknown field", k, "", fields, "fields")});
       continue;
     }
     if (!v.is_object()) {
@@ -244,9 +240,8 @@ std::map<std::string, Tolerance> readTolerances(const json& ref, const std::stri
     Tolerance tol;
     for (const auto& [kk, x] : v.items()) {
       if (kk != "rtol" && kk != "atol") {
-        std::string msg = "unknown key '" + kk + "';" + didYouMean(kk, {"rtol", "atol"});
-        if (msg.back() == ';') msg.pop_back();
-        problems.push_back({file, ptr + "/" + pointerEscape(kk), msg + " (keys: rtol, atol)"});
+        problems.push_back(
+            {file, ptr + "/" + pointerEscape(kk), unknownNameMessage("unknown key", kk, "", {"rtol", "atol"}, "keys")});
       } else if (!x.is_number() || x.get<double>() < 0) {
         problems.push_back({file, ptr + "/" + kk, "expected a number >= 0, not " + x.dump()});
       } else {
@@ -470,13 +465,8 @@ int main(int argc, char** argv) {
     }
     cleanup();
     return rc;
-  } catch (const InputError& e) {
-    for (const auto& p : e.problems()) std::fprintf(stderr, "%s\n", p.format().c_str());
-    cleanup();
-    return kExitInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
     cleanup();
-    return kExitDifferent;
+    return reportFatal(e);
   }
 }

@@ -81,6 +81,14 @@ void applySet(json& doc, const std::string& arg, const std::string& file) {
   }
 }
 
+/// The problems of `e` as problems of the file the user named (a resumed run's setup knows
+/// only the scene stored in the checkpoint).
+[[noreturn]] void rethrowInFile(const InputError& e, const std::string& file) {
+  std::vector<Problem> ps = e.problems();
+  for (auto& p : ps) p.file = file;
+  throw InputError(ps);
+}
+
 std::string humanRate(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.3g", v);
@@ -253,11 +261,9 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < doc["plugins"].size(); ++i) {
         const auto& p = doc["plugins"][i];
         if (!p.is_string() || kernel.plugins().find(p.get<std::string>())) continue;
-        std::string msg = "no plugin '" + p.get<std::string>() + "' in the plugin path;" +
-                          didYouMean(p.get<std::string>(), available);
-        if (msg.back() == ';') msg.pop_back();
-        missing.push_back(
-            {sceneArg, "/plugins/" + std::to_string(i), msg + " (available: " + joinNames(available) + ")"});
+        missing.push_back({sceneArg, "/plugins/" + std::to_string(i),
+                           unknownNameMessage("no plugin", p.get<std::string>(), " in the plugin path", available,
+                                              "available", "(the plugin path holds no plugins)")});
       }
       if (!missing.empty()) throw InputError(missing);
     }
@@ -282,9 +288,7 @@ int main(int argc, char** argv) {
           if (editDistance(kindName(k), listKind) == 0) match.push_back(k);
         }
         if (match.empty()) {
-          std::string msg = "unknown component kind '" + listKind + "';" + didYouMean(listKind, names);
-          if (msg.back() == ';') msg.pop_back();
-          throw InputError("--list", "", msg + " (kinds: " + joinNames(names) + ")");
+          throw InputError("--list", "", unknownNameMessage("unknown component kind", listKind, "", names, "kinds"));
         }
         kinds = match;
       }
@@ -300,9 +304,9 @@ int main(int argc, char** argv) {
       if (t == nullptr) {
         std::vector<std::string> names;
         for (const auto& [n, ti] : kernel.registry().all()) names.push_back(n);
-        std::string msg = "unknown type '" + describe + "';" + didYouMean(describe, names);
-        if (msg.back() == ';') msg.pop_back();
-        throw InputError("--describe", "", msg + " (sudodem-run --list shows every type)");
+        throw InputError("--describe", "",
+                         unknownNameMessage("unknown type", describe, "", names, std::vector<std::string>{}, "",
+                                            "(sudodem-run --list shows every type)"));
       }
       std::fputs(describeType(*t).c_str(), stdout);
     }
@@ -336,9 +340,7 @@ int main(int argc, char** argv) {
         sim->setup();
       } catch (const InputError& e) {
         fs::remove_all(scratch);
-        std::vector<Problem> ps = e.problems();
-        for (auto& p : ps) p.file = sceneArg;
-        throw InputError(ps);
+        rethrowInFile(e, sceneArg);
       }
       fs::remove_all(scratch);
       if (!quiet)
@@ -375,9 +377,7 @@ int main(int argc, char** argv) {
     try {
       sim->setup();
     } catch (const InputError& e) {
-      std::vector<Problem> ps = e.problems();
-      for (auto& p : ps) p.file = sceneArg;
-      throw InputError(ps);
+      rethrowInFile(e, sceneArg);
     }
     // A resumed run keeps the original provenance.json and adds its own.
     const std::string provName =
@@ -420,11 +420,7 @@ int main(int argc, char** argv) {
     }
     if (timing) printTiming(*sim, wall);
     return 0;
-  } catch (const InputError& e) {
-    for (const auto& p : e.problems()) std::fprintf(stderr, "%s\n", p.format().c_str());
-    return kExitInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
+    return reportFatal(e);
   }
 }

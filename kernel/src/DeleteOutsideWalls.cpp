@@ -52,11 +52,8 @@ void DeleteOutsideWalls::check(const Scene& scene) const {
         throw ParamError("/walls/" + std::to_string(k), "body '" + l + "' is not a wall (its shape is not a plane)");
     }
     if (!found) {
-      std::string msg = "no body has the label '" + l + "';" + didYouMean(l, planeLabels);
-      if (msg.back() == ';') msg.pop_back();
-      throw ParamError(
-          "/walls/" + std::to_string(k),
-          msg + (planeLabels.empty() ? " (no wall has a label)" : " (wall labels: " + joinNames(planeLabels) + ")"));
+      throw ParamError("/walls/" + std::to_string(k), unknownNameMessage("no body has the label", l, "", planeLabels,
+                                                                         "wall labels", "(no wall has a label)"));
     }
   }
   if (wallLabels_.empty() && walls(scene).empty()) throw ParamError("", "the scene has no walls to span a box");

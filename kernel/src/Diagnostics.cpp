@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <numeric>
+
+#include "sudodem/ParamError.hpp"
 
 namespace sudodem {
 
@@ -28,6 +31,32 @@ static std::string joinMessages(const std::vector<Problem>& ps) {
 
 InputError::InputError(std::vector<Problem> problems)
     : std::runtime_error(joinMessages(problems)), problems_(std::move(problems)) {}
+
+bool reportException(Diagnostics& diag, const std::string& pointer, const std::string& context,
+                     const std::exception& error, RuntimeErrors runtime) {
+  const std::string prefix = context.empty() ? std::string() : context + ": ";
+  if (const auto* input = dynamic_cast<const InputError*>(&error)) {
+    // Already the user's words and places: only moved under the component's pointer.
+    for (const auto& p : input->problems()) diag.error(pointer + p.pointer, p.message);
+  } else if (const auto* param = dynamic_cast<const ParamError*>(&error)) {
+    diag.error(pointer + param->pointer(), prefix + param->what());
+  } else if (dynamic_cast<const std::invalid_argument*>(&error) != nullptr ||
+             (runtime == RuntimeErrors::AsInput && dynamic_cast<const std::runtime_error*>(&error) != nullptr)) {
+    diag.error(pointer, prefix + error.what());
+  } else {
+    return false;
+  }
+  return true;
+}
+
+int reportFatal(const std::exception& error) {
+  if (const auto* input = dynamic_cast<const InputError*>(&error)) {
+    for (const auto& p : input->problems()) std::fprintf(stderr, "%s\n", p.format().c_str());
+    return 2;
+  }
+  std::fprintf(stderr, "error: %s\n", error.what());
+  return 1;
+}
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
@@ -92,13 +121,19 @@ std::string joinNames(const std::vector<std::string>& names, const std::string& 
 std::string unknownNameMessage(const std::string& what, const std::string& name, const std::string& context,
                                const std::vector<std::string>& valid, const std::string& listLabel,
                                const std::string& emptyList) {
+  return unknownNameMessage(what, name, context, valid, valid, listLabel, emptyList);
+}
+
+std::string unknownNameMessage(const std::string& what, const std::string& name, const std::string& context,
+                               const std::vector<std::string>& suggested, const std::vector<std::string>& listed,
+                               const std::string& listLabel, const std::string& emptyList) {
   std::string msg = what + " '" + name + "'" + context;
-  const std::string hint = didYouMean(name, valid);
+  const std::string hint = didYouMean(name, suggested);
   if (!hint.empty()) msg += ";" + hint;
-  if (valid.empty()) {
+  if (listed.empty()) {
     if (!emptyList.empty()) msg += " " + emptyList;
   } else {
-    msg += " (" + listLabel + ": " + joinNames(valid) + ")";
+    msg += " (" + listLabel + ": " + joinNames(listed) + ")";
   }
   return msg;
 }

@@ -95,11 +95,9 @@ double Expression::evaluate(const std::string& text) {
       std::vector<std::string> known = variableNames();
       for (const auto& f : functionNames()) known.push_back(f);
       known.push_back("pi");
-      std::string msg = "unknown name '" + tok + "' in expression \"" + text + "\";" + didYouMean(tok, known);
-      if (msg.back() == ';') msg.pop_back();
-      auto vars = variableNames();
-      msg += vars.empty() ? " (the scene defines no variables)" : " (variables: " + joinNames(vars) + ")";
-      throw ExpressionError(msg, tok);
+      throw ExpressionError(unknownNameMessage("unknown name", tok, " in expression \"" + text + "\"", known,
+                                               variableNames(), "variables", "(the scene defines no variables)"),
+                            tok);
     }
     throw ExpressionError("cannot evaluate \"" + text + "\": " + e.GetMsg());
   }

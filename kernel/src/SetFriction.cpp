@@ -37,10 +37,8 @@ void SetFriction::check(const Scene& scene) const {
     for (const auto& mat : scene.materials) {
       if (mat && !mat->label.empty()) names.push_back(mat->label);
     }
-    std::string msg = "no material has the label '" + material_ + "';" + didYouMean(material_, names);
-    if (msg.back() == ';') msg.pop_back();
-    throw ParamError("/material",
-                     msg + (names.empty() ? " (no material has a label)" : " (labels: " + joinNames(names) + ")"));
+    throw ParamError("/material", unknownNameMessage("no material has the label", material_, "", names, "labels",
+                                                     "(no material has a label)"));
   }
   const auto& mat = *scene.materials[static_cast<std::size_t>(m)];
   if (!mat.parameters.contains("frictionAngle"))

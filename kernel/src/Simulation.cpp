@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "sudodem/Engine.hpp"
-#include "sudodem/ParamError.hpp"
 #include "sudodem/kernel/ActionRunner.hpp"
 #include "sudodem/kernel/CheckpointAction.hpp"
 #include "sudodem/kernel/CheckpointFile.hpp"
@@ -21,15 +20,12 @@ void Simulation::setup() {
   for (std::size_t i = 0; i < scene.engines.size(); ++i) {
     try {
       scene.engines[i]->setup(scene);
-    } catch (const InputError& e) {
-      for (const auto& p : e.problems()) diag.error("/engines/" + std::to_string(i) + p.pointer, p.message);
-    } catch (const ParamError& e) {
-      diag.error("/engines/" + std::to_string(i) + e.pointer(), scene.engines[i]->typeName + ": " + e.what());
-    } catch (const std::invalid_argument& e) {
-      diag.error("/engines/" + std::to_string(i), scene.engines[i]->typeName + ": " + e.what());
-    } catch (const std::runtime_error& e) {
-      // E.g. an output file that cannot be opened: the user's setup, not a crash.
-      diag.error("/engines/" + std::to_string(i), scene.engines[i]->typeName + ": " + e.what());
+    } catch (const std::exception& e) {
+      // A runtime error here is e.g. an output file that cannot be opened: the user's setup,
+      // not a crash.
+      if (!reportException(diag, "/engines/" + std::to_string(i), scene.engines[i]->typeName, e,
+                           RuntimeErrors::AsInput))
+        throw;
     }
   }
   // Actions: the Checkpoint action writes through this simulation; every action checks
@@ -38,10 +34,8 @@ void Simulation::setup() {
     if (auto* ck = dynamic_cast<CheckpointAction*>(a.get())) ck->setSimulation(this);
     try {
       a->check(scene);
-    } catch (const ParamError& e) {
-      diag.error(ptr + e.pointer(), a->typeName + ": " + e.what());
-    } catch (const std::invalid_argument& e) {
-      diag.error(ptr, a->typeName + ": " + e.what());
+    } catch (const std::exception& e) {
+      if (!reportException(diag, ptr, a->typeName, e)) throw;
     }
   };
   for (std::size_t i = 0; i < scene.engines.size(); ++i) {

@@ -80,10 +80,9 @@ BoxWalls BoxWalls::find(const Scene& scene, const std::vector<std::string>& labe
         }
       }
       if (found == b.size()) {
-        std::string m = "no body is labelled '" + l + "' (wanted the " + kNames[k] + " wall);" + didYouMean(l, known);
-        if (m.back() == ';') m.pop_back();
-        m += known.empty() ? std::string(" (no wall has a label)") : " (labelled walls: " + joinNames(known) + ")";
-        throw ParamError(at, m);
+        throw ParamError(
+            at, unknownNameMessage("no body is labelled", l, std::string(" (wanted the ") + kNames[k] + " wall)", known,
+                                   "labelled walls", "(no wall has a label)"));
       }
       const PlaneShape* p = planeOf(scene, found);
       if (p == nullptr) throw ParamError(at, "body '" + l + "' is not a wall (it must be a Wall normal to the axis)");

@@ -46,9 +46,9 @@ ConformanceHarness::ConformanceHarness(const fs::path& pluginFile, const std::ve
       const nlohmann::json samples = doc.contains("samples") ? doc["samples"] : nlohmann::json::object();
       for (const auto& [k, v] : samples.items()) {
         if (kernel_.registry().find(k) == nullptr) {
-          std::string msg = "no registered type '" + k + "';" + didYouMean(k, known);
-          if (msg.back() == ';') msg.pop_back();
-          problems.push_back({samplesFile.string(), "/samples/" + pointerEscape(k), msg});
+          // Every registered type would be too long a list: the suggestion alone.
+          problems.push_back({samplesFile.string(), "/samples/" + pointerEscape(k),
+                              unknownNameMessage("no registered type", k, "", known, std::vector<std::string>{}, "")});
         } else if (!v.is_object()) {
           problems.push_back(
               {samplesFile.string(), "/samples/" + pointerEscape(k), "expected an object of parameters"});

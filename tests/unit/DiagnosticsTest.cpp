@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sudodem/ParamError.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 
 namespace sudodem {
@@ -113,6 +115,45 @@ TEST(Diagnostics, InputErrorFromOneProblem) {
   ASSERT_EQ(e.problems().size(), 1u);
   EXPECT_EQ(e.problems()[0].file, "f.json");
   EXPECT_STREQ(e.what(), "error: f.json:/p: msg");
+}
+
+TEST(Diagnostics, UnknownNameMessage) {
+  EXPECT_EQ(unknownNameMessage("unknown parameter", "dampng", " of NewtonIntegrator", {"damping", "label"}),
+            "unknown parameter 'dampng' of NewtonIntegrator; did you mean 'damping'? (valid: damping, label)");
+  EXPECT_EQ(unknownNameMessage("no engine is labelled", "zz", "", {"servo"}, "engine labels"),
+            "no engine is labelled 'zz' (engine labels: servo)");
+  EXPECT_EQ(unknownNameMessage("no engine is labelled", "zz", "", {}, "engine labels", "(no engine has a label)"),
+            "no engine is labelled 'zz' (no engine has a label)");
+  // Suggested from more names than are listed.
+  EXPECT_EQ(unknownNameMessage("unknown name", "sine", " in expression \"sine(x)\"", {"x", "sin"},
+                               std::vector<std::string>{"x"}, "variables"),
+            "unknown name 'sine' in expression \"sine(x)\"; did you mean 'sin'? (variables: x)");
+  EXPECT_EQ(unknownNameMessage("unknown type", "Sphere", "", {"Spheres"}, std::vector<std::string>{}, "",
+                               "(--list shows every type)"),
+            "unknown type 'Sphere'; did you mean 'Spheres'? (--list shows every type)");
+}
+
+TEST(Diagnostics, ReportExceptionMapsEachKindOnce) {
+  Diagnostics d("s.json");
+  EXPECT_TRUE(reportException(d, "/engines/2", "Recorder", ParamError("/columns/1", "bad column")));
+  EXPECT_TRUE(reportException(d, "/engines/3", "Law", std::invalid_argument("bad value")));
+  EXPECT_TRUE(reportException(d, "/engines/4", "", InputError("other.json", "/x", "inner")));
+  EXPECT_FALSE(reportException(d, "/engines/5", "Recorder", std::runtime_error("cannot open")));
+  EXPECT_TRUE(reportException(d, "/engines/5", "Recorder", std::runtime_error("cannot open"), RuntimeErrors::AsInput));
+  EXPECT_FALSE(reportException(d, "/engines/6", "X", std::logic_error("a bug"), RuntimeErrors::AsInput));
+  ASSERT_EQ(d.problems().size(), 4u);
+  EXPECT_EQ(d.problems()[0].format(), "error: s.json:/engines/2/columns/1: Recorder: bad column");
+  EXPECT_EQ(d.problems()[1].format(), "error: s.json:/engines/3: Law: bad value");
+  EXPECT_EQ(d.problems()[2].format(), "error: s.json:/engines/4/x: inner");
+  EXPECT_EQ(d.problems()[3].format(), "error: s.json:/engines/5: Recorder: cannot open");
+}
+
+TEST(Diagnostics, ReportFatalGivesTheExitStatus) {
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(reportFatal(InputError(std::vector<Problem>{{"a.json", "/x", "one"}, {"a.json", "/y", "two"}})), 2);
+  EXPECT_EQ(reportFatal(std::runtime_error("disk on fire")), 1);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "error: a.json:/x: one\nerror: a.json:/y: two\nerror: disk on fire\n");
 }
 
 }  // namespace

@@ -25,5 +25,12 @@ std::string joinNames(const std::vector<std::string>& names, const std::string& 
 std::string unknownNameMessage(const std::string& what, const std::string& name, const std::string& context,
                                const std::vector<std::string>& valid, const std::string& listLabel = "valid",
                                const std::string& emptyList = "");
+/// The same form when the names worth suggesting differ from those worth listing: an
+/// expression may misspell a function too, but only the scene's variables are listed; an
+/// empty `listed` with a non-empty `emptyList` ends the message with a pointer elsewhere
+/// ("(sudodem-run --list shows every type)") instead of a long list.
+std::string unknownNameMessage(const std::string& what, const std::string& name, const std::string& context,
+                               const std::vector<std::string>& suggested, const std::vector<std::string>& listed,
+                               const std::string& listLabel, const std::string& emptyList = "");
 
 }  // namespace sudodem

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,6 +51,28 @@ class InputError : public std::runtime_error {
  private:
   std::vector<Problem> problems_;
 };
+
+/// What reportException() makes of a std::runtime_error that is not an InputError.
+enum class RuntimeErrors {
+  Rethrow,  ///< not the user's input: the caller rethrows it
+  AsInput   ///< the user's setup (an output file that cannot be opened): a problem at the pointer
+};
+
+/// The one mapping from what a component throws while it is built, set up or checked to the
+/// problems the user is shown (and the exit status 2 of bad input):
+///   InputError          its problems, each under `pointer` (their own pointers appended);
+///   ParamError          at `pointer` + its pointer, as "<context>: <what>";
+///   std::invalid_argument (and with RuntimeErrors::AsInput std::runtime_error)
+///                       at `pointer`, as "<context>: <what>".
+/// `context` names the component (its type name); empty: the message alone. Returns false,
+/// recording nothing, for any other exception: the caller rethrows it (`throw;`).
+bool reportException(Diagnostics& diag, const std::string& pointer, const std::string& context,
+                     const std::exception& error, RuntimeErrors runtime = RuntimeErrors::Rethrow);
+
+/// What a command-line program does with the exception that ends it: prints it to stderr
+/// (an InputError one problem per line, anything else as "error: <what>") and returns the
+/// exit status, 2 for bad input, else 1.
+int reportFatal(const std::exception& error);
 
 /// Escapes a key for use in a JSON pointer.
 std::string pointerEscape(const std::string& key);
