@@ -15,7 +15,7 @@ ifeq ($(CI),true)
   CMAKE_ARGS += -DSUDODEM_WERROR=ON
 endif
 
-.PHONY: all deps configure build run test test-all test-sanitize bench clean format regression-update
+.PHONY: all deps configure build run test test-all test-sanitize bench clean format regression-update docs-update
 
 all: build
 
@@ -56,6 +56,12 @@ test-all: build
 # the recorded output of this build, not ground truth; review the diff before committing.
 regression-update: build
 	cmake --build $(BUILD) --target regression-update
+
+# Regenerate the generated blocks of docs/components (each page's parameter table, the
+# index in README.md) from the registered schemas; the hand-written text around them stays.
+# ctest docs_components_check fails until this is run after a schema change.
+docs-update: build
+	$(BUILD)/bin/sudodem-run --component-docs docs/components
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the unit tests.
 test-sanitize: deps

@@ -30,7 +30,7 @@ add_library(sudodem_observables STATIC app/ObservablesRecorder.cpp app/Observabl
 target_include_directories(sudodem_observables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
 target_link_libraries(sudodem_observables PUBLIC sudodem_kernel_internal PRIVATE sudodem_warnings)
 
-add_executable(sudodem-run app/sudodem-run.cpp)
+add_executable(sudodem-run app/sudodem-run.cpp app/ComponentDocs.cpp)
 target_link_libraries(sudodem-run PRIVATE sudodem_kernel_internal sudodem_observables spdlog::spdlog CLI11::CLI11
   sudodem_warnings)
 set_target_properties(sudodem-run PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")

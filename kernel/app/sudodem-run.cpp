@@ -23,6 +23,7 @@
 #include "sudodem/kernel/Kernel.hpp"
 #include "sudodem/kernel/SceneLoader.hpp"
 
+#include "ComponentDocs.hpp"
 #include "ObservablesRecorder.hpp"
 
 namespace fs = std::filesystem;
@@ -150,6 +151,7 @@ int main(int argc, char** argv) {
                                         ", plugin ABI " + std::to_string(kernelAbiMajor()) + "." +
                                         std::to_string(kernelAbiMinor()) + ")");
   std::string sceneArg, outDir, dumpFile, describe, resumeArg, finalCheckpoint, observablesFile;
+  std::string docsDir, docsCheckDir;
   long long observeEvery = 1;
   std::string listKind;
   int threads = 1;
@@ -176,6 +178,11 @@ int main(int argc, char** argv) {
       app.add_option("--list", listKind, "list registered components (optionally of one kind)")->expected(0, 1);
   app.add_option("--describe", describe, "describe a component type and its parameters");
   app.add_flag("--schema", schema, "print the JSON Schema of scenes with every registered component");
+  app.add_option("--component-docs", docsDir,
+                 "write or update DIR/<Type>.md for every registered type and DIR/README.md (only the generated "
+                 "blocks change)");
+  app.add_option("--component-docs-check", docsCheckDir,
+                 "exit 1 if a page of DIR is missing or its generated block differs from the registry");
   app.add_flag("--dispatch", dispatch, "print the functors the dispatch tables picked for the scene");
   app.add_flag("--plugins", plugins, "list loaded plugins with name, version, VCS id and file");
   app.add_option("--plugin-path", pluginPaths, "directory searched first for plugins (repeatable)")
@@ -307,8 +314,21 @@ int main(int argc, char** argv) {
       std::fputs(describeType(*t).c_str(), stdout);
     }
     if (schema) std::printf("%s\n", sceneJsonSchema(kernel.registry()).dump(2).c_str());
+    if (!docsDir.empty()) {
+      for (const auto& f : ComponentDocs(kernel.registry()).update(docsDir)) std::printf("updated %s\n", f.c_str());
+    }
+    if (!docsCheckDir.empty()) {
+      const auto problems = ComponentDocs(kernel.registry()).check(docsCheckDir);
+      for (const auto& p : problems) std::printf("%s\n", p.c_str());
+      if (!problems.empty()) {
+        std::printf("%zu page(s) disagree with the registry; regenerate with sudodem-run --component-docs %s\n",
+                    problems.size(), docsCheckDir.c_str());
+        return 1;
+      }
+    }
     if (!haveScene) {
-      if (plugins || listOpt->count() > 0 || !describe.empty() || schema) return 0;
+      if (plugins || listOpt->count() > 0 || !describe.empty() || schema || !docsDir.empty() || !docsCheckDir.empty())
+        return 0;
       std::fputs(app.help().c_str(), stderr);
       return kExitInput;
     }
