@@ -208,7 +208,7 @@ std::string ComponentDocs::typeBlock(const TypeInfo& t) const {
   const bool hasChoices = std::any_of(params.begin(), params.end(), [](const auto& p) { return !p.choices.empty(); });
   o << "| Name | Type | Default" << (hasRange ? " | Range" : "") << (hasUnits ? " | Units" : "")
     << (hasChoices ? " | Choices" : "") << " | Description |\n";
-  o << "|------|------|--------" << (hasRange ? "|-------" : "") << (hasUnits ? "|-------" : "")
+  o << "|------|------|---------" << (hasRange ? "|-------" : "") << (hasUnits ? "|-------" : "")
     << (hasChoices ? "|---------" : "") << "|-------------|\n";
   for (const auto& p : params) {
     o << "| " << code(p.name) << " | " << cell(typeName(p)) << " | " << cell(defaultText(p));
@@ -259,9 +259,9 @@ std::vector<std::string> ComponentDocs::update(const fs::path& dir) const {
       if (updated == text) continue;
       text = updated;
     } else {
-      const std::string name = file.substr(0, file.size() - 3);
-      const TypeInfo* t = registry_.find(name);
-      text = "# " + name + (t != nullptr ? std::string(" (") + kindName(t->kind) + ")" : "") + "\n\n" + block;
+      const TypeInfo* t = registry_.find(file.substr(0, file.size() - 3));
+      const std::string title = t == nullptr ? "Component reference" : t->name + " (" + kindName(t->kind) + ")";
+      text = "# " + title + "\n\n" + block;
     }
     writeFileAtomically(path, text);
     changed.push_back(file);
