@@ -215,7 +215,13 @@ std::string ComponentDocs::typeBlock(const TypeInfo& t) const {
     if (hasRange) o << " | " << range(p);
     if (hasUnits) o << " | " << cell(p.units);
     if (hasChoices) o << " | " << cell(choicesText(p));
-    o << " | " << cell(p.doc) << " |\n";
+    o << " | " << (p.ignored ? "**ignored** (accepted for SudoDEM compatibility, no effect): " : "") << cell(p.doc)
+      << " |\n";
+  }
+  if (!t.attributes.empty()) {
+    o << "\nRead-only attributes (`<label>.<name>` in a Recorder column; the numeric parameters are readable "
+         "too):\n\n| Name | Description |\n|------|-------------|\n";
+    for (const auto& [name, doc] : t.attributes) o << "| " << code(name) << " | " << cell(doc) << " |\n";
   }
   o << "\n" << kEnd << "\n";
   return o.str();

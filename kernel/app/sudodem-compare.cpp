@@ -349,8 +349,9 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitInput;
   }
-  std::string command;
-  for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+  // The command as a reader would type it: no build directory of the machine that wrote it.
+  std::string command = "sudodem-compare";
+  for (int i = 1; i < argc; ++i) command += " " + std::string(argv[i]);
 
   fs::path work;
   auto cleanup = [&] {
@@ -420,6 +421,13 @@ int main(int argc, char** argv) {
       }
       for (const auto& t : tolArgs) applyTolOverride(tol, t);
       json prov = run["provenance"];
+      // Plugins by file name: the reference is committed, the build directory is not.
+      if (prov.contains("plugins") && prov["plugins"].is_array()) {
+        for (auto& pl : prov["plugins"]) {
+          if (pl.contains("file") && pl["file"].is_string())
+            pl["file"] = std::filesystem::path(pl["file"].get<std::string>()).filename().string();
+        }
+      }
       json ref = {{"sudodem-reference", 1},
                   {"label",
                    "REGRESSION REFERENCE: the recorded output of an earlier run of this code, not ground truth. It "

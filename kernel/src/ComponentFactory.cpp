@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sudodem/Log.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/Suggest.hpp"
 
@@ -285,6 +286,11 @@ std::optional<Params> ComponentFactory::checkObject(const Schema& schema, const 
       continue;
     }
     if (deferred.count(spec.name)) continue;
+    if (present && spec.ignored) {
+      // Accepted so that SudoDEM scenes load, but the user should know it does nothing.
+      log::warn((p.empty() ? std::string("/") : p) + ": '" + spec.name + "'" + wording.context +
+                " is accepted for SudoDEM compatibility and has no effect here (" + spec.doc + ")");
+    }
     const json& v = present ? *it : spec.defaultValue;
     std::optional<json> checked;
     const SceneSchema::Nested* nested = nullptr;

@@ -36,8 +36,7 @@ void DeleteOutsideWalls::check(const Scene& scene) const {
   const auto& b = scene.bodies;
   std::vector<std::string> planeLabels;
   for (std::size_t i = 0; i < b.size(); ++i) {
-    if (dynamic_cast<const PlaneShape*>(b.shape[i].get()) != nullptr && !b.label[i].empty())
-      planeLabels.push_back(b.label[i]);
+    if (PlaneShape::is(*b.shape[i]) && !b.label[i].empty()) planeLabels.push_back(b.label[i]);
   }
   for (std::size_t k = 0; k < wallLabels_.size(); ++k) {
     const auto& l = wallLabels_[k];
@@ -45,7 +44,7 @@ void DeleteOutsideWalls::check(const Scene& scene) const {
     for (std::size_t i = 0; i < b.size(); ++i) {
       if (b.label[i] != l) continue;
       found = true;
-      if (dynamic_cast<const PlaneShape*>(b.shape[i].get()) == nullptr)
+      if (!PlaneShape::is(*b.shape[i]))
         throw ParamError("/walls/" + std::to_string(k), "body '" + l + "' is not a wall (its shape is not a plane)");
     }
     if (!found) {
@@ -85,7 +84,7 @@ void DeleteOutsideWalls::apply(Scene& scene) {
   std::vector<std::uint8_t> remove(b.size(), 0);
   std::size_t n = 0;
   for (std::size_t i = 0; i < b.size(); ++i) {
-    if (isWall[i] || dynamic_cast<const PlaneShape*>(b.shape[i].get()) != nullptr) continue;
+    if (isWall[i] || PlaneShape::is(*b.shape[i])) continue;
     const Vector3r& p = b.pos[i];
     if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) {
       remove[i] = 1;

@@ -56,7 +56,9 @@ json paramSchema(const ParamSpec& p) {
   }
   std::string doc = p.doc;
   if (!p.units.empty()) doc += " [" + p.units + "]";
+  if (p.ignored) doc = "IGNORED (accepted for SudoDEM compatibility, no effect): " + doc;
   s["description"] = doc;
+  if (p.ignored) s["deprecated"] = true;
   if (!p.defaultValue.is_null()) s["default"] = p.defaultValue;
   return s;
 }
@@ -182,7 +184,12 @@ std::string describeType(const TypeInfo& t) {
       o << " one of:";
       for (const auto& c : p.choices) o << " " << c;
     }
+    if (p.ignored) o << " IGNORED (accepted for SudoDEM compatibility, no effect)";
     o << "\n      " << p.doc << "\n";
+  }
+  if (!t.attributes.empty()) {
+    o << "attributes (read-only, '<label>.<name>' in a Recorder; numeric parameters too):\n";
+    for (const auto& [name, doc] : t.attributes) o << "  " << name << "\n      " << doc << "\n";
   }
   return o.str();
 }

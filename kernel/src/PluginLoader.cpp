@@ -26,9 +26,7 @@ std::vector<boost::dll::shared_library>& keptLibraries() {
 }
 }  // namespace
 
-struct PluginLoader::Impl {};
-
-PluginLoader::PluginLoader() : impl_(std::make_unique<Impl>()) {}
+PluginLoader::PluginLoader() = default;
 PluginLoader::~PluginLoader() = default;
 
 const PluginRecord* PluginLoader::find(const std::string& name) const {

@@ -46,7 +46,6 @@ class InsertionSortCollider final : public Engine {
   void saveState(nlohmann::json& out) const override;
   void loadState(const nlohmann::json& in) override;
 
-
   /// Whether the broad phase has to run at this step (first run, bodies added or removed,
   /// or some body may have left its enlarged box). O(N), no allocation.
   bool needsRun(const Scene& scene) const;

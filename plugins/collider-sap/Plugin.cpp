@@ -6,9 +6,7 @@
 
 namespace {
 
-void registerTypes(sudodem::Registrar& reg) {
-  reg.add<sudodem::InsertionSortCollider>();
-}
+void registerTypes(sudodem::Registrar& reg) { reg.add<sudodem::InsertionSortCollider>(); }
 
 }  // namespace
 

@@ -11,8 +11,7 @@ namespace sudodem {
 class RolFrictMat final : public Material {
  public:
   static constexpr const char* kTypeName = "RolFrictMat";
-  static constexpr const char* kTypeDoc =
-      "SudoDEM's sphere material with explicit stiffnesses and rolling resistance.";
+  static constexpr const char* kTypeDoc = "SudoDEM's sphere material with explicit stiffnesses and rolling resistance.";
   static void declare(Declaration<RolFrictMat>& d);
   bool setFrictionAngle(Real radians) override {
     frictionAngle = radians;

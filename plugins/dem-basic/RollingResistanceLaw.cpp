@@ -24,8 +24,9 @@ bool RollingResistanceLaw::go(const Scene& scene, ScGeom& g, RolFrictPhys& p, Co
   const Vector3r wRel = w[static_cast<std::size_t>(c.id2)] - w[static_cast<std::size_t>(c.id1)];
   const Vector3r wTwist = g.normal.dot(wRel) * g.normal;
   const Vector3r wBend = wRel - wTwist;
-  g.rotate(p.momentBending);
-  g.rotate(p.momentTwist);
+  // Moments turn with the frame unprojected: the twisting moment lies along the normal.
+  g.turn(p.momentBending);
+  g.turn(p.momentTwist);
   p.momentBending -= (p.kr * scene.dt) * wBend;
   p.momentTwist -= (p.ktw * scene.dt) * wTwist;
   const Real fn = p.normalForce.norm();

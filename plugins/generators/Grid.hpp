@@ -26,7 +26,7 @@ class Grid final : public Generator {
 
  private:
   std::array<long long, 3> counts_{1, 1, 1};
-  std::size_t given_ = 3;  ///< how many entries 'counts' had (2 or 3)
+  std::size_t given_ = 3;       ///< how many entries 'counts' had (2 or 3)
   nlohmann::json countsGiven_;  ///< 'counts' as written (checked in configure())
   Vector3r spacing_ = Vector3r::Zero();
   Vector3r origin_ = Vector3r::Zero();

@@ -111,18 +111,22 @@ class PlacedSpheres {
 }  // namespace
 
 void RandomBox::declare(Declaration<RandomBox>& d) {
-  d.integer("count", &RandomBox::count_, 1, "number of bodies to place; the template may use the variable n (0-based body number)")
+  d.integer("count", &RandomBox::count_, 1,
+            "number of bodies to place; the template may use the variable n (0-based body number)")
       .min(1)
       .required();
   d.vector3("min", &RandomBox::min_, {0, 0, 0}, "lower corner of the box (the z component is ignored in a 2D scene)")
       .units("m")
       .required();
-  d.vector3("max", &RandomBox::max_, {0, 0, 0}, "upper corner of the box; larger than 'min' on every axis used").units("m").required();
+  d.vector3("max", &RandomBox::max_, {0, 0, 0}, "upper corner of the box; larger than 'min' on every axis used")
+      .units("m")
+      .required();
   d.real("minGap", &RandomBox::minGap_, -1,
          "smallest allowed distance between the bounding spheres of two placed bodies; negative: overlaps allowed "
          "(positions are then not tested at all)")
       .units("m");
-  d.integer("maxAttempts", &RandomBox::maxAttempts_, 1000, "candidate positions tried per body before placement fails").min(1);
+  d.integer("maxAttempts", &RandomBox::maxAttempts_, 1000, "candidate positions tried per body before placement fails")
+      .min(1);
   d.boolean("keepInside", &RandomBox::keepInside_, true,
             "keep each body's bounding sphere inside the box (else only its centre)");
 }

@@ -4,8 +4,6 @@
 
 #include "Recorder.hpp"
 
-void registerTypes(sudodem::Registrar& reg) {
-  reg.add<sudodem::Recorder>();
-}
+void registerTypes(sudodem::Registrar& reg) { reg.add<sudodem::Recorder>(); }
 
 SUDODEM_PLUGIN("Recorder: text time series of body, contact and engine data", registerTypes)

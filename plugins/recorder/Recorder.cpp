@@ -138,7 +138,8 @@ void Recorder::declare(Declaration<Recorder>& d) {
            "the data file to write; a relative path resolves under the output directory (--out); missing parent "
            "directories are created")
       .required();
-  d.string("header", &Recorder::header_, "", "written verbatim as the first line of the file when not empty (e.g. \"iter, x, y, z\")");
+  d.string("header", &Recorder::header_, "",
+           "written verbatim as the first line of the file when not empty (e.g. \"iter, x, y, z\")");
   d.strings("columns", &Recorder::specs_, {},
             std::string("what each row holds, in order; accepted: ") + kAcceptedForms +
                 " (a whole vector expands to 3 values, an orientation to 4)")

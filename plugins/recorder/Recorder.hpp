@@ -36,7 +36,6 @@ class Recorder final : public PeriodicEngine {
   void saveState(nlohmann::json& out) const override;
   void loadState(const nlohmann::json& in) override;
 
-
   /// Number of values in a row (whole vectors count as 3, orientations as 4).
   std::size_t columnCount() const { return columns_.size(); }
   /// The file written (resolved against the scene's output directory in setup()).

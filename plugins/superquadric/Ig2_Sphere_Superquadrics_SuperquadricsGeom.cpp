@@ -29,6 +29,7 @@ bool Ig2_Sphere_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const Sp
   g.contactPoint = 0.5 * (res.point1 + res.point2);
   g.penetrationDepth = res.depth;
   g.solverIterations = res.iterations;
+  if (isNew) g.setReferenceRadii(scene, c.id1, c.id2, false);
   g.precompute(scene, c.id1, c.id2, res.normal, isNew);
   return true;
 }

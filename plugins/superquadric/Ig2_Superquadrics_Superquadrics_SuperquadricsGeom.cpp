@@ -48,6 +48,7 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, c
   g.contactPoint = 0.5 * (p1 + p2);
   g.penetrationDepth = depth;
   g.solverIterations = iterations;
+  if (isNew) g.setReferenceRadii(scene, c.id1, c.id2, false);
   g.precompute(scene, c.id1, c.id2, n, isNew);
   return true;
 }

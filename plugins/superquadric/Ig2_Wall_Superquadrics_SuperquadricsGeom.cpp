@@ -9,7 +9,7 @@ bool Ig2_Wall_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const Plan
   const auto iw = static_cast<std::size_t>(c.id1), ip = static_cast<std::size_t>(c.id2);
   const int ax = wall.axis;
   const Real offset = b.pos[ip][ax] - b.pos[iw][ax];  // centre in front of the plane
-  const Real side = wall.side(offset);
+  const Real side = wall.side(offset, geom);
   const bool isNew = geom == nullptr;
   if (side * offset > s.boundingRadius()) return false;  // cannot reach the plane
   Vector3r n = Vector3r::Zero();
@@ -36,6 +36,7 @@ bool Ig2_Wall_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const Plan
   g.contactPoint = 0.5 * (p1 + p2);
   g.penetrationDepth = depth;
   g.solverIterations = 0;
+  if (isNew) g.setReferenceRadii(scene, c.id1, c.id2, true);
   g.precompute(scene, c.id1, c.id2, n, isNew);
   return true;
 }

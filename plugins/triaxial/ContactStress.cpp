@@ -9,7 +9,7 @@
 
 namespace sudodem::triaxial {
 
-bool isParticle(const Scene& scene, std::size_t i) { return std::isfinite(scene.bodies.shape[i]->boundingRadius()); }
+bool isParticle(const Scene& scene, std::size_t i) { return !PlaneShape::is(*scene.bodies.shape[i]); }
 
 bool carriesForce(const Contact& c) { return c.isReal() && c.phys->normalForce.squaredNorm() > 0; }
 

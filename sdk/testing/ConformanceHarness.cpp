@@ -119,4 +119,17 @@ std::vector<ConformanceHarness::Chain> ConformanceHarness::chainsFor(const TypeI
   return out;
 }
 
+std::string ConformanceHarness::concrete(Kind kind, const std::string& name) const {
+  const Registry& reg = kernel_.registry();
+  if (reg.find(kind, name) != nullptr) return name;
+  std::string other;
+  for (const TypeInfo* t : reg.ofKind(kind)) {
+    const auto lin = reg.lineage(t->name);
+    if (std::find(lin.begin(), lin.end(), name) == lin.end()) continue;
+    if (t->plugin == plugin_) return t->name;
+    if (other.empty()) other = t->name;
+  }
+  return other.empty() ? name : other;
+}
+
 }  // namespace sudodem::conformance

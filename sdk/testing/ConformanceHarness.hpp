@@ -33,6 +33,9 @@ class ConformanceHarness {
 
   /// {"type": name} with the sample's parameters merged in.
   nlohmann::json spec(const std::string& type) const;
+  /// A registered type of `kind` for the dispatch name `name`: the type itself, or one that
+  /// stands in for it (an SDK interface such as SphereShape), the plugin's own first.
+  std::string concrete(Kind kind, const std::string& name) const;
   bool hasSample(const std::string& type) const;
 
   /// Builds a component; on failure returns null and sets `problems`.

@@ -114,12 +114,14 @@ Built buildChain(const ConformanceHarness& h, const TypeInfo& ig2, const Conform
   b.ig2 = h.build(Kind::GeomFunctor, h.spec(ig2.name), nullptr, &problems);
   b.ip2 = h.build(Kind::PhysFunctor, h.spec(chain.ip2->name), nullptr, &problems);
   b.law = h.build(Kind::LawFunctor, h.spec(chain.law->name), nullptr, &problems);
-  auto s1 = std::dynamic_pointer_cast<Shape>(h.build(Kind::Shape, h.spec(ig2.dispatchTypes[0]), nullptr, &problems));
-  auto s2 = std::dynamic_pointer_cast<Shape>(h.build(Kind::Shape, h.spec(ig2.dispatchTypes[1]), nullptr, &problems));
+  auto s1 = std::dynamic_pointer_cast<Shape>(
+      h.build(Kind::Shape, h.spec(h.concrete(Kind::Shape, ig2.dispatchTypes[0])), nullptr, &problems));
+  auto s2 = std::dynamic_pointer_cast<Shape>(
+      h.build(Kind::Shape, h.spec(h.concrete(Kind::Shape, ig2.dispatchTypes[1])), nullptr, &problems));
   auto m1 = std::dynamic_pointer_cast<Material>(
-      h.build(Kind::Material, h.spec(chain.ip2->dispatchTypes[0]), nullptr, &problems));
+      h.build(Kind::Material, h.spec(h.concrete(Kind::Material, chain.ip2->dispatchTypes[0])), nullptr, &problems));
   auto m2 = std::dynamic_pointer_cast<Material>(
-      h.build(Kind::Material, h.spec(chain.ip2->dispatchTypes[1]), nullptr, &problems));
+      h.build(Kind::Material, h.spec(h.concrete(Kind::Material, chain.ip2->dispatchTypes[1])), nullptr, &problems));
   if (!b.ig2 || !b.ip2 || !b.law || !s1 || !s2 || !m1 || !m2) {
     b.why = "cannot build the sample bodies and functors:\n" + problems;
     return b;

@@ -10,6 +10,7 @@
 #include "SceneBuilder.hpp"
 #include "TestKernel.hpp"
 #include "sudodem/Engine.hpp"
+#include "sudodem/Registrar.hpp"
 #include "sudodem/kernel/CheckpointFile.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 
@@ -19,6 +20,8 @@ namespace {
 /// Raises "<label>.hit" at the step given by `at`.
 class EventAt : public Engine {
  public:
+  static constexpr const char* kTypeName = "TestEventAt";
+  static constexpr const char* kTypeDoc = "Raises <label>.hit at step 'at'.";
   static void declare(Declaration<EventAt>& d) {
     d.integer("at", &EventAt::at, 0, "step at which the event is raised");
   }
@@ -30,9 +33,7 @@ class EventAt : public Engine {
 
 Kernel& kernelWithEventEngine() {
   static std::once_flag once;
-  std::call_once(once, [] {
-    fakes::component<EventAt>(stagedKernel().registry(), Kind::Engine, "TestEventAt", "Raises <label>.hit at step 'at'.");
-  });
+  std::call_once(once, [] { stagedKernel().registry().add<EventAt>(); });
   return stagedKernel();
 }
 

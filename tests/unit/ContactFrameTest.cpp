@@ -86,7 +86,7 @@ TEST(ContactFrame, PureTwistCreatesNoShear) {
 /// over 1000 steps of 1e-4 rad, 1000 * 1e-8 / 2 = 5e-6 of |f0|; tolerance 2e-5 |f0|. A
 /// missing twist, or one of the wrong sign, errs by ~0.1 |f0|.
 void expectObjective(const Vector3r& axis, const Vector3r& f0) {
-  RigidPair p(axis, kDt);
+  RigidPair p(axis.normalized(), kDt);  // 1 rad/s: 0.1 rad in all
   p.shear = f0;
   for (int k = 0; k < kSteps; ++k) p.step();
   const Vector3r expected = AngleAxisr(0.1, axis.normalized()) * f0;

@@ -103,7 +103,8 @@ TEST_F(DispatchFixture, AutoPickedFunctorsAreBuiltByTheFactory) {
     Registry scratch;
     fakes::addIp2(scratch, "Ip2_A_A", "MatA", "MatA");
     TypeInfo t = fakes::deref(scratch.find("Ip2_A_A"));
-    t.schema = Component::baseSchema();
+    t.schema = Schema();
+    t.schema.string("label", "", "name by which other parts of the scene refer to this component");
     t.schema.add("kn", ParamType::Float, kn, "normal stiffness").min(0);
     reg().add(t);
   };

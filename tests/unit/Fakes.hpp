@@ -206,8 +206,8 @@ class FakeEngine : public Engine {
     d.integer("count", &FakeEngine::count, 3, "a positive count").min(1);
     d.real("stiff", &FakeEngine::stiff, 2.5, "a strictly positive number").min(0, true).units("N/m");
     d.real("cap", &FakeEngine::cap, 1, "a number at most 10").max(10);
-    d.choice("mode", &FakeEngine::mode, std::vector<std::pair<std::string, int>>{{"fast", 0}, {"slow", 1}, {"careful", 2}},
-             "fast", "how to run");
+    d.choice("mode", &FakeEngine::mode,
+             std::vector<std::pair<std::string, int>>{{"fast", 0}, {"slow", 1}, {"careful", 2}}, "fast", "how to run");
     d.boolean("on", &FakeEngine::on, true, "a switch");
     d.vector3("gravity", &FakeEngine::gravity, {0, 0, -9.81}, "a vector").units("m/s^2");
     d.vector2("offset", &FakeEngine::offset, {1.0, 2.0}, "a 2-vector");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// PeriodicEngine's activation rule is SudoDEM/YADE's (SUDODEM-REFERENCE.md section 10):
+// PeriodicEngine's activation rule is SudoDEM/YADE's (docs/components/ActionRunner.md):
 // the first call only records "now" (and runs if initRun); afterwards the engine runs when
 // a period has elapsed since the last activation; nDo counts that first call as well.
 #include <gtest/gtest.h>

@@ -146,7 +146,7 @@ TEST(Registry, LineageIsBreadthFirstNearestFirst) {
   d.name = "D";
   d.doc = "a material";
   d.bases = {"C", "X"};
-  d.factory = Registrar::factoryOf<fakes::FakeMat>();
+  d.factory = [](const Params& p) -> std::shared_ptr<Component> { return construct<fakes::FakeMat>(p); };
   r.add(d);
   EXPECT_EQ(r.lineage("D"), (std::vector<std::string>{"D", "C", "X", "B", "A"}));
   EXPECT_EQ(r.lineage("C"), (std::vector<std::string>{"C", "B", "A"}));

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "InsertionSortCollider.hpp"
-#include "sudodem/Registrar.hpp"
 #include "sudodem/Functors.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Registrar.hpp"
 #include "sudodem/Scene.hpp"
 #include "sudodem/Shape.hpp"
 
@@ -42,12 +42,11 @@ class FakeBox : public Shape {
 
 /// Exact bounds of a FakeBox: axis-aligned around the centre, or of the rotated box when
 /// the body is aspherical.
-class FakeBo1 : public BoundFunctor {
+class FakeBo1 : public Bo1For<FakeBox> {
  public:
-  void go(Scene& scene, BodyId id) const override {
+  void go(Scene& scene, BodyId id, const FakeBox& box) const override {
     const auto i = static_cast<std::size_t>(id);
     auto& b = scene.bodies;
-    const auto& box = static_cast<const FakeBox&>(*b.shape[i]);
     Vector3r ext = box.half;
     if (b.aspherical[i] != 0) ext = b.ori[i].toRotationMatrix().cwiseAbs() * box.half;
     b.aabbMin[i] = b.pos[i] - ext;

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "Grid.hpp"
-#include "sudodem/Registrar.hpp"
 #include "RandomBox.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Registrar.hpp"
 
 namespace {
 
@@ -89,7 +89,9 @@ Params params(const Schema& schema, json given) {
   return Params(v);
 }
 
-Grid grid(json given) { return *sudodem::construct<Grid>(params(sudodem::declarationOf<Grid>().schema(), std::move(given))); }
+Grid grid(json given) {
+  return *sudodem::construct<Grid>(params(sudodem::declarationOf<Grid>().schema(), std::move(given)));
+}
 RandomBox randomBox(json given) {
   return *sudodem::construct<RandomBox>(params(sudodem::declarationOf<RandomBox>().schema(), std::move(given)));
 }

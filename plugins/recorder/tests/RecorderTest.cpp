@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "Recorder.hpp"
-#include "sudodem/Registrar.hpp"
 #include "sudodem/Engine.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Registrar.hpp"
 #include "sudodem/Shape.hpp"
 
 namespace {

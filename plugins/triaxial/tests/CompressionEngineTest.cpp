@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // CompressionEngine on hand-built scenes (no dynamics: contact forces are set by the test):
-// - the ramp formula of SUDODEM-REFERENCE §11.7 and the seed's first shear row;
+// - the ramp formula of docs/components/CompressionEngine.md ("Shear ramp") and the seed's first shear row;
 // - gains alpha A / Σkn, the servo step and its speed cap;
 // - p and q from known tensors; the unbalanced force ratio;
 // - walls found by axis and position or by label, and the errors for bad labels;

@@ -14,8 +14,10 @@ using namespace sudodem;
 /// tangent stiffnesses and forces. The shear force it keeps is the contact's history.
 class HertzMindlinPhys final : public FrictPhys {
  public:
+  // No `using Super = FrictPhys;` on purpose: it does not stand in for FrictPhys in
+  // dispatch, because its stiffness is set by its own law each step; a linear law for
+  // FrictPhys would see kn = 0, so a scene without that law must be refused, not run.
   static constexpr const char* kTypeName = "HertzMindlinPhys";
-  using Super = FrictPhys;
 
   Real effectiveYoung = 0;   ///< E*: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 [Pa]
   Real effectiveShear = 0;   ///< G*: 1/G* = 2 (2 - nu1)(1 + nu1)/E1 + 2 (2 - nu2)(1 + nu2)/E2 [Pa]

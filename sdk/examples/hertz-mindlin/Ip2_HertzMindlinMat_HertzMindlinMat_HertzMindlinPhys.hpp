@@ -19,7 +19,7 @@
 namespace hertzmindlin {
 
 /// Builds the HertzMindlinPhys of a contact from the two materials: effective Young's and
-/// shear moduli, the effective radius of the geometry, the effective mass of the pair, the
+/// shear moduli (the law takes the effective radius from the geometry), the effective mass of the pair, the
 /// smaller friction angle and the damping ratio for the requested restitution.
 class Ip2_HertzMindlinMat_HertzMindlinMat_HertzMindlinPhys final
     : public Ip2For<HertzMindlinMat, HertzMindlinMat, HertzMindlinPhys> {
@@ -41,7 +41,6 @@ class Ip2_HertzMindlinMat_HertzMindlinMat_HertzMindlinPhys final
         HERTZ_MINDLIN_STIFFNESS_SCALE / ((1 - a.poisson * a.poisson) / a.young + (1 - b.poisson * b.poisson) / b.young);
     phys.effectiveShear =
         1.0 / (2 * (2 - a.poisson) * (1 + a.poisson) / a.young + 2 * (2 - b.poisson) * (1 + b.poisson) / b.young);
-    phys.effectiveRadius = static_cast<const HertzGeom&>(*c.geom).effectiveRadius;
     phys.tangensOfFrictionAngle = std::tan(std::min(a.frictionAngle, b.frictionAngle));
     // The effective mass: a fixed body (a wall) counts as infinitely heavy.
     const auto& bodies = scene.bodies;

@@ -27,6 +27,8 @@ class Law2_HertzGeom_HertzMindlinPhys final : public LawFor<HertzGeom, HertzMind
   bool go(const Scene& scene, HertzGeom& g, HertzMindlinPhys& p, Contact& c) const override {
     const Real depth = g.penetrationDepth;
     if (depth <= 0) return false;
+    // R* is the geometry's: the law is the functor that sees both typed.
+    p.effectiveRadius = g.effectiveRadius;
     p.updateStiffness(depth);
     // Normal: Hertz's elastic force plus a dashpot c = 2 sqrt(5/6) beta sqrt(Sn m*), with
     // Sn = kn = 2 E* sqrt(R* d) (Tsuji et al.); the sum never pulls the bodies together.

@@ -51,14 +51,16 @@ class Declaration final : public DeclarationBase {
   }
   template <class M>
   Schema::Builder boolean(std::string name, M member, bool def, std::string doc) {
-    bind(name, member, [](auto& m, const nlohmann::json& v) { m = v.get<bool>(); },
-         [](const auto& m) { return nlohmann::json(static_cast<bool>(m)); });
+    bind(
+        name, member, [](auto& m, const nlohmann::json& v) { m = v.get<bool>(); },
+        [](const auto& m) { return nlohmann::json(static_cast<bool>(m)); });
     return schema_.boolean(std::move(name), def, std::move(doc));
   }
   template <class M>
   Schema::Builder string(std::string name, M member, std::string def, std::string doc) {
-    bind(name, member, [](auto& m, const nlohmann::json& v) { m = v.get<std::string>(); },
-         [](const auto& m) { return nlohmann::json(m); });
+    bind(
+        name, member, [](auto& m, const nlohmann::json& v) { m = v.get<std::string>(); },
+        [](const auto& m) { return nlohmann::json(m); });
     return schema_.string(std::move(name), std::move(def), std::move(doc));
   }
   /// A string parameter with a fixed set of values, held as an enumeration.
@@ -91,7 +93,9 @@ class Declaration final : public DeclarationBase {
         [](auto& m, const nlohmann::json& v) {
           m = Vector3r(v.at(0).get<Real>(), v.at(1).get<Real>(), v.at(2).get<Real>());
         },
-        [](const auto& m) { return nlohmann::json::array({m[0], m[1], m[2]}); });
+        [](const auto& m) {
+          return nlohmann::json::array({m[0], m[1], m[2]});
+        });
     // Recorders read the components as "<name>.x", "<name>.y", "<name>.z".
     for (int k = 0; k < 3; ++k) {
       numbers_.push_back({name + "." + static_cast<char>('x' + k), [member, k](const T& t, double& out) {
@@ -105,7 +109,9 @@ class Declaration final : public DeclarationBase {
   Schema::Builder vector2(std::string name, M member, std::array<double, 2> def, std::string doc) {
     bind(
         name, member, [](auto& m, const nlohmann::json& v) { m = Vector2r(v.at(0).get<Real>(), v.at(1).get<Real>()); },
-         [](const auto& m) { return nlohmann::json::array({m[0], m[1]}); });
+        [](const auto& m) {
+          return nlohmann::json::array({m[0], m[1]});
+        });
     return schema_.add(std::move(name), ParamType::Vector2, nlohmann::json(def), std::move(doc));
   }
   /// An orientation, w, x, y, z (the kernel normalises it).
@@ -116,25 +122,28 @@ class Declaration final : public DeclarationBase {
         [](auto& m, const nlohmann::json& v) {
           m = Quaternionr(v.at(0).get<Real>(), v.at(1).get<Real>(), v.at(2).get<Real>(), v.at(3).get<Real>());
         },
-        [](const auto& m) { return nlohmann::json::array({m.w(), m.x(), m.y(), m.z()}); });
+        [](const auto& m) {
+          return nlohmann::json::array({m.w(), m.x(), m.y(), m.z()});
+        });
     return schema_.add(std::move(name), ParamType::Quaternion, nlohmann::json(def), std::move(doc));
   }
   template <class M>
   Schema::Builder strings(std::string name, M member, std::vector<std::string> def, std::string doc) {
-    bind(name, member, [](auto& m, const nlohmann::json& v) { m = v.get<std::vector<std::string>>(); },
-         [](const auto& m) { return nlohmann::json(m); });
+    bind(
+        name, member, [](auto& m, const nlohmann::json& v) { m = v.get<std::vector<std::string>>(); },
+        [](const auto& m) { return nlohmann::json(m); });
     return schema_.strings(std::move(name), std::move(def), std::move(doc));
   }
   /// Free-form JSON the component interprets itself (in configure()).
   template <class M>
   Schema::Builder json(std::string name, M member, nlohmann::json def, std::string doc) {
-    bind(name, member, [](auto& m, const nlohmann::json& v) { m = v; }, [](const auto& m) { return m; });
+    bind(
+        name, member, [](auto& m, const nlohmann::json& v) { m = v; }, [](const auto& m) { return m; });
     return schema_.json(std::move(name), std::move(def), std::move(doc));
   }
   /// Nested components of kind `kind`, built by the kernel, held as shared pointers to C.
   template <class C>
-  Schema::Builder components(std::string name, std::vector<std::shared_ptr<C>> T::*member, Kind kind,
-                             std::string doc) {
+  Schema::Builder components(std::string name, std::vector<std::shared_ptr<C>> T::*member, Kind kind, std::string doc) {
     fills_.push_back({name, [name, member](T& t, const Params& p) {
                         auto& out = t.*member;
                         out.clear();

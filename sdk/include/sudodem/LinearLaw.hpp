@@ -20,8 +20,8 @@ namespace sudodem {
 /// while sticking (not stored). A non-finite force is zeroed with a warning. Writes the
 /// physics' normalForce, shearForce (elastic, capped), force on body 1 and both torques,
 /// applied at the contact point.
-inline void linearSpringDashpotCoulomb(const Scene& scene, const Contact& c, const ScGeom& g, FrictPhys& p,
-                                       Real betan, Real betas) {
+inline void linearSpringDashpotCoulomb(const Scene& scene, const Contact& c, const ScGeom& g, FrictPhys& p, Real betan,
+                                       Real betas) {
   const auto& b = scene.bodies;
   const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
   const Vector3r& n = g.normal;

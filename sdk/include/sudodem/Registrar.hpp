@@ -45,14 +45,22 @@ struct TypeInfo {
 /// The kind of a component type, from the SDK base it derives from.
 template <class T>
 constexpr Kind kindOf() {
-  if constexpr (std::is_base_of_v<Shape, T>) return Kind::Shape;
-  else if constexpr (std::is_base_of_v<Material, T>) return Kind::Material;
-  else if constexpr (std::is_base_of_v<BoundFunctor, T>) return Kind::BoundFunctor;
-  else if constexpr (std::is_base_of_v<GeomFunctor, T>) return Kind::GeomFunctor;
-  else if constexpr (std::is_base_of_v<PhysFunctor, T>) return Kind::PhysFunctor;
-  else if constexpr (std::is_base_of_v<LawFunctor, T>) return Kind::LawFunctor;
-  else if constexpr (std::is_base_of_v<Engine, T>) return Kind::Engine;
-  else if constexpr (std::is_base_of_v<Generator, T>) return Kind::Generator;
+  if constexpr (std::is_base_of_v<Shape, T>)
+    return Kind::Shape;
+  else if constexpr (std::is_base_of_v<Material, T>)
+    return Kind::Material;
+  else if constexpr (std::is_base_of_v<BoundFunctor, T>)
+    return Kind::BoundFunctor;
+  else if constexpr (std::is_base_of_v<GeomFunctor, T>)
+    return Kind::GeomFunctor;
+  else if constexpr (std::is_base_of_v<PhysFunctor, T>)
+    return Kind::PhysFunctor;
+  else if constexpr (std::is_base_of_v<LawFunctor, T>)
+    return Kind::LawFunctor;
+  else if constexpr (std::is_base_of_v<Engine, T>)
+    return Kind::Engine;
+  else if constexpr (std::is_base_of_v<Generator, T>)
+    return Kind::Generator;
   else {
     static_assert(std::is_base_of_v<Action, T>, "a component derives from one of the SDK's component kinds");
     return Kind::Action;
@@ -163,7 +171,8 @@ class Registrar {
 
  private:
   void declareLineage(const std::vector<std::string>& lin) {
-    for (std::size_t i = 1; i < lin.size(); ++i) declareType(lin[i], {lin.begin() + static_cast<long>(i) + 1, lin.end()});
+    for (std::size_t i = 1; i < lin.size(); ++i)
+      declareType(lin[i], {lin.begin() + static_cast<long>(i) + 1, lin.end()});
   }
   /// The dispatch name of T, with its lineage declared.
   template <class T>

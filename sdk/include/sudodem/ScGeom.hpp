@@ -14,7 +14,7 @@ namespace sudodem {
 ///     orthonormalAxis = n0 x n, then twists about the NEW normal by
 ///     twistAxis = (dt/2) (n . (w1 + w2)) n;
 ///   - rotate(F) carries a force stored in the old frame into the new one and projects it
-///     back onto the new tangent plane;
+///     back onto the new tangent plane (turn(M) does it without the projection, for moments);
 ///   - the relative velocity is v2 - v1 at the contact point (or what the functor sets),
 ///     split into relativeVn along n and relativeVs in the tangent plane, and the shear
 ///     increment is dt relativeVs.
@@ -38,7 +38,7 @@ class ScGeom : public IGeom {
   bool referenceRadii(Real& r1, Real& r2) const override {
     r1 = radius1;
     r2 = radius2;
-    return true;
+    return radius1 > 0 && radius2 > 0;
   }
 
   /// Turns the frame to `newNormal` (the first touch starts an unturned frame).
@@ -49,8 +49,9 @@ class ScGeom : public IGeom {
     } else {
       const auto& w = scene.bodies.angVel;
       orthonormalAxis = normal.cross(newNormal);
-      twistAxis = (0.5 * scene.dt * newNormal.dot(w[static_cast<std::size_t>(id1)] + w[static_cast<std::size_t>(id2)])) *
-                  newNormal;
+      twistAxis =
+          (0.5 * scene.dt * newNormal.dot(w[static_cast<std::size_t>(id1)] + w[static_cast<std::size_t>(id2)])) *
+          newNormal;
     }
     isShearNew = isNew;
     normal = newNormal;
@@ -73,10 +74,16 @@ class ScGeom : public IGeom {
     setRelativeVelocity(scene.dt, relativeVelocityAt(scene, id1, id2, contactPoint));
   }
 
-  /// Carries a force stored in the previous frame into the current one.
+  /// Carries a vector of the previous frame into the current one (the step's rotation of
+  /// the frame, no projection): for moments, whose normal part is the twist.
+  void turn(Vector3r& v) const {
+    v -= v.cross(orthonormalAxis);
+    v -= v.cross(twistAxis);
+  }
+  /// Carries a shear force stored in the previous frame into the current one and projects
+  /// it back onto the tangent plane.
   void rotate(Vector3r& f) const {
-    f -= f.cross(orthonormalAxis);
-    f -= f.cross(twistAxis);
+    turn(f);
     f -= normal.dot(f) * normal;
   }
 

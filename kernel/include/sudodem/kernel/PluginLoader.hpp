@@ -39,8 +39,6 @@ class PluginLoader {
   const PluginRecord* find(const std::string& name) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
   std::vector<PluginRecord> records_;
 };
 
