@@ -28,6 +28,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The parameters a component was built with, with the values its members hold now (its
+/// declaration reads them), so that a checkpoint restores what the run was using.
+json currentParameters(const Component& c) {
+  json p = c.parameters;
+  if (c.declaration == nullptr) return p;
+  const json saved = c.declaration->save(c);
+  for (auto it = saved.begin(); it != saved.end(); ++it) p[it.key()] = it.value();
+  return p;
+}
+
 // "SDCK", then CR LF SUB LF as in PNG: a file mangled by a text transfer fails the magic.
 constexpr char kMagic[8] = {'S', 'D', 'C', 'K', '\r', '\n', '\x1a', '\n'};
 
@@ -180,7 +190,7 @@ json CheckpointFile::capture(const Simulation& sim) {
                    {"runSteps", sim.position.runSteps}};
 
   json mats = json::array();
-  for (const auto& m : s.materials) mats.push_back(m ? m->parameters : json());
+  for (const auto& m : s.materials) mats.push_back(m ? currentParameters(*m) : json());
   j["materials"] = mats;
 
   // Shapes: one entry per distinct parameter set (a packing of equal spheres stores one).
@@ -220,7 +230,7 @@ json CheckpointFile::capture(const Simulation& sim) {
   for (const auto& e : s.engines) {
     json st = json::object();
     e->saveState(st);
-    engines.push_back({{"parameters", e->parameters}, {"dead", e->dead}, {"state", st}});
+    engines.push_back({{"parameters", currentParameters(*e)}, {"dead", e->dead}, {"state", st}});
   }
   j["engines"] = engines;
 

@@ -388,14 +388,9 @@ std::shared_ptr<Component> ComponentFactory::build(Kind kind, const json& spec, 
   std::shared_ptr<Component> c;
   try {
     c = type->factory(*params);
-  } catch (const InputError& e) {
-    for (const auto& p : e.problems()) diag_.error(ptr + p.pointer, p.message);
-    return nullptr;
-  } catch (const ParamError& e) {
-    diag_.error(ptr + e.pointer(), type->name + ": " + e.what());
-    return nullptr;
-  } catch (const std::invalid_argument& e) {
-    diag_.error(ptr, type->name + ": " + e.what());
+  } catch (const std::exception& e) {
+    // The one mapping of exceptions to problems (InputError, ParamError, invalid_argument).
+    if (!reportException(diag_, ptr, type->name, e)) throw;
     return nullptr;
   }
   c->typeName = type->name;

@@ -11,11 +11,6 @@ using nlohmann::json;
 
 namespace {
 
-json numberOrExpression() {
-  return json{
-      {"anyOf", json::array({json{{"type", "number"}}, json{{"type", "string"}, {"description", "expression"}}})}};
-}
-
 json paramSchema(const ParamSpec& p) {
   json s;
   switch (p.type) {
@@ -38,7 +33,7 @@ json paramSchema(const ParamSpec& p) {
     case ParamType::Vector2:
     case ParamType::Quaternion: {
       const int n = p.type == ParamType::Vector3 ? 3 : (p.type == ParamType::Vector2 ? 2 : 4);
-      s = {{"type", "array"}, {"items", numberOrExpression()}, {"minItems", n == 3 ? 2 : n}, {"maxItems", n}};
+      s = {{"type", "array"}, {"items", numberOrExpressionSchema()}, {"minItems", n == 3 ? 2 : n}, {"maxItems", n}};
       break;
     }
     case ParamType::StringList:

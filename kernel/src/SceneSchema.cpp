@@ -5,12 +5,12 @@ namespace sudodem {
 
 using nlohmann::json;
 
-namespace {
-
-json numberOrExpression() {
+json numberOrExpressionSchema() {
   return json{
       {"anyOf", json::array({json{{"type", "number"}}, json{{"type", "string"}, {"description", "expression"}}})}};
 }
+
+namespace {
 
 // The order of the keys is the order in which the loader evaluates them: a body template's
 // expressions may draw random numbers, and a scene must draw them in the same order as the
@@ -35,8 +35,9 @@ SceneSchema makeBody(bool positionRequired) {
   c.add("ori", ParamType::Quaternion, json::array({1, 0, 0, 0}),
         "orientation as a quaternion [w, x, y, z] (normalised), or \"randomOrientation()\" (uniform)");
   s.jsonSchema["ori"] = {
-      {"anyOf", json::array({json{{"type", "array"}, {"items", numberOrExpression()}, {"minItems", 4}, {"maxItems", 4}},
-                             json{{"const", "randomOrientation()"}}})}};
+      {"anyOf",
+       json::array({json{{"type", "array"}, {"items", numberOrExpressionSchema()}, {"minItems", 4}, {"maxItems", 4}},
+                    json{{"const", "randomOrientation()"}}})}};
   c.vector3("vel", {0, 0, 0}, "initial velocity").units("m/s");
   c.vector3("angVel", {0, 0, 0}, "initial angular velocity").units("rad/s");
   c.add("fixed", ParamType::Bool, nullptr,
@@ -84,7 +85,7 @@ const SceneSchema& SceneSchema::scene() {
     d.jsonSchema["seed"] = {{"type", "integer"}, {"minimum", 0}};
     c.json("variables", json::object(),
            "name: number or expression; expressions elsewhere may use them (in any order of definition)");
-    d.jsonSchema["variables"] = {{"type", "object"}, {"additionalProperties", numberOrExpression()}};
+    d.jsonSchema["variables"] = {{"type", "object"}, {"additionalProperties", numberOrExpressionSchema()}};
     c.strings("plugins", {}, "the plugins to load (default: all that are found)");
     c.add("dt", ParamType::Float, nullptr, "the time step").units("s").min(0, true).required();
     c.components("materials", Kind::Material, "materials; bodies name them by label or index");

@@ -15,6 +15,9 @@ namespace sudodem {
 /// with the same `Schema` components use, so that ComponentFactory::validateObject checks
 /// them with the code that checks component parameters and `--schema` exports them from
 /// this one declaration (docs/user-guide.md, "The scene file").
+/// The JSON Schema of a number or an expression string (shared with JsonSchemaExport).
+nlohmann::json numberOrExpressionSchema();
+
 class SceneSchema {
  public:
   /// A Json-typed key whose value is another scene object (or an array of them).
