@@ -288,8 +288,8 @@ std::optional<Params> ComponentFactory::checkObject(const Schema& schema, const 
     if (deferred.count(spec.name)) continue;
     if (present && spec.ignored) {
       // Accepted so that SudoDEM scenes load, but the user should know it does nothing.
-      log::warn((p.empty() ? std::string("/") : p) + ": '" + spec.name + "'" + wording.context +
-                " is accepted for SudoDEM compatibility and has no effect here (" + spec.doc + ")");
+      log::warn((diag_.file().empty() ? std::string() : diag_.file() + ": ") + p + ": '" + spec.name + "'" +
+                wording.context + " is accepted for SudoDEM compatibility and has no effect here (" + spec.doc + ")");
     }
     const json& v = present ? *it : spec.defaultValue;
     std::optional<json> checked;
