@@ -5,18 +5,12 @@ namespace sudodem {
 
 void ActionRunner::declare(Declaration<ActionRunner>& d) {
   d.components("actions", &ActionRunner::actions_, Kind::Action, "actions run in order each time the engine runs");
+  // New periods from a stage's `set`; the counters continue, the actions are kept.
+  d.changeableWhileRunning();
 }
 
 void ActionRunner::run(Scene& scene) {
   for (auto& a : actions_) a->apply(scene);
-}
-
-bool ActionRunner::applyParams(const Params& merged) {
-  // A stage's `set` carries no components (Schema::withoutComponents): keep the actions.
-  auto actions = std::move(actions_);
-  declaration->fill(*this, merged);
-  actions_ = std::move(actions);
-  return true;
 }
 
 }  // namespace sudodem

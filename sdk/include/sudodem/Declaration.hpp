@@ -145,6 +145,8 @@ class Declaration final : public DeclarationBase {
   template <class C>
   Schema::Builder components(std::string name, std::vector<std::shared_ptr<C>> T::*member, Kind kind, std::string doc) {
     fills_.push_back({name, [name, member](T& t, const Params& p) {
+                        // A stage's `set` carries values only: the built components stay.
+                        if (!p.has(name)) return;
                         auto& out = t.*member;
                         out.clear();
                         for (const auto& c : p.components(name)) {

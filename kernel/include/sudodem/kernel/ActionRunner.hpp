@@ -19,8 +19,6 @@ class ActionRunner : public PeriodicEngine {
       "wall time (the seed's PyRunner).";
   static void declare(Declaration<ActionRunner>& d);
   void run(Scene& scene) override;
-  /// New periods from a stage's `set`; the counters continue (the actions are not rebuilt).
-  bool applyParams(const Params& merged) override;
   const std::vector<std::shared_ptr<Action>>& actions() const { return actions_; }
 
  private:
