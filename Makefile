@@ -6,6 +6,8 @@ ASAN_BUILD ?= build-asan
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_ARGS ?=
 CTEST_ARGS ?=
+# Seconds the package step waits for another apt/dpkg run to release its lock.
+APT_LOCK_TIMEOUT ?= 900
 
 # Debian 12 packages the build and the tests need.
 DEBIAN_PACKAGES = cmake g++ make pkg-config git libeigen3-dev libboost-dev libboost-filesystem-dev \
@@ -26,7 +28,8 @@ deps:
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = "0" ]; then \
 	    echo "Installing:$$missing"; \
-	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	    apt-get -o DPkg::Lock::Timeout=$(APT_LOCK_TIMEOUT) update -qq && \
+	      DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=$(APT_LOCK_TIMEOUT) install -y -qq $$missing; \
 	  else \
 	    echo "Missing Debian packages:$$missing"; echo "Install them with: sudo apt-get install$$missing"; exit 1; \
 	  fi; \
@@ -41,7 +44,9 @@ configure: deps
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# Only sudodem-run and the plugins: a first run does not wait for the test suite to compile.
+run: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target sudodem-runtime
 	$(BUILD)/bin/sudodem-run scenes/example0-freefall.json
 	@echo "--- out/example0-freefall/data.dat (first rows) ---"
 	@head -8 out/example0-freefall/data.dat
@@ -66,7 +71,7 @@ docs-update: build
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the unit tests.
 test-sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DSUDODEM_SANITIZE=ON $(CMAKE_ARGS)
-	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target sudodem-unit-tests
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L unit $(CTEST_ARGS)
 

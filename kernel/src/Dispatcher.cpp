@@ -11,43 +11,76 @@ namespace {
 
 const TypeInfo& infoOf(const Registry& r, const Component& c) { return *r.find(c.typeName); }
 
-/// Picks, among `candidates` (functor components), the one whose dispatch types match
-/// (a, b) most closely through the type lineages; ties at the best distance are ambiguous.
-struct Match {
-  const Component* functor = nullptr;
-  bool swap = false;
-  bool ambiguous = false;
-  std::string other;
+int depthIn(const std::vector<std::string>& lineage, const std::string& t) {
+  auto it = std::find(lineage.begin(), lineage.end(), t);
+  return it == lineage.end() ? -1 : static_cast<int>(it - lineage.begin());
+}
+
+/// A functor that may fill a table slot: one listed in the scene, or a registered type
+/// that is built (with its defaults) only once it is picked.
+struct Candidate {
+  const TypeInfo* info = nullptr;
+  std::shared_ptr<Component> built;
 };
 
-Match bestPair(const Registry& reg, const std::vector<std::shared_ptr<Component>>& candidates, const std::string& a,
-               const std::string& b) {
+/// How closely candidate `index` fits a pair: the sum of the two lineage distances.
+struct Fit {
+  int index = -1;
+  int score = 0;
+  bool swap = false;
+};
+
+std::vector<Candidate> candidatesFor(const Registry& reg, Kind kind,
+                                     const std::vector<std::shared_ptr<Component>>& list) {
+  std::vector<Candidate> out;
+  if (!list.empty()) {
+    for (const auto& c : list) out.push_back({&infoOf(reg, *c), c});
+  } else {
+    for (const TypeInfo* t : reg.ofKind(kind)) out.push_back({t, nullptr});
+  }
+  return out;
+}
+
+/// Every candidate whose two dispatch types are in the lineages of (a, b), either way
+/// round; the nearer orientation counts.
+std::vector<Fit> pairFits(const Registry& reg, const std::vector<Candidate>& cands, const std::string& a,
+                          const std::string& b) {
   const auto la = reg.lineage(a), lb = reg.lineage(b);
-  auto depth = [](const std::vector<std::string>& l, const std::string& t) -> int {
-    auto it = std::find(l.begin(), l.end(), t);
-    return it == l.end() ? -1 : static_cast<int>(it - l.begin());
-  };
-  Match best;
-  int bestScore = 1 << 30;
-  for (const auto& c : candidates) {
-    const TypeInfo& t = infoOf(reg, *c);
-    const std::string& ta = t.dispatchTypes.at(0);
-    const std::string& tb = t.dispatchTypes.at(1);
+  std::vector<Fit> out;
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    const auto& d = cands[i].info->dispatchTypes;
+    Fit best{-1, 0, false};
     for (int swap = 0; swap < 2; ++swap) {
-      const int da = depth(la, swap ? tb : ta), db = depth(lb, swap ? ta : tb);
-      if (da < 0 || db < 0) continue;
-      const int score = da + db;
-      if (score < bestScore) {
-        bestScore = score;
-        best = Match{c.get(), swap == 1, false, ""};
-      } else if (score == bestScore && best.functor != c.get()) {
-        best.ambiguous = true;
-        best.other = c->typeName;
-      }
-      if (ta == tb) break;  // symmetric functor: one orientation is enough
+      const int da = depthIn(la, swap ? d.at(1) : d.at(0)), db = depthIn(lb, swap ? d.at(0) : d.at(1));
+      if (da >= 0 && db >= 0 && (best.index < 0 || da + db < best.score))
+        best = Fit{static_cast<int>(i), da + db, swap == 1};
+      if (d.at(0) == d.at(1)) break;  // symmetric functor: one orientation is enough
+    }
+    if (best.index >= 0) out.push_back(best);
+  }
+  return out;
+}
+
+/// The fits with the lowest score (several: an ambiguity).
+std::vector<Fit> nearest(const std::vector<Fit>& fits) {
+  std::vector<Fit> out;
+  for (const auto& f : fits) {
+    if (out.empty() || f.score < out.front().score) {
+      out = {f};
+    } else if (f.score == out.front().score) {
+      out.push_back(f);
     }
   }
-  return best;
+  return out;
+}
+
+std::string namesOf(const std::vector<Candidate>& cands, const std::vector<Fit>& fits) {
+  std::string s;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    s += (i == 0 ? "" : (i + 1 == fits.size() ? " and " : ", ")) +
+         cands[static_cast<std::size_t>(fits[i].index)].info->name;
+  }
+  return s;
 }
 
 }  // namespace
@@ -73,84 +106,118 @@ void Dispatcher::build(const Registry& reg, ComponentFactory& factory, Scene& sc
     materialsOfShape[s].insert(bodies.material[i]);
   }
 
-  auto autoPick = [&](Kind kind, std::vector<std::shared_ptr<Component>>& list, const std::string& ptr, auto&& needed) {
-    if (!list.empty()) return;
-    for (const TypeInfo* t : reg.ofKind(kind)) {
-      if (!needed(*t)) continue;
-      bool complete = true;
-      for (const auto& p : t->schema.params()) {
-        if (p.required) {
-          diag.error(ptr, t->name + " would be picked automatically, but its parameter '" + p.name +
-                              "' has no default: list it here with a value");
-          complete = false;
-        }
-      }
-      if (!complete) continue;
-      // The defaults are the plugin's, not the scene's: their problems point at the list.
-      const std::size_t before = diag.problems().size();
-      auto c = factory.build(kind, nlohmann::json{{"type", t->name}}, ptr);
-      for (const auto& p : t->schema.params()) diag.repoint(before, ptr + "/" + pointerEscape(p.name), ptr);
-      if (c)
-        list.push_back(c);
-      else
-        diag.error(ptr, t->name +
-                            " would be picked automatically, but its defaults are refused: list it here with "
-                            "valid values");
-    }
-  };
-  auto isPresentShape = [&](const std::string& name) {
-    for (std::size_t s = 0; s < shapeTypes.size(); ++s) {
-      if (!present[s]) continue;
-      const auto lin = reg.lineage(shapeTypes[s]);
-      if (std::find(lin.begin(), lin.end(), name) != lin.end()) return true;
-    }
-    return false;
-  };
-  std::set<std::string> presentMaterialTypes;
-  for (const auto& m : scene.materials) {
-    for (const auto& l : reg.lineage(m->typeName)) presentMaterialTypes.insert(l);
-  }
   const bool autoBound = listed.bound.empty(), autoGeom = listed.geom.empty(), autoPhys = listed.phys.empty(),
              autoLaw = listed.law.empty();
-  autoPick(Kind::BoundFunctor, listed.bound, where.bound,
-           [&](const TypeInfo& t) { return isPresentShape(t.dispatchTypes[0]); });
-  autoPick(Kind::GeomFunctor, listed.geom, where.geom,
-           [&](const TypeInfo& t) { return isPresentShape(t.dispatchTypes[0]) && isPresentShape(t.dispatchTypes[1]); });
-  autoPick(Kind::PhysFunctor, listed.phys, where.phys, [&](const TypeInfo& t) {
-    return presentMaterialTypes.count(t.dispatchTypes[0]) && presentMaterialTypes.count(t.dispatchTypes[1]);
-  });
-  // Laws are picked below, once the geometry and physics types in use are known.
+  auto boundC = candidatesFor(reg, Kind::BoundFunctor, listed.bound);
+  auto geomC = candidatesFor(reg, Kind::GeomFunctor, listed.geom);
+  auto physC = candidatesFor(reg, Kind::PhysFunctor, listed.phys);
+  auto lawC = candidatesFor(reg, Kind::LawFunctor, listed.law);
+
+  // A picked registered type is built by the factory like a listed one: its defaults are
+  // validated and evaluated, and their problems point at the (absent) list.
+  auto realise = [&](Kind kind, Candidate& c, const std::string& ptr) -> const Component* {
+    if (c.built) return c.built.get();
+    const TypeInfo& t = *c.info;
+    bool complete = true;
+    for (const auto& p : t.schema.params()) {
+      if (p.required) {
+        diag.error(ptr, t.name + " would be picked automatically, but its parameter '" + p.name +
+                            "' has no default: list it here with a value");
+        complete = false;
+      }
+    }
+    if (!complete) return nullptr;
+    const std::size_t before = diag.problems().size();
+    c.built = factory.build(kind, nlohmann::json{{"type", t.name}}, ptr);
+    for (const auto& p : t.schema.params()) diag.repoint(before, ptr + "/" + pointerEscape(p.name), ptr);
+    if (!c.built) {
+      diag.error(ptr, t.name +
+                          " would be picked automatically, but its defaults are refused: list it here with valid "
+                          "values");
+    }
+    return c.built.get();
+  };
+
+  // The best law for (geometry, physics) among the candidates; laws are not symmetric.
+  struct LawPick {
+    std::vector<int> nearest;  // candidate indices at the best score
+    int score = 0;
+  };
+  std::map<std::pair<std::string, std::string>, LawPick> lawCache;
+  auto lawFor = [&](const std::string& g, const std::string& p) -> const LawPick& {
+    auto [it, added] = lawCache.try_emplace({g, p});
+    if (!added) return it->second;
+    const auto lg = reg.lineage(g), lp = reg.lineage(p);
+    LawPick& pick = it->second;
+    for (std::size_t i = 0; i < lawC.size(); ++i) {
+      const auto& d = lawC[i].info->dispatchTypes;
+      const int dg = depthIn(lg, d.at(0)), dp = depthIn(lp, d.at(1));
+      if (dg < 0 || dp < 0) continue;
+      if (pick.nearest.empty() || dg + dp < pick.score) {
+        pick.nearest = {static_cast<int>(i)};
+        pick.score = dg + dp;
+      } else if (dg + dp == pick.score) {
+        pick.nearest.push_back(static_cast<int>(i));
+      }
+    }
+    return pick;
+  };
+  std::map<std::pair<int, int>, std::vector<Fit>> physCache;
+  auto physFits = [&](int ma, int mb) -> const std::vector<Fit>& {
+    auto [it, added] = physCache.try_emplace({ma, mb});
+    if (added) {
+      it->second = pairFits(reg, physC, scene.materials[static_cast<std::size_t>(ma)]->typeName,
+                            scene.materials[static_cast<std::size_t>(mb)]->typeName);
+    }
+    return it->second;
+  };
+  auto materialPairName = [&](int ma, int mb) {
+    const auto& A = *scene.materials[static_cast<std::size_t>(ma)];
+    const auto& B = *scene.materials[static_cast<std::size_t>(mb)];
+    return "(" + A.typeName + " '" + A.label + "', " + B.typeName + " '" + B.label + "')";
+  };
 
   // Bo1 table.
   scene.boundFunctors.assign(static_cast<std::size_t>(nShapes_), nullptr);
   for (int s = 0; s < nShapes_; ++s) {
-    if (!present[static_cast<std::size_t>(s)]) continue;
-    const auto lin = reg.lineage(shapeTypes[static_cast<std::size_t>(s)]);
-    const Component* best = nullptr;
-    std::size_t bestDepth = lin.size();
-    for (const auto& c : listed.bound) {
-      const auto& t = infoOf(reg, *c);
-      auto it = std::find(lin.begin(), lin.end(), t.dispatchTypes[0]);
-      if (it != lin.end() && static_cast<std::size_t>(it - lin.begin()) < bestDepth) {
-        bestDepth = static_cast<std::size_t>(it - lin.begin());
-        best = c.get();
-      }
+    const auto us = static_cast<std::size_t>(s);
+    if (!present[us]) continue;
+    const auto lin = reg.lineage(shapeTypes[us]);
+    std::vector<Fit> fits;
+    for (std::size_t i = 0; i < boundC.size(); ++i) {
+      const int d = depthIn(lin, boundC[i].info->dispatchTypes.at(0));
+      if (d >= 0) fits.push_back({static_cast<int>(i), d, false});
     }
-    if (best == nullptr) {
-      auto names = reg.namesOfKind(Kind::BoundFunctor);
-      diag.error(where.bound, "no bound functor (Bo1) for shape " + shapeTypes[static_cast<std::size_t>(s)] +
+    const auto best = nearest(fits);
+    if (best.empty()) {
+      diag.error(where.bound, "no bound functor (Bo1) for shape " + shapeTypes[us] +
                                   (autoBound ? " among the registered ones (" : " in the list given (registered: ") +
-                                  joinNames(names) + ")");
+                                  joinNames(reg.namesOfKind(Kind::BoundFunctor)) + ")");
       continue;
     }
-    scene.boundFunctors[static_cast<std::size_t>(s)] = static_cast<const BoundFunctor*>(best);
-    report_.push_back("Bo1  " + shapeTypes[static_cast<std::size_t>(s)] + " -> " + best->typeName);
+    if (best.size() > 1) {
+      diag.error(where.bound, "two bound functors fit shape " + shapeTypes[us] + ": " + namesOf(boundC, best) +
+                                  "; list only one of them");
+      continue;
+    }
+    const Component* f = realise(Kind::BoundFunctor, boundC[static_cast<std::size_t>(best[0].index)], where.bound);
+    if (f == nullptr) continue;
+    scene.boundFunctors[us] = static_cast<const BoundFunctor*>(f);
+    report_.push_back("Bo1  " + shapeTypes[us] + " -> " + f->typeName);
   }
 
-  // Ig2 table.
+  // Ig2 table. Among the geometry functors that fit a shape pair, only those that complete
+  // a chain count: for every material pair that can meet there, some physics functor makes
+  // a physics type for which some law takes the functor's geometry. A plugin that brings
+  // its own chain (Hertz geometry, Hertz physics, Hertz law) then does not compete with
+  // another chain for materials it has no physics for. The chain's score (the lineage
+  // distances of its three links) breaks the remaining ties; equal scores are reported.
   geom_.assign(static_cast<std::size_t>(nShapes_ * nShapes_), GeomSlot{});
   std::map<const Component*, int> geomIndex;
-  std::vector<std::pair<int, int>> geomPairs;  // (shape a, shape b) that can occur, a <= b
+  struct PairUse {
+    int a, b, geomIndex;
+  };
+  std::vector<PairUse> pairUses;
   for (int a = 0; a < nShapes_; ++a) {
     for (int b = a; b < nShapes_; ++b) {
       const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
@@ -161,127 +228,169 @@ void Dispatcher::build(const Registry& reg, ComponentFactory& factory, Scene& sc
       if (!canMeet) continue;
       const auto& na = shapeTypes[ua];
       const auto& nb = shapeTypes[ub];
-      Match m = bestPair(reg, listed.geom, na, nb);
-      if (m.functor == nullptr) {
-        auto names = reg.namesOfKind(Kind::GeomFunctor);
+      const std::vector<Fit> fits = pairFits(reg, geomC, na, nb);
+      if (fits.empty()) {
         diag.error(where.geom, "no geometry functor (Ig2) for the shape pair (" + na + ", " + nb + ")" +
                                    (autoGeom ? "; registered Ig2 functors: " : " in the list given; registered: ") +
-                                   joinNames(names));
+                                   joinNames(reg.namesOfKind(Kind::GeomFunctor)));
         continue;
       }
-      if (m.ambiguous) {
-        diag.error(where.geom, "two geometry functors fit the shape pair (" + na + ", " + nb +
-                                   "): " + m.functor->typeName + " and " + m.other + "; list only one of them");
+      std::vector<Fit> complete;
+      std::vector<std::string> chains;
+      for (const Fit& f : fits) {
+        const std::string& geomType = geomC[static_cast<std::size_t>(f.index)].info->produces;
+        int chainScore = f.score;
+        std::string chain = geomC[static_cast<std::size_t>(f.index)].info->name + " -> " + geomType;
+        bool ok = true;
+        for (int ma : materialsOfShape[ua]) {
+          for (int mb : materialsOfShape[ub]) {
+            int best = -1;
+            std::string link;
+            for (const Fit& p : physFits(std::min(ma, mb), std::max(ma, mb))) {
+              const TypeInfo& pi = *physC[static_cast<std::size_t>(p.index)].info;
+              const LawPick& law = lawFor(geomType, pi.produces);
+              if (law.nearest.empty()) continue;
+              if (best < 0 || p.score + law.score < best) {
+                best = p.score + law.score;
+                link =
+                    pi.name + " -> " + pi.produces + " -> " + lawC[static_cast<std::size_t>(law.nearest[0])].info->name;
+              }
+            }
+            if (best < 0) ok = false;
+            chainScore += std::max(best, 0);
+            if (ok && chain.find(link) == std::string::npos) chain += " + " + link;
+          }
+        }
+        if (!ok) continue;
+        complete.push_back({f.index, chainScore, f.swap});
+        chains.push_back(chain);
+      }
+      // Without a complete chain the nearest functor is taken, so that the message names
+      // the missing physics or law.
+      std::vector<Fit> best = nearest(complete.empty() ? fits : complete);
+      if (best.size() > 1) {
+        std::string list;
+        if (!complete.empty()) {
+          for (std::size_t i = 0; i < complete.size(); ++i) {
+            if (complete[i].score == best[0].score) list += "\n  " + chains[i];
+          }
+        }
+        diag.error(where.geom,
+                   "two geometry functors fit the shape pair (" + na + ", " + nb + "): " + namesOf(geomC, best) +
+                       (complete.empty() ? std::string("; list only one of them")
+                                         : "; each completes a contact chain for the materials present:" + list +
+                                               "\n  choose one by listing its functors in the "
+                                               "InteractionLoop's 'geometry' (and 'physics', 'laws')"));
         continue;
       }
-      auto [it, added] = geomIndex.try_emplace(m.functor, static_cast<int>(geomUsed_.size()));
-      if (added) geomUsed_.push_back({m.functor->typeName, infoOf(reg, *m.functor).produces});
-      const auto* f = static_cast<const GeomFunctor*>(m.functor);
-      // m.swap: the functor expects (b, a); a contact (a, b) must swap, (b, a) must not.
-      geom_[ua * static_cast<std::size_t>(nShapes_) + ub] = GeomSlot{f, m.swap, it->second};
-      geom_[ub * static_cast<std::size_t>(nShapes_) + ua] = GeomSlot{f, a == b ? false : !m.swap, it->second};
-      report_.push_back("Ig2  (" + na + ", " + nb + ") -> " + m.functor->typeName + (m.swap ? " [swapped]" : ""));
-      geomPairs.emplace_back(a, b);
+      Candidate& cand = geomC[static_cast<std::size_t>(best[0].index)];
+      const Component* functor = realise(Kind::GeomFunctor, cand, where.geom);
+      if (functor == nullptr) continue;
+      auto [it, added] = geomIndex.try_emplace(functor, static_cast<int>(geomUsed_.size()));
+      if (added) geomUsed_.push_back({functor->typeName, cand.info->produces});
+      const auto* f = static_cast<const GeomFunctor*>(functor);
+      const bool swap = best[0].swap;
+      // swap: the functor expects (b, a); a contact (a, b) must swap, (b, a) must not.
+      geom_[ua * static_cast<std::size_t>(nShapes_) + ub] = GeomSlot{f, swap, it->second};
+      geom_[ub * static_cast<std::size_t>(nShapes_) + ua] = GeomSlot{f, a == b ? false : !swap, it->second};
+      report_.push_back("Ig2  (" + na + ", " + nb + ") -> " + functor->typeName + (swap ? " [swapped]" : ""));
+      pairUses.push_back({a, b, it->second});
     }
   }
 
-  // Ip2 table over scene materials that can meet through some shape pair.
+  // Ip2 table over the material pairs that can meet, each with the geometry types it meets
+  // through; a physics functor counts if a law takes its physics with each of them.
   phys_.assign(static_cast<std::size_t>(nMaterials_ * nMaterials_), PhysSlot{});
-  std::map<const Component*, int> physIndex;
-  std::set<std::pair<int, int>> materialPairs;
-  for (auto [a, b] : geomPairs) {
-    for (int ma : materialsOfShape[static_cast<std::size_t>(a)]) {
-      for (int mb : materialsOfShape[static_cast<std::size_t>(b)])
-        materialPairs.insert({std::min(ma, mb), std::max(ma, mb)});
+  std::map<std::pair<int, int>, std::set<int>> geometriesOf;
+  for (const auto& u : pairUses) {
+    for (int ma : materialsOfShape[static_cast<std::size_t>(u.a)]) {
+      for (int mb : materialsOfShape[static_cast<std::size_t>(u.b)])
+        geometriesOf[{std::min(ma, mb), std::max(ma, mb)}].insert(u.geomIndex);
     }
   }
-  for (auto [ma, mb] : materialPairs) {
-    const auto& A = *scene.materials[static_cast<std::size_t>(ma)];
-    const auto& B = *scene.materials[static_cast<std::size_t>(mb)];
-    Match m = bestPair(reg, listed.phys, A.typeName, B.typeName);
-    const std::string pairName = "(" + A.typeName + " '" + A.label + "', " + B.typeName + " '" + B.label + "')";
-    if (m.functor == nullptr) {
-      auto names = reg.namesOfKind(Kind::PhysFunctor);
+  std::map<const Component*, int> physIndex;
+  std::set<std::pair<int, int>> combinations;  // (geometry index, physics index) that occur
+  for (const auto& [mp, geoms] : geometriesOf) {
+    const auto [ma, mb] = mp;
+    const std::string pairName = materialPairName(ma, mb);
+    const std::vector<Fit>& fits = physFits(ma, mb);
+    if (fits.empty()) {
       diag.error(where.phys, "no physics functor (Ip2) for the material pair " + pairName +
                                  (autoPhys ? "; registered Ip2 functors: " : " in the list given; registered: ") +
-                                 joinNames(names));
+                                 joinNames(reg.namesOfKind(Kind::PhysFunctor)));
       continue;
     }
-    if (m.ambiguous) {
-      diag.error(where.phys, "two physics functors fit the material pair " + pairName + ": " + m.functor->typeName +
-                                 " and " + m.other + "; list only one of them");
+    std::vector<Fit> complete;
+    for (const Fit& f : fits) {
+      const std::string& physType = physC[static_cast<std::size_t>(f.index)].info->produces;
+      int score = f.score;
+      bool ok = true;
+      for (int g : geoms) {
+        const LawPick& law = lawFor(geomUsed_[static_cast<std::size_t>(g)].producedType, physType);
+        if (law.nearest.empty()) ok = false;
+        score += law.score;
+      }
+      if (ok) complete.push_back({f.index, score, f.swap});
+    }
+    const std::vector<Fit> best = nearest(complete.empty() ? fits : complete);
+    if (best.size() > 1) {
+      diag.error(where.phys, "two physics functors fit the material pair " + pairName + ": " + namesOf(physC, best) +
+                                 "; list only one of them");
       continue;
     }
-    auto [it, added] = physIndex.try_emplace(m.functor, static_cast<int>(physUsed_.size()));
-    if (added) physUsed_.push_back({m.functor->typeName, infoOf(reg, *m.functor).produces});
-    const auto* f = static_cast<const PhysFunctor*>(m.functor);
-    phys_[static_cast<std::size_t>(ma * nMaterials_ + mb)] = PhysSlot{f, m.swap, it->second};
-    phys_[static_cast<std::size_t>(mb * nMaterials_ + ma)] = PhysSlot{f, ma == mb ? false : !m.swap, it->second};
-    report_.push_back("Ip2  " + pairName + " -> " + m.functor->typeName);
+    Candidate& cand = physC[static_cast<std::size_t>(best[0].index)];
+    const Component* functor = realise(Kind::PhysFunctor, cand, where.phys);
+    if (functor == nullptr) continue;
+    auto [it, added] = physIndex.try_emplace(functor, static_cast<int>(physUsed_.size()));
+    if (added) physUsed_.push_back({functor->typeName, cand.info->produces});
+    const auto* f = static_cast<const PhysFunctor*>(functor);
+    const bool swap = best[0].swap;
+    phys_[static_cast<std::size_t>(ma * nMaterials_ + mb)] = PhysSlot{f, swap, it->second};
+    phys_[static_cast<std::size_t>(mb * nMaterials_ + ma)] = PhysSlot{f, ma == mb ? false : !swap, it->second};
+    report_.push_back("Ip2  " + pairName + " -> " + functor->typeName);
+    for (int g : geoms) combinations.insert({g, it->second});
   }
 
-  // Law table over (geometry type, physics type) combinations in use.
+  // Law table over the (geometry, physics) combinations that occur.
   nPhys_ = static_cast<int>(physUsed_.size());
   law_.assign(geomUsed_.size() * physUsed_.size(), nullptr);
-  std::set<std::pair<std::string, std::string>> lawPairs;
-  for (const auto& g : geomUsed_) {
-    for (const auto& p : physUsed_) lawPairs.insert({g.producedType, p.producedType});
-  }
-  if (autoLaw) {
-    autoPick(Kind::LawFunctor, listed.law, where.law, [&](const TypeInfo& t) {
-      for (const auto& [g, p] : lawPairs) {
-        const auto lg = reg.lineage(g), lp = reg.lineage(p);
-        if (std::find(lg.begin(), lg.end(), t.dispatchTypes[0]) != lg.end() &&
-            std::find(lp.begin(), lp.end(), t.dispatchTypes[1]) != lp.end()) {
-          return true;
-        }
-      }
-      return false;
-    });
-  }
-  for (std::size_t gi = 0; gi < geomUsed_.size(); ++gi) {
-    for (std::size_t pi = 0; pi < physUsed_.size(); ++pi) {
-      const auto& g = geomUsed_[gi].producedType;
-      const auto& p = physUsed_[pi].producedType;
-      // Laws are not symmetric: (geometry, physics) only.
-      const auto lg = reg.lineage(g), lp = reg.lineage(p);
-      const Component* best = nullptr;
-      std::string other;
-      int bestScore = 1 << 30;
-      bool ambiguous = false;
-      for (const auto& c : listed.law) {
-        const auto& t = infoOf(reg, *c);
-        auto ig = std::find(lg.begin(), lg.end(), t.dispatchTypes[0]);
-        auto ip = std::find(lp.begin(), lp.end(), t.dispatchTypes[1]);
-        if (ig == lg.end() || ip == lp.end()) continue;
-        const int score = static_cast<int>((ig - lg.begin()) + (ip - lp.begin()));
-        if (score < bestScore) {
-          bestScore = score;
-          best = c.get();
-          ambiguous = false;
-        } else if (score == bestScore) {
-          ambiguous = true;
-          other = c->typeName;
-        }
-      }
-      if (best == nullptr) {
-        auto names = reg.namesOfKind(Kind::LawFunctor);
-        diag.error(where.law, "no contact law for geometry " + g + " (from " + geomUsed_[gi].functorName +
-                                  ") with physics " + p + " (from " + physUsed_[pi].functorName + ")" +
-                                  (autoLaw ? "; registered laws: " : " in the list given; registered: ") +
-                                  joinNames(names));
-        continue;
-      }
-      if (ambiguous) {
-        diag.error(where.law, "two laws fit (" + g + ", " + p + "): " + best->typeName + " and " + other +
-                                  "; list only one of them");
-        continue;
-      }
-      law_[gi * physUsed_.size() + pi] = static_cast<const LawFunctor*>(best);
-      const std::string line = "Law  (" + g + ", " + p + ") -> " + best->typeName;
-      if (std::find(report_.begin(), report_.end(), line) == report_.end()) report_.push_back(line);
+  for (const auto& [gi, pi] : combinations) {
+    const auto& g = geomUsed_[static_cast<std::size_t>(gi)];
+    const auto& p = physUsed_[static_cast<std::size_t>(pi)];
+    const LawPick& law = lawFor(g.producedType, p.producedType);
+    if (law.nearest.empty()) {
+      diag.error(where.law, "no contact law for geometry " + g.producedType + " (from " + g.functorName +
+                                ") with physics " + p.producedType + " (from " + p.functorName + ")" +
+                                (autoLaw ? "; registered laws: " : " in the list given; registered: ") +
+                                joinNames(reg.namesOfKind(Kind::LawFunctor)));
+      continue;
     }
+    if (law.nearest.size() > 1) {
+      std::vector<Fit> tied;
+      for (int i : law.nearest) tied.push_back({i, law.score, false});
+      diag.error(where.law, "two laws fit (" + g.producedType + ", " + p.producedType + "): " + namesOf(lawC, tied) +
+                                "; list only one of them");
+      continue;
+    }
+    const Component* functor = realise(Kind::LawFunctor, lawC[static_cast<std::size_t>(law.nearest[0])], where.law);
+    if (functor == nullptr) continue;
+    law_[static_cast<std::size_t>(gi) * physUsed_.size() + static_cast<std::size_t>(pi)] =
+        static_cast<const LawFunctor*>(functor);
+    const std::string line = "Law  (" + g.producedType + ", " + p.producedType + ") -> " + functor->typeName;
+    if (std::find(report_.begin(), report_.end(), line) == report_.end()) report_.push_back(line);
   }
+
+  // What must stay alive: the listed functors, or the picked ones in registry order.
+  auto keep = [](std::vector<std::shared_ptr<Component>>& list, const std::vector<Candidate>& cands) {
+    if (!list.empty()) return;
+    for (const auto& c : cands) {
+      if (c.built) list.push_back(c.built);
+    }
+  };
+  keep(listed.bound, boundC);
+  keep(listed.geom, geomC);
+  keep(listed.phys, physC);
+  keep(listed.law, lawC);
   functors_ = std::move(listed);
 }
 

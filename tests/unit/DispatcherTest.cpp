@@ -406,6 +406,89 @@ TEST_F(DispatchFixture, AutoPickedFunctorWithARequiredParameterIsAnInputError) {
   EXPECT_NE(load(), nullptr);
 }
 
+// A third-party plugin brings its own chain (geometry GeomH, physics PhysH for MatC, a law
+// for the two) with an Ig2 for the same shape pair. For a scene of MatA only one chain is
+// complete, so adding the plugin must not make the automatic choice ambiguous.
+TEST_F(DispatchFixture, OnlyCompleteChainsCompete) {
+  fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
+  fakes::addIp2(reg(), "Ip2_A_A", "MatA", "MatA");
+  fakes::addLaw(reg(), "Law_X_X", "GeomX", "PhysX");
+  reg().declareType("GeomH", {});
+  reg().declareType("PhysH", {});
+  fakes::addIg2(reg(), "Ig2_A_A_Hertz", "ShapeA", "ShapeA", "GeomH");
+  fakes::addIp2(reg(), "Ip2_C_C_Hertz", "MatC", "MatC", "PhysH");
+  fakes::addLaw(reg(), "Law_H_H", "GeomH", "PhysH");
+  bodies({{"ShapeA", "a"}, {"ShapeA", "a"}});
+  auto sim = load();
+  ASSERT_NE(sim, nullptr);
+  const Contact c = resolved(*sim, 0, 1);
+  ASSERT_NE(c.ig2, nullptr);
+  EXPECT_EQ(c.ig2->typeName, "Ig2_A_A");
+  EXPECT_EQ(c.law->typeName, "Law_X_X");
+  // Only the picked functors are built.
+  const auto& f = sim->dispatcher.functors();
+  ASSERT_EQ(f.geom.size(), 1u);
+  ASSERT_EQ(f.law.size(), 1u);
+
+  // The same registry with the plugin's material: its chain is the complete one.
+  doc["materials"] = json::parse(R"([{"type": "MatC", "label": "c"}])");
+  bodies({{"ShapeA", "c"}, {"ShapeA", "c"}});
+  sim = load();
+  ASSERT_NE(sim, nullptr);
+  const Contact h = resolved(*sim, 0, 1);
+  ASSERT_NE(h.ig2, nullptr);
+  EXPECT_EQ(h.ig2->typeName, "Ig2_A_A_Hertz");
+  EXPECT_EQ(h.ip2->typeName, "Ip2_C_C_Hertz");
+  EXPECT_EQ(h.law->typeName, "Law_H_H");
+}
+
+// A geometry type that stands in for GeomX completes the GeomX chain too, but through a
+// base: the chain whose law takes the geometry exactly is nearer and wins.
+TEST_F(DispatchFixture, TheNearerCompleteChainWins) {
+  reg().declareType("GeomXH", {"GeomX"});
+  fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
+  fakes::addIg2(reg(), "Ig2_A_A_H", "ShapeA", "ShapeA", "GeomXH");
+  fakes::addIp2(reg(), "Ip2_A_A", "MatA", "MatA");
+  fakes::addLaw(reg(), "Law_X_X", "GeomX", "PhysX");
+  bodies({{"ShapeA", "a"}, {"ShapeA", "a"}});
+  auto sim = load();
+  ASSERT_NE(sim, nullptr);
+  EXPECT_EQ(resolved(*sim, 0, 1).ig2->typeName, "Ig2_A_A");
+}
+
+TEST_F(DispatchFixture, TwoEquallyNearCompleteChainsAreListed) {
+  reg().declareType("GeomH", {});
+  fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
+  fakes::addIg2(reg(), "Ig2_A_A_H", "ShapeA", "ShapeA", "GeomH");
+  fakes::addIp2(reg(), "Ip2_A_A", "MatA", "MatA");
+  fakes::addLaw(reg(), "Law_X_X", "GeomX", "PhysX");
+  fakes::addLaw(reg(), "Law_H_X", "GeomH", "PhysX");
+  bodies({{"ShapeA", "a"}, {"ShapeA", "a"}});
+  EXPECT_TRUE(hasProblem(
+      problems(), "/engines",
+      {"two geometry functors fit the shape pair (ShapeA, ShapeA)", "Ig2_A_A -> GeomX + Ip2_A_A -> PhysX -> Law_X_X",
+       "Ig2_A_A_H -> GeomH + Ip2_A_A -> PhysX -> Law_H_X", "choose one by listing"}));
+  // Listing the geometry functor settles it.
+  interactionLoop(R"({"geometry": ["Ig2_A_A_H"]})");
+  auto sim = load();
+  ASSERT_NE(sim, nullptr);
+  EXPECT_EQ(resolved(*sim, 0, 1).law->typeName, "Law_H_X");
+}
+
+// Of two physics functors for a material pair, the one whose physics has a law for the
+// geometry in use counts.
+TEST_F(DispatchFixture, PhysicsWithoutALawDoesNotCompete) {
+  reg().declareType("PhysH", {});
+  fakes::addIg2(reg(), "Ig2_A_A", "ShapeA", "ShapeA");
+  fakes::addIp2(reg(), "Ip2_A_A", "MatA", "MatA");
+  fakes::addIp2(reg(), "Ip2_A_A_H", "MatA", "MatA", "PhysH");
+  fakes::addLaw(reg(), "Law_X_X", "GeomX", "PhysX");
+  bodies({{"ShapeA", "a"}, {"ShapeA", "a"}});
+  auto sim = load();
+  ASSERT_NE(sim, nullptr);
+  EXPECT_EQ(resolved(*sim, 0, 1).ip2->typeName, "Ip2_A_A");
+}
+
 TEST_F(DispatchFixture, NoBodiesNeedNoFunctors) {
   auto sim = load();
   ASSERT_NE(sim, nullptr);
