@@ -27,7 +27,8 @@ target_include_directories(sudodem_kernel_internal INTERFACE ${CMAKE_CURRENT_SOU
 target_link_libraries(sudodem_kernel_internal INTERFACE sudodem_core)
 
 # What sudodem-run samples (--dump-observables) and sudodem-compare compares.
-add_library(sudodem_observables STATIC app/ObservablesRecorder.cpp app/ObservableComparison.cpp)
+add_library(sudodem_observables STATIC app/ObservablesRecorder.cpp app/ObservableComparison.cpp
+  app/ObservableSample.cpp app/ObservableWriter.cpp app/ObservableReader.cpp)
 target_include_directories(sudodem_observables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app)
 target_link_libraries(sudodem_observables PUBLIC sudodem_kernel_internal PRIVATE sudodem_warnings)
 

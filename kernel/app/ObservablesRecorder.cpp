@@ -7,49 +7,27 @@ namespace sudodem {
 
 namespace {
 
-nlohmann::json vec(const Vector3r& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
+void append(std::vector<double>& out, const Vector3r& v) { out.insert(out.end(), {v[0], v[1], v[2]}); }
 
-}  // namespace
-
-ObservablesRecorder::ObservablesRecorder(long long period) : period_(period < 1 ? 1 : period) {
-  typeName = "ObservablesRecorder";
-}
-
-void ObservablesRecorder::run(Scene& scene) {
-  // scene.iter is the index of the step being executed: after it, iter + 1 steps are done.
-  const long long done = scene.iter + 1;
-  if (done % period_ != 0) return;
-  nlohmann::json s = sample(scene);
-  s["step"] = done;
-  s["time"] = scene.time + scene.dt;
-  samples_.push_back(std::move(s));
-  lastSampled_ = done;
-}
-
-void ObservablesRecorder::finish(Scene& scene) {
-  // The final state is always compared, whatever the period.
-  if (scene.iter == lastSampled_ || scene.iter == 0) return;
-  nlohmann::json s = sample(scene);
-  s["step"] = scene.iter;
-  s["time"] = scene.time;
-  samples_.push_back(std::move(s));
-  lastSampled_ = scene.iter;
-}
-
-nlohmann::json ObservablesRecorder::sample(const Scene& scene) {
+/// Fills `s` from the scene, reusing its buffers (a sample per step must not allocate).
+void fill(const Scene& scene, ObservableSample& s) {
   const BodyStore& b = scene.bodies;
   const std::size_t n = b.size();
-  nlohmann::json pos = nlohmann::json::array(), ori = nlohmann::json::array(), vel = nlohmann::json::array(),
-                 angVel = nlohmann::json::array(), force = nlohmann::json::array(), torque = nlohmann::json::array();
+  for (auto* v : {&s.pos, &s.vel, &s.angVel, &s.force, &s.torque}) {
+    v->clear();
+    v->reserve(3 * n);
+  }
+  s.ori.clear();
+  s.ori.reserve(4 * n);
   Real kinetic = 0, solidVolume = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    pos.push_back(vec(b.pos[i]));
+    append(s.pos, b.pos[i]);
     const Quaternionr& q = b.ori[i];
-    ori.push_back({q.w(), q.x(), q.y(), q.z()});
-    vel.push_back(vec(b.vel[i]));
-    angVel.push_back(vec(b.angVel[i]));
-    force.push_back(vec(b.force[i]));
-    torque.push_back(vec(b.torque[i]));
+    s.ori.insert(s.ori.end(), {q.w(), q.x(), q.y(), q.z()});
+    append(s.vel, b.vel[i]);
+    append(s.angVel, b.angVel[i]);
+    append(s.force, b.force[i]);
+    append(s.torque, b.torque[i]);
     // Rotational energy in the principal frame, where the inertia is diagonal.
     const Vector3r wLocal = q.conjugate() * b.angVel[i];
     kinetic += 0.5 * b.mass[i] * b.vel[i].squaredNorm() + 0.5 * wLocal.dot(b.inertia[i].cwiseProduct(wLocal));
@@ -74,30 +52,66 @@ nlohmann::json ObservablesRecorder::sample(const Scene& scene) {
     if (!b.isFixed(c.id2)) stress += (-f1) * (xc - b.pos[i2]).transpose();
   }
   if (solidVolume > 0) stress /= solidVolume;
-  nlohmann::json st = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) st.push_back(stress(r, k));
+    for (int k = 0; k < 3; ++k) s.stress[static_cast<std::size_t>(3 * r + k)] = stress(r, k);
   }
-  return {{"bodies", n},      {"pos", pos},       {"ori", ori},
-          {"vel", vel},       {"angVel", angVel}, {"force", force},
-          {"torque", torque}, {"contacts", real}, {"kineticEnergy", kinetic},
-          {"stress", st}};
+  s.contacts = static_cast<double>(real);
+  s.kineticEnergy = kinetic;
 }
 
-nlohmann::json ObservablesRecorder::document() const {
-  return {{"fields",
-           {{"pos", "body positions [m]"},
-            {"ori", "body orientations, quaternion w x y z (q and -q are the same rotation)"},
-            {"vel", "body velocities [m/s]"},
-            {"angVel", "body angular velocities [rad/s]"},
-            {"force", "contact force on each body, gravity excluded [N]"},
-            {"torque", "contact torque on each body [N m]"},
-            {"contacts", "number of real contacts"},
-            {"kineticEnergy", "translational plus rotational kinetic energy [J]"},
-            {"stress",
-             "sum over contacts of f (x) (x_contact - x_body) of free bodies / their solid volume, "
-             "row-major 3x3 [Pa]"}}},
-          {"samples", samples_}};
+}  // namespace
+
+ObservablesRecorder::ObservablesRecorder(long long period, Sink sink)
+    : period_(period < 1 ? 1 : period), sink_(std::move(sink)) {
+  typeName = "ObservablesRecorder";
+}
+
+void ObservablesRecorder::run(Scene& scene) {
+  // scene.iter is the index of the step being executed: after it, iter + 1 steps are done.
+  const long long done = scene.iter + 1;
+  if (done % period_ != 0) return;
+  fill(scene, scratch_);
+  scratch_.step = done;
+  scratch_.time = scene.time + scene.dt;
+  sink_(scratch_);
+  lastSampled_ = done;
+}
+
+void ObservablesRecorder::finish(Scene& scene) {
+  // The final state is always compared, whatever the period.
+  if (scene.iter == lastSampled_ || scene.iter == 0) return;
+  fill(scene, scratch_);
+  scratch_.step = scene.iter;
+  scratch_.time = scene.time;
+  sink_(scratch_);
+  lastSampled_ = scene.iter;
+}
+
+ObservableSample ObservablesRecorder::capture(const Scene& scene) {
+  ObservableSample s;
+  fill(scene, s);
+  return s;
+}
+
+nlohmann::json ObservablesRecorder::sample(const Scene& scene) {
+  nlohmann::json j = capture(scene).toJson();
+  j.erase("step");
+  j.erase("time");
+  return j;
+}
+
+nlohmann::json ObservablesRecorder::fieldDescriptions() {
+  return {{"pos", "body positions [m]"},
+          {"ori", "body orientations, quaternion w x y z (q and -q are the same rotation)"},
+          {"vel", "body velocities [m/s]"},
+          {"angVel", "body angular velocities [rad/s]"},
+          {"force", "contact force on each body, gravity excluded [N]"},
+          {"torque", "contact torque on each body [N m]"},
+          {"contacts", "number of real contacts"},
+          {"kineticEnergy", "translational plus rotational kinetic energy [J]"},
+          {"stress",
+           "sum over contacts of f (x) (x_contact - x_body) of free bodies / their solid volume, "
+           "row-major 3x3 [Pa]"}};
 }
 
 }  // namespace sudodem

@@ -4,18 +4,23 @@
 
 #include <fcntl.h>
 #include <pwd.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,6 +31,7 @@
 #include "sudodem/kernel/Diagnostics.hpp"
 
 #include "ObservableComparison.hpp"
+#include "ObservableReader.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -35,6 +41,9 @@ namespace {
 
 constexpr int kExitDifferent = 1;
 constexpr int kExitInput = 2;
+/// Sampling interval of --a/--b and of new references: a long run is compared at a few
+/// hundred points, not at every step (what --observe-every 1 does).
+constexpr long long kDefaultEvery = 100;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -61,35 +70,6 @@ fs::path defaultRunExecutable() {
   return "sudodem-run";
 }
 
-/// Runs sudodem-run in a child process, so that two builds of one plugin (same file name)
-/// never share an address space. Output goes to `log`; returns the exit status.
-int runChild(const fs::path& exe, const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> argv = {exe.string()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("cannot start " + exe.string());
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-      ::close(fd);
-    }
-    std::vector<char*> cargv;
-    for (auto& a : argv) cargv.push_back(a.data());
-    cargv.push_back(nullptr);
-    ::execv(cargv[0], cargv.data());
-    std::fprintf(stderr, "cannot run %s\n", cargv[0]);
-    ::_exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
 struct RunSpec {
   std::string name;  ///< "A", "B", "run"
   std::vector<std::string> pluginPaths;
@@ -99,44 +79,203 @@ struct Options {
   fs::path runExe;
   std::string scene;
   long long steps = -1;
-  long long every = 1;
+  long long every = kDefaultEvery;
   std::vector<std::string> sets;
   fs::path work;
+  bool keep = false;
 };
 
-/// Runs the scene once and returns its observables document; InputError (status 2) if
-/// sudodem-run refuses the input, runtime_error if it fails otherwise.
-json observe(const Options& o, const RunSpec& spec) {
-  const fs::path dir = o.work / spec.name;
-  fs::create_directories(dir);
-  const fs::path obs = dir / "observables.json", log = dir / "sudodem-run.log";
-  std::vector<std::string> args = {o.scene,
-                                   "-q",
-                                   "--threads",
-                                   "1",
-                                   "--out",
-                                   (dir / "out").string(),
-                                   "--dump-observables",
-                                   obs.string(),
-                                   "--observe-every",
-                                   std::to_string(o.every)};
-  for (const auto& p : spec.pluginPaths) args.insert(args.end(), {"--plugin-path", p});
-  if (o.steps >= 0) args.insert(args.end(), {"--iterations", std::to_string(o.steps)});
-  for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
-  const int rc = runChild(o.runExe, args, log);
-  const std::string text = slurp(log);
-  if (rc == kExitInput) {
-    // sudodem-run has already named the file, the JSON pointer and the nearest names.
-    std::fputs(text.c_str(), stderr);
-    const std::string which = spec.name == "run" ? "" : " of run " + spec.name;
-    throw InputError(o.scene, "", "sudodem-run refused the input" + which + " (messages above)");
+/// The last lines of a log, for a failure message that shows why without flooding.
+std::string tail(const std::string& text, std::size_t lines) {
+  std::size_t pos = text.size();
+  if (pos > 0 && text[pos - 1] == '\n') --pos;
+  for (std::size_t n = 0; n < lines; ++n) {
+    if (pos == 0) return text;
+    const std::size_t nl = text.rfind('\n', pos - 1);
+    if (nl == std::string::npos) return text;
+    pos = nl;
   }
-  if (rc != 0) {
-    std::fputs(text.c_str(), stderr);
-    throw std::runtime_error("the run " + spec.name + " (" + o.runExe.string() + ") failed with status " +
-                             std::to_string(rc));
+  return text.substr(pos + 1);
+}
+
+/// A sudodem-run in a child process, so that two builds of one plugin (same file name)
+/// never share an address space. It sends its observables sample by sample through a
+/// pipe; the parent reads them as they come and holds one sample per run. A Run that is
+/// destroyed before its child ended kills it: no comparison leaves a run behind.
+class Run {
+ public:
+  Run(const Options& o, RunSpec spec) : o_(o), spec_(std::move(spec)) {
+    const fs::path dir = o.work / spec_.name;
+    fs::create_directories(dir);
+    log_ = dir / "sudodem-run.log";
+    std::vector<std::string> args = {o.runExe.string(),
+                                     o.scene,
+                                     "-q",
+                                     "--threads",
+                                     "1",
+                                     "--out",
+                                     (dir / "out").string(),
+                                     "--observables-fd",
+                                     std::to_string(kChildFd),
+                                     "--observe-every",
+                                     std::to_string(o.every)};
+    // What --keep keeps: the whole observables document of each run, too.
+    if (o.keep) args.insert(args.end(), {"--dump-observables", (dir / "observables.json").string()});
+    for (const auto& p : spec_.pluginPaths) args.insert(args.end(), {"--plugin-path", p});
+    if (o.steps >= 0) args.insert(args.end(), {"--iterations", std::to_string(o.steps)});
+    for (const auto& s : o.sets) args.insert(args.end(), {"--set", s});
+    int fds[2];
+    // Close-on-exec: the other run's child must not hold this pipe open (it would never end).
+    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + strerror(errno));
+    std::fflush(nullptr);
+    pid_ = ::fork();
+    if (pid_ < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      throw std::runtime_error("cannot start " + o.runExe.string());
+    }
+    if (pid_ == 0) {
+      const int logFd = ::open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (logFd >= 0) {
+        ::dup2(logFd, STDOUT_FILENO);
+        ::dup2(logFd, STDERR_FILENO);
+        ::close(logFd);
+      }
+      if (fds[1] == kChildFd) {
+        ::fcntl(kChildFd, F_SETFD, 0);
+      } else {
+        ::dup2(fds[1], kChildFd);
+      }
+      std::vector<char*> cargv;
+      for (auto& a : args) cargv.push_back(a.data());
+      cargv.push_back(nullptr);
+      ::execv(cargv[0], cargv.data());
+      std::fprintf(stderr, "cannot run %s: %s\n", cargv[0], strerror(errno));
+      ::_exit(127);
+    }
+    ::close(fds[1]);
+    fd_ = fds[0];
+    reader_ = std::make_unique<ObservableReader>(fd_);
   }
-  return readJson(obs.string(), "the observables of run " + spec.name);
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
+
+  ~Run() {
+    if (fd_ >= 0) ::close(fd_);
+    if (pid_ > 0 && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+
+  const std::string& name() const { return spec_.name; }
+  const json& header() const { return header_; }
+  long long steps() const { return steps_; }
+  const ObservableSample& sample() const { return reader_->sample(); }
+
+  /// Reads up to the header; a run that stops before is reported.
+  void start() {
+    const auto r = reader_->next();
+    if (r != ObservableReader::Record::Header) stopped(r);
+    header_ = reader_->document();
+  }
+
+  /// Advances to the next sample; false after the last one (the run has ended well).
+  bool next() {
+    const auto r = reader_->next();
+    if (r == ObservableReader::Record::Sample) return true;
+    if (r != ObservableReader::Record::End) stopped(r);
+    steps_ = reader_->document().value("steps", -1LL);
+    const int rc = wait();
+    if (rc != 0) failed(rc, "ended with status " + std::to_string(rc) + " after sending all its samples");
+    return false;
+  }
+
+  /// Set when a failed run's log is kept for the user.
+  static inline bool keepWork = false;
+
+ private:
+  static constexpr int kChildFd = 3;
+
+  int wait() {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0) {
+      if (errno != EINTR) {
+        status = 0;
+        break;
+      }
+    }
+    reaped_ = true;
+    if (WIFEXITED(status)) return WEXITSTATUS(status);
+    signal_ = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    return 128 + signal_;
+  }
+
+  /// The stream ended before the run's end record: the child failed or died.
+  [[noreturn]] void stopped(ObservableReader::Record r) {
+    if (fd_ >= 0) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+    // A child that sends garbage is not waited for.
+    if (r == ObservableReader::Record::Broken) ::kill(pid_, SIGKILL);
+    const int rc = wait();
+    std::string why;
+    if (signal_ != 0) {
+      why = std::string("was killed by signal ") + std::to_string(signal_) + " (" + strsignal(signal_) + ")";
+    } else {
+      why = "exited with status " + std::to_string(rc);
+    }
+    if (r == ObservableReader::Record::Broken) why += "; its observables stream was broken: " + reader_->error();
+    failed(rc, why);
+  }
+
+  [[noreturn]] void failed(int rc, const std::string& why) {
+    const std::string text = slurp(log_);
+    const std::string which = spec_.name == "run" ? "the run" : "run " + spec_.name;
+    if (rc == kExitInput) {
+      // sudodem-run has already named the file, the JSON pointer and the nearest names.
+      std::fputs(text.c_str(), stderr);
+      throw InputError(o_.scene, "",
+                       "sudodem-run refused the input" +
+                           (spec_.name == "run" ? std::string() : " of run " + spec_.name) + " (messages above)");
+    }
+    keepWork = true;
+    std::fprintf(stderr, "--- last lines of %s ---\n%s--- end of %s ---\n", log_.c_str(), tail(text, 20).c_str(),
+                 log_.c_str());
+    throw std::runtime_error(which + " (" + o_.runExe.string() + ") " + why + "; its log: " + log_.string());
+  }
+
+  const Options& o_;
+  RunSpec spec_;
+  fs::path log_;
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  bool reaped_ = false;
+  int signal_ = 0;
+  std::unique_ptr<ObservableReader> reader_;
+  json header_;
+  long long steps_ = -1;
+};
+
+/// Walks two step-ordered sample sequences together: equal steps are compared, a step of
+/// one side only is a structural difference.
+template <class NextA, class NextB, class SampleA, class SampleB>
+void compareStreams(ObservableComparison& cmp, NextA nextA, SampleA sampleA, NextB nextB, SampleB sampleB) {
+  bool ha = nextA(), hb = nextB();
+  while (ha || hb) {
+    if (ha && hb && sampleA().step == sampleB().step) {
+      cmp.add(sampleA(), sampleB());
+      ha = nextA();
+      hb = nextB();
+    } else if (hb && (!ha || sampleB().step < sampleA().step)) {
+      cmp.onlyInTest(sampleB().step);
+      hb = nextB();
+    } else {
+      cmp.onlyInReference(sampleA().step);
+      ha = nextA();
+    }
+  }
 }
 
 /// One line per plugin (and the kernel): version, VCS id, start of the SHA-256.
@@ -206,7 +345,15 @@ void applyTolOverride(std::map<std::string, Tolerance>& t, const std::string& ar
     throw InputError("--tol", "", "'" + arg.substr(eq + 1) + "' in '" + arg + "' is not a number");
   }
   if (!(v >= 0)) throw InputError("--tol", "", "a tolerance must be >= 0, not " + arg.substr(eq + 1));
-  auto apply = [&](Tolerance& tol) { (which == "rtol" ? tol.rtol : tol.atol) = v; };
+  auto apply = [&](Tolerance& tol) {
+    if (which == "rtol") {
+      tol.rtol = v;
+    } else {
+      // An atol given is the atol, not added to the one scaled with the field.
+      tol.atol = v;
+      tol.atolScale = 0;
+    }
+  };
   if (field == "default") {
     for (auto& [k, tol] : t) {
       // rtol=X for every field, but a count stays exact.
@@ -286,8 +433,19 @@ std::string utcNow() {
   return buf;
 }
 
-int report(const ObservableComparison::Report& r, const std::string& what) {
+double peakMegabytes(int who) {
+  rusage u{};
+  ::getrusage(who, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kB on Linux
+}
+
+int report(const ObservableComparison::Report& r, const std::string& what, long long every) {
   std::fputs(ObservableComparison::format(r).c_str(), stdout);
+  // What the streaming costs, visible to the user (and checked by tests/compare).
+  std::printf(
+      "\n%zu samples compared (every %lld steps and the last); peak memory: sudodem-compare %.1f MB, "
+      "largest run %.1f MB\n",
+      r.samples, every, peakMegabytes(RUSAGE_SELF), peakMegabytes(RUSAGE_CHILDREN));
   if (r.pass()) {
     std::printf("\nsudodem-compare: %s: no difference beyond tolerance\n", what.c_str());
     return 0;
@@ -320,8 +478,10 @@ int main(int argc, char** argv) {
   updOpt->excludes(aOpt);
   app.add_option("--steps", o.steps, "run this many steps (default: the reference's, else the scene's)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--observe-every", o.every, "sample every this many steps (default 1; the last step always)")
-      ->check(CLI::PositiveNumber);
+  auto* everyOpt = app.add_option("--observe-every", o.every,
+                                  "compare every this many steps (default 100; the last step always; --reference: "
+                                  "the reference's; --update: the regenerated reference's, else 100)")
+                       ->check(CLI::PositiveNumber);
   app.add_option("--tol", tolArgs,
                  "tolerance override: FIELD.rtol=X, FIELD.atol=X, or rtol=X / atol=X for all fields (repeatable); "
                  "|a-b| <= atol + rtol |ref|")
@@ -355,7 +515,10 @@ int main(int argc, char** argv) {
 
   fs::path work;
   auto cleanup = [&] {
-    if (keep.empty() && !work.empty()) {
+    if (Run::keepWork && keep.empty() && !work.empty()) {
+      std::fprintf(stderr, "sudodem-compare: kept the runs' outputs and logs in %s\n", work.c_str());
+    }
+    if (keep.empty() && !work.empty() && !Run::keepWork) {
       std::error_code ec;
       fs::remove_all(work, ec);
     }
@@ -370,7 +533,7 @@ int main(int argc, char** argv) {
     }
     {
       // Bad overrides are reported before any run.
-      auto probe = ObservableComparison::defaultTolerances(json::object());
+      auto probe = ObservableComparison::defaultTolerances();
       for (const auto& t : tolArgs) applyTolOverride(probe, t);
     }
     o.runExe = runExe.empty() ? defaultRunExecutable() : fs::path(runExe);
@@ -392,17 +555,24 @@ int main(int argc, char** argv) {
       fs::create_directories(work);
     }
     o.work = work;
+    o.keep = !keep.empty();
 
     int rc = 0;
     if (aOpt->count() > 0) {
-      const json a = observe(o, {"A", {dirA}});
-      const json b = observe(o, {"B", {dirB}});
-      std::printf("scene %s, %lld steps\n\n", o.scene.c_str(), a.value("steps", -1LL));
-      printManifests("A: " + dirA, a["provenance"], "B: " + dirB, b["provenance"]);
-      auto tol = ObservableComparison::defaultTolerances(a, rtol, atolScale);
+      // Both runs advance together: the parent holds one sample of each.
+      Run a(o, {"A", {dirA}}), b(o, {"B", {dirB}});
+      a.start();
+      b.start();
+      auto tol = ObservableComparison::defaultTolerances(rtol, atolScale);
       for (const auto& t : tolArgs) applyTolOverride(tol, t);
-      const ObservableComparison cmp(tol);
-      rc = report(cmp.compare(a, b), "A vs B (A is the reference)");
+      ObservableComparison cmp(tol);
+      compareStreams(
+          cmp, [&] { return a.next(); }, [&]() -> const ObservableSample& { return a.sample(); },
+          [&] { return b.next(); }, [&]() -> const ObservableSample& { return b.sample(); });
+      std::printf("scene %s, %lld steps\n\n", o.scene.c_str(), a.steps());
+      printManifests("A: " + dirA, a.header().value("provenance", json::object()), "B: " + dirB,
+                     b.header().value("provenance", json::object()));
+      rc = report(cmp.report(), "A vs B (A is the reference)", o.every);
     } else if (updOpt->count() > 0) {
       json old;
       std::error_code ec;
@@ -413,14 +583,30 @@ int main(int argc, char** argv) {
           old = json();
         }
       }
-      const json run = observe(o, {"run", pluginPaths});
-      auto tol = ObservableComparison::defaultTolerances(run, rtol, atolScale);
+      // A regenerated reference keeps its sampling, as it keeps hand-edited tolerances.
+      if (everyOpt->count() == 0 && old.is_object() && old.contains("observeEvery") &&
+          old["observeEvery"].is_number_integer() && old["observeEvery"].get<long long>() > 0) {
+        o.every = old["observeEvery"].get<long long>();
+      }
+      auto tol = ObservableComparison::defaultTolerances(rtol, atolScale);
       // Tolerances edited by hand in an existing reference survive its regeneration.
       if (old.is_object() && old.contains("tolerances") && old["tolerances"].is_object()) {
         for (const auto& [k, v] : readTolerances(old, update)) tol[k] = v;
       }
       for (const auto& t : tolArgs) applyTolOverride(tol, t);
-      json prov = run["provenance"];
+      // A reference holds every sample of its run (regression scenes are short); only the
+      // scales of the tolerances are summarised on the way.
+      Run run(o, {"run", pluginPaths});
+      run.start();
+      ObservableComparison scales(tol);
+      json samples = json::array();
+      while (run.next()) {
+        scales.addScale(run.sample());
+        samples.push_back(run.sample().toJson());
+      }
+      for (const auto& [k, v] : scales.report().tolerances) tol[k] = v;
+      const json& header = run.header();
+      json prov = header.value("provenance", json::object());
       // Plugins by file name: the reference is committed, the build directory is not.
       if (prov.contains("plugins") && prov["plugins"].is_array()) {
         for (auto& pl : prov["plugins"]) {
@@ -428,48 +614,76 @@ int main(int argc, char** argv) {
             pl["file"] = std::filesystem::path(pl["file"].get<std::string>()).filename().string();
         }
       }
-      json ref = {{"sudodem-reference", 1},
-                  {"label",
-                   "REGRESSION REFERENCE: the recorded output of an earlier run of this code, not ground truth. It "
-                   "detects changes; whether a change is right is for the physics tests and the reviewer to say. "
-                   "Regenerate on purpose with: sudodem-compare --update <this file> --scene <scene>"},
-                  {"generated",
-                   {{"user", userName()},
-                    {"host", prov.value("host", "")},
-                    {"date", utcNow()},
-                    {"command", command},
-                    {"kernel", prov.value("kernel", json::object())},
-                    {"plugins", prov.value("plugins", json::array())},
-                    {"dispatch", prov.value("dispatch", json::array())}}},
-                  {"scene", o.scene},
-                  {"steps", o.steps >= 0 ? json(o.steps) : json(nullptr)},
-                  {"observeEvery", o.every},
-                  {"components", run.value("components", json::array())},
-                  {"tolerances", ObservableComparison::toJson(tol)},
-                  {"observables", {{"fields", run["fields"]}, {"samples", run["samples"]}}}};
+      const std::size_t count = samples.size();
+      json ref = {
+          {"sudodem-reference", 1},
+          {"label",
+           "REGRESSION REFERENCE: the recorded output of an earlier run of this code, not ground truth. It "
+           "detects changes; whether a change is right is for the physics tests and the reviewer to say. "
+           "Regenerate on purpose with: sudodem-compare --update <this file> --scene <scene>"},
+          {"generated",
+           {{"user", userName()},
+            {"host", prov.value("host", "")},
+            {"date", utcNow()},
+            {"command", command},
+            {"kernel", prov.value("kernel", json::object())},
+            {"plugins", prov.value("plugins", json::array())},
+            {"dispatch", prov.value("dispatch", json::array())}}},
+          {"scene", o.scene},
+          {"steps", o.steps >= 0 ? json(o.steps) : json(nullptr)},
+          {"observeEvery", o.every},
+          {"components", header.value("components", json::array())},
+          {"tolerances", ObservableComparison::toJson(tol)},
+          {"observables", {{"fields", header.value("fields", json::object())}, {"samples", std::move(samples)}}}};
       writeFileAtomically(update, ref.dump(1) + "\n");
       std::printf("sudodem-compare: wrote the regression reference %s (%zu samples, %lld steps of %s)\n",
-                  update.c_str(), run["samples"].size(), run.value("steps", -1LL), o.scene.c_str());
+                  update.c_str(), count, run.steps(), o.scene.c_str());
     } else {
+      // A reference is small (it holds every sample of a short run): read whole, converted
+      // one sample at a time as the run's arrive.
       const json ref = readJson(reference, "the reference");
       checkReference(ref, reference);
-      auto tol = ObservableComparison::defaultTolerances(ref["observables"], 1e-9, 1e-9);
+      auto tol = ObservableComparison::defaultTolerances(1e-9, 1e-9);
       for (const auto& [k, v] : readTolerances(ref, reference)) tol[k] = v;
       for (const auto& t : tolArgs) applyTolOverride(tol, t);
       if (o.steps < 0 && ref.contains("steps") && ref["steps"].is_number_integer()) {
         o.steps = ref["steps"].get<long long>();
       }
-      if (ref.contains("observeEvery") && ref["observeEvery"].is_number_integer()) {
+      if (ref.contains("observeEvery") && ref["observeEvery"].is_number_integer() &&
+          ref["observeEvery"].get<long long>() > 0) {
         o.every = ref["observeEvery"].get<long long>();
       }
-      const json run = observe(o, {"run", pluginPaths});
+      const json& refSamples = ref["observables"]["samples"];
+      // Validated before the run: a malformed reference is bad input, named with its pointer.
+      std::vector<std::pair<long long, std::size_t>> order;
+      for (std::size_t i = 0; i < refSamples.size(); ++i) {
+        const auto s =
+            ObservableSample::fromJson(refSamples[i], reference, "/observables/samples/" + std::to_string(i));
+        order.emplace_back(s.step, i);
+      }
+      std::stable_sort(order.begin(), order.end());
+      Run run(o, {"run", pluginPaths});
+      run.start();
+      ObservableComparison cmp(tol);
+      std::size_t at = 0;
+      ObservableSample refSample;
+      compareStreams(
+          cmp,
+          [&] {
+            if (at >= order.size()) return false;
+            const std::size_t i = order[at++].second;
+            refSample =
+                ObservableSample::fromJson(refSamples[i], reference, "/observables/samples/" + std::to_string(i));
+            return true;
+          },
+          [&]() -> const ObservableSample& { return refSample; }, [&] { return run.next(); },
+          [&]() -> const ObservableSample& { return run.sample(); });
       const json& gen = ref.contains("generated") ? ref["generated"] : json::object();
-      std::printf("scene %s, %lld steps; reference %s made by %s on %s, %s\n\n", o.scene.c_str(),
-                  run.value("steps", -1LL), reference.c_str(), gen.value("user", "?").c_str(),
-                  gen.value("host", "?").c_str(), gen.value("date", "?").c_str());
-      printManifests("reference", gen, "this run", run["provenance"]);
-      const ObservableComparison cmp(tol);
-      rc = report(cmp.compare(ref["observables"], run), "run vs reference");
+      std::printf("scene %s, %lld steps; reference %s made by %s on %s, %s\n\n", o.scene.c_str(), run.steps(),
+                  reference.c_str(), gen.value("user", "?").c_str(), gen.value("host", "?").c_str(),
+                  gen.value("date", "?").c_str());
+      printManifests("reference", gen, "this run", run.header().value("provenance", json::object()));
+      rc = report(cmp.report(), "run vs reference", o.every);
     }
     cleanup();
     return rc;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // sudodem-run: load plugins, read a scene, run it.
 
+#include <fcntl.h>
 #include <omp.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -24,6 +25,7 @@
 #include "sudodem/kernel/SceneLoader.hpp"
 
 #include "ComponentDocs.hpp"
+#include "ObservableWriter.hpp"
 #include "ObservablesRecorder.hpp"
 
 namespace fs = std::filesystem;
@@ -112,9 +114,8 @@ void collectTypes(const json& v, std::set<std::string>& out) {
   }
 }
 
-json observablesDocument(const Kernel& kernel, const Simulation& sim, const ObservablesRecorder& rec,
-                         const std::string& sceneArg, long long steps) {
-  json doc = rec.document();
+/// What a stream of observables starts with: the run's provenance and the components it used.
+json observablesHeader(const Kernel& kernel, const Simulation& sim, const std::string& sceneArg) {
   json prov = kernel.provenance(sim);
   prov.erase("scene");
   std::set<std::string> names;
@@ -127,14 +128,7 @@ json observablesDocument(const Kernel& kernel, const Simulation& sim, const Obse
   for (const auto& n : names) {
     if (kernel.registry().find(n) != nullptr) components.push_back(n);
   }
-  json out = {{"sudodem-observables", 1},
-              {"scene", sceneArg},
-              {"steps", steps},
-              {"provenance", prov},
-              {"components", components}};
-  out["fields"] = doc["fields"];
-  out["samples"] = doc["samples"];
-  return out;
+  return {{"scene", sceneArg}, {"provenance", prov}, {"components", components}};
 }
 
 void printTiming(const Simulation& sim, double wall) {
@@ -161,6 +155,7 @@ int main(int argc, char** argv) {
   std::string sceneArg, outDir, dumpFile, describe, resumeArg, finalCheckpoint, observablesFile;
   std::string docsDir, docsCheckDir;
   long long observeEvery = 1;
+  int observablesFd = -1;
   std::string listKind;
   int threads = 1;
   long long iterations = -1;
@@ -203,7 +198,12 @@ int main(int argc, char** argv) {
   app.add_option("--dump-observables", observablesFile,
                  "write per-body state and forces, contact count, kinetic energy and contact stress as JSON "
                  "(what sudodem-compare compares)");
-  app.add_option("--observe-every", observeEvery, "with --dump-observables: sample every this many steps (default 1)")
+  app.add_option("--observables-fd", observablesFd,
+                 "write the observables as binary records to this open file descriptor, sample by sample (how "
+                 "sudodem-compare reads a run)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--observe-every", observeEvery,
+                 "with --dump-observables / --observables-fd: sample every this many steps (default 1)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--timing", timing, "report the time spent in each engine");
   app.add_flag("-v,--verbose", verbose, "more log output (repeat for debug)");
@@ -388,11 +388,20 @@ int main(int argc, char** argv) {
       }
     }
     sim->scene.outputDir = out;
-    std::shared_ptr<ObservablesRecorder> observer;
-    if (!observablesFile.empty()) {
+    // Each sample goes out as it is taken: a long run is never held in memory.
+    std::vector<std::unique_ptr<ObservableWriter>> observed;
+    if (observablesFd >= 0) {
+      if (::fcntl(observablesFd, F_GETFD) < 0) {
+        throw InputError("--observables-fd", "", std::to_string(observablesFd) + " is not an open file descriptor");
+      }
+      observed.push_back(std::make_unique<ObservableWriter>(observablesFd));
+    }
+    if (!observablesFile.empty()) observed.push_back(std::make_unique<ObservableWriter>(fs::path(observablesFile)));
+    if (!observed.empty()) {
       // Last in the list: it sees the state after every engine of the step ran.
-      observer = std::make_shared<ObservablesRecorder>(observeEvery);
-      sim->scene.engines.push_back(observer);
+      sim->scene.engines.push_back(std::make_shared<ObservablesRecorder>(observeEvery, [&](const ObservableSample& s) {
+        for (auto& w : observed) w->sample(s);
+      }));
     }
     try {
       sim->setup();
@@ -403,6 +412,10 @@ int main(int argc, char** argv) {
     const std::string provName =
         resuming ? "provenance-resumed-" + std::to_string(sim->scene.iter) + ".json" : std::string("provenance.json");
     writeFileAtomically(out / provName, kernel.provenance(*sim).dump(2) + "\n");
+    if (!observed.empty()) {
+      const json header = observablesHeader(kernel, *sim, sceneArg);
+      for (auto& w : observed) w->header(header);
+    }
 
     const bool tty = !quiet && ::isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
@@ -427,10 +440,7 @@ int main(int argc, char** argv) {
     if (!finalCheckpoint.empty()) CheckpointFile::write(finalCheckpoint, *sim);
     sim->finish();
     if (!dumpFile.empty()) writeFileAtomically(dumpFile, dumpFinal(sim->scene));
-    if (observer) {
-      writeFileAtomically(observablesFile,
-                          observablesDocument(kernel, *sim, *observer, sceneArg, steps).dump(1) + "\n");
-    }
+    for (auto& w : observed) w->end(steps);
     const auto particles = sim->movableBodies();
     if (!quiet) {
       std::printf("%s: %lld steps, %zu particles, %.3f s, %s particle-steps/s (%d thread%s)\n", sceneArg.c_str(), steps,

@@ -56,8 +56,22 @@ add_test(NAME compare_bad_tolerance_field
   COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=2 -DEXPECT_OUT=did\ you\ mean\ 'force'
     -DARGS=--a\;${_dirs}/same\;--b\;${_dirs}/same\;--scene\;${_scene}\;--tol\;forse.rtol=1
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
+# Streaming: 343 spheres x 3000 steps compared at every step. Holding the samples would take
+# 3000 x 343 x 19 doubles = 156 MB (and several times that as JSON); the parent holds one
+# sample of each run, so its peak memory stays far below MAX_MB.
+add_test(NAME compare_memory_bounded
+  COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=0 -DEXPECT_OUT=3000\ samples\ compared -DMAX_MB=40
+    -DARGS=--a\;${_dirs}/same\;--b\;${_dirs}/same\;--scene\;${PROJECT_SOURCE_DIR}/scenes/bench/spheres-grid-10.json\;--set\;/variables/N=7\;--set\;/bodies/5/counts=[7,7,7]\;--steps\;3000\;--observe-every\;1
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
+# A run that dies: exit 1 naming it, the signal and its log, without waiting for the other.
+add_test(NAME compare_run_dies
+  COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=1
+    -DEXPECT_OUT=run\ A\ [^\n]*killed\ by\ signal\ 9[^\n]*its\ log:\ [^\n]*sudodem-run.log
+    -DARGS=--a\;${_dirs}/stiffer\;--b\;${_dirs}/same\;--scene\;${_scene}\;--run\;${CMAKE_CURRENT_SOURCE_DIR}/dying-run.sh\;--keep\;${CMAKE_CURRENT_BINARY_DIR}/run-dies
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
+set_tests_properties(compare_run_dies PROPERTIES ENVIRONMENT SUDODEM_TEST_REAL_RUN=$<TARGET_FILE:sudodem-run>)
 set_tests_properties(compare_same_plugins compare_stiffness_one_percent compare_stiffness_loose_force_tolerance
-  compare_reference_round_trip compare_bad_input compare_bad_tolerance_field
+  compare_reference_round_trip compare_bad_input compare_bad_tolerance_field compare_memory_bounded compare_run_dies
   PROPERTIES LABELS compare TIMEOUT 120)
 
 add_executable(observable_comparison_tests ObservableComparisonTest.cpp)

@@ -1,5 +1,6 @@
 # cmake -DCOMPARE=<sudodem-compare> -DEXPECT_RC=<status> -DEXPECT_OUT=<regex> -DARGS=<a;b;...> -P check_compare.cmake
 # cmake -DCOMPARE=<sudodem-compare> -DROUND_TRIP=ON -DWORK=<dir> -DSCENE=<scene> -P check_compare.cmake
+# With -DMAX_MB=<n>, also that the peak memory sudodem-compare reports for itself is below n MB.
 #
 # Runs sudodem-compare and checks its exit status and that its output matches a regex; the
 # round trip writes a reference with --update, compares a run with it (status 0), then a
@@ -15,6 +16,15 @@ function(run_compare expect_rc expect_out)
   endif()
   if(NOT "${out}${err}" MATCHES "${expect_out}")
     message(FATAL_ERROR "the output does not match '${expect_out}'")
+  endif()
+  if(DEFINED MAX_MB)
+    if(NOT "${out}" MATCHES "peak memory: sudodem-compare ([0-9.]+) MB")
+      message(FATAL_ERROR "sudodem-compare did not report its peak memory")
+    endif()
+    set(mb ${CMAKE_MATCH_1})
+    if(mb GREATER_EQUAL MAX_MB)
+      message(FATAL_ERROR "sudodem-compare used ${mb} MB, the limit is ${MAX_MB} MB")
+    endif()
   endif()
 endfunction()
 
