@@ -117,7 +117,7 @@ void ObservableSample::encode(std::string& out) const {
   for (const auto& f : kPerBody) put(out, static_cast<std::uint64_t>((this->*f.values).size()));
   for (const auto& f : kPerBody) {
     const auto& v = this->*f.values;
-    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+    if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
   }
 }
 
@@ -137,7 +137,8 @@ bool ObservableSample::decode(const char* p, std::size_t size) {
     if (sizes[i] > static_cast<std::uint64_t>(end - p) / sizeof(double)) return false;
     auto& v = this->*kPerBody[i].values;
     v.resize(sizes[i]);
-    std::memcpy(v.data(), p, sizes[i] * sizeof(double));
+    // memcpy must not see the null data() of an empty vector.
+    if (sizes[i] > 0) std::memcpy(v.data(), p, sizes[i] * sizeof(double));
     p += sizes[i] * sizeof(double);
   }
   return p == end;

@@ -189,6 +189,14 @@ TEST(ObservableComparison, SampleSurvivesJsonAndBinaryRoundTrips) {
   ASSERT_TRUE(back.decode(bytes.data(), bytes.size()));
   EXPECT_EQ(back.toJson(), s.toJson());
   EXPECT_FALSE(back.decode(bytes.data(), bytes.size() - 1));
+  // A scene without bodies has empty per-body arrays.
+  ObservableSample empty;
+  empty.step = 3;
+  bytes.clear();
+  empty.encode(bytes);
+  ASSERT_TRUE(back.decode(bytes.data(), bytes.size()));
+  EXPECT_EQ(back.step, 3);
+  EXPECT_EQ(back.bodies(), 0u);
 }
 
 TEST(ObservableComparison, MalformedSampleNamesItsPointer) {
