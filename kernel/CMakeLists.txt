@@ -1,8 +1,8 @@
 add_library(sudodem_core SHARED
   src/Abi.cpp src/ActionRunner.cpp src/AtomicFile.cpp src/CheckpointAction.cpp src/CheckpointFile.cpp
   src/DeleteOutsideWalls.cpp src/SetFriction.cpp src/ZeroVelocities.cpp src/ComponentFactory.cpp src/Diagnostics.cpp src/Dispatcher.cpp
-  src/Expression.cpp src/InteractionLoop.cpp src/JsonSchemaExport.cpp src/Kernel.cpp src/Log.cpp
-  src/OutputFile.cpp src/PluginLoader.cpp src/Registry.cpp src/SceneLoader.cpp src/SceneSchema.cpp
+  src/Expression.cpp src/InteractionLoop.cpp src/JsonReader.cpp src/JsonSchemaExport.cpp src/Kernel.cpp src/Log.cpp
+  src/OutputFile.cpp src/PluginLoader.cpp src/Registry.cpp src/SceneEstimate.cpp src/SceneLoader.cpp src/SceneSchema.cpp
   src/VariableResolver.cpp src/BodyBuilder.cpp src/StageParser.cpp src/Sha256.cpp src/Simulation.cpp)
 add_library(SudoDEM::core ALIAS sudodem_core)
 # The soname follows the plugin ABI major (read from sdk/include/sudodem/Abi.hpp); installed

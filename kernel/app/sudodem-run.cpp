@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -18,9 +19,12 @@
 #include "sudodem/Engine.hpp"
 #include "sudodem/kernel/AtomicFile.hpp"
 #include "sudodem/kernel/CheckpointFile.hpp"
+#include "sudodem/kernel/ComponentFactory.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
+#include "sudodem/kernel/JsonReader.hpp"
 #include "sudodem/kernel/JsonSchemaExport.hpp"
 #include "sudodem/kernel/Kernel.hpp"
+#include "sudodem/kernel/SceneEstimate.hpp"
 #include "sudodem/kernel/SceneLoader.hpp"
 
 #include "ComponentDocs.hpp"
@@ -55,7 +59,9 @@ std::string dumpFinal(const Scene& s) {
   return out;
 }
 
-/// Applies --set /json/pointer=value to the document (value is JSON, else a string).
+/// Applies --set /json/pointer=value to the document (value is JSON, else a string). The
+/// pointer names an existing value, a new key of an existing object, or "-" after an array
+/// (RFC 6901's "past the end") to append: arrays are never padded with nulls.
 void applySet(json& doc, const std::string& arg, const std::string& file) {
   const auto eq = arg.find('=');
   if (eq == std::string::npos || arg.empty() || arg[0] != '/') {
@@ -66,20 +72,58 @@ void applySet(json& doc, const std::string& arg, const std::string& file) {
   const std::string ptr = arg.substr(0, eq), text = arg.substr(eq + 1);
   json value;
   try {
-    value = json::parse(text);
-  } catch (const json::parse_error&) {
-    value = text;
+    if (auto parsed = JsonReader::parseIfJson(text, "--set " + ptr))
+      value = std::move(*parsed);
+    else
+      value = text;
+  } catch (const InputError& e) {
+    throw InputError(file, ptr, "--set value: " + e.problems().front().message);
   }
+  json::json_pointer jp;
   try {
-    const json::json_pointer jp(ptr);
-    // Only existing values, or new keys of existing objects: never pad arrays with nulls.
-    if (!doc.contains(jp) && !(doc.contains(jp.parent_pointer()) && doc[jp.parent_pointer()].is_object())) {
-      throw InputError(file, ptr, "--set: nothing to set at this pointer (its parent is not an existing object)");
-    }
-    doc[jp] = value;
+    jp = json::json_pointer(ptr);
   } catch (const json::exception& e) {
-    throw InputError(file, ptr, std::string("--set cannot write here: ") + e.what());
+    // Without nlohmann's "[json.exception.parse_error.108] parse error: " prefix.
+    std::string why = e.what();
+    if (const auto k = why.find(": "); k != std::string::npos) why = why.substr(k + 2);
+    throw InputError(file, "", "--set: '" + ptr + "' is not a JSON pointer (" + why + ")");
   }
+  const json::json_pointer parentPtr = jp.parent_pointer();
+  const std::string last = jp.back();
+  const std::string parentText = parentPtr.to_string();
+  const std::string parentName = parentText.empty() ? std::string("the document") : "'" + parentText + "'";
+  if (!doc.contains(parentPtr)) {
+    throw InputError(file, ptr,
+                     "--set: nothing to set at this pointer: the scene has no " + parentName + " to hold it");
+  }
+  json& parent = doc.at(parentPtr);
+  if (parent.is_object()) {
+    parent[last] = std::move(value);
+    return;
+  }
+  if (!parent.is_array()) {
+    throw InputError(file, ptr,
+                     "--set: " + parentName + " is " + jsonTypeName(parent) + ", which has no members to set");
+  }
+  if (last == "-") {
+    parent.push_back(std::move(value));
+    return;
+  }
+  const bool digits =
+      !last.empty() && std::all_of(last.begin(), last.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits || (last.size() > 1 && last[0] == '0')) {
+    throw InputError(file, ptr,
+                     "--set: '" + last + "' is not an index of the array " + parentName + " (0, 1, ...; '-' appends)");
+  }
+  std::size_t index = 0;
+  const auto [end, ec] = std::from_chars(last.data(), last.data() + last.size(), index);
+  if (ec != std::errc() || end != last.data() + last.size() || index >= parent.size()) {
+    throw InputError(file, ptr,
+                     "--set: index " + last + " is past the end of " + parentName + ", which has " +
+                         std::to_string(parent.size()) + (parent.size() == 1 ? " element" : " elements") + "; use " +
+                         parentText + "/- to append (arrays are never padded)");
+  }
+  parent[index] = std::move(value);
 }
 
 /// The problems of `e` as problems of the file the user named (a resumed run's setup knows
@@ -159,7 +203,7 @@ int main(int argc, char** argv) {
                                         ", plugin ABI " + std::to_string(kernelAbiMajor()) + "." +
                                         std::to_string(kernelAbiMinor()) + ")");
   std::string sceneArg, outDir, dumpFile, describe, resumeArg, finalCheckpoint, observablesFile;
-  std::string docsDir, docsCheckDir;
+  std::string docsDir, docsCheckDir, maxMemoryArg;
   long long observeEvery = 1;
   std::string listKind;
   int threads = 1;
@@ -181,6 +225,9 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
+  app.add_option("--max-memory", maxMemoryArg,
+                 "refuse (exit 2) a scene whose bodies and contacts are estimated to need more memory than SIZE "
+                 "(4G, 512M, 100000 bytes, or 'unlimited'; default: the available memory, MemAvailable)");
   app.add_flag("--check", check, "validate the scene (and its dispatch tables) without running it");
   auto* listOpt =
       app.add_option("--list", listKind, "list registered components (optionally of one kind)")->expected(0, 1);
@@ -337,7 +384,23 @@ int main(int argc, char** argv) {
       return kExitInput;
     }
 
+    // Too large a scene is refused before it is built: its bodies from the generators'
+    // plans, then, once the bodies exist, the contacts their bounds make.
+    SceneEstimate::Limit limit;
+    if (!maxMemoryArg.empty()) {
+      const auto bytes = SceneEstimate::parseSize(maxMemoryArg);
+      if (!bytes) {
+        throw InputError("--max-memory", "",
+                         "expects a size such as 4G, 512M, 100000 (bytes) or 'unlimited', not '" + maxMemoryArg + "'");
+      }
+      limit = {*bytes, "--max-memory " + maxMemoryArg};
+    } else if (const auto avail = SceneEstimate::availableMemory()) {
+      limit = {*avail, "the available memory (" + SceneEstimate::formatBytes(static_cast<double>(*avail)) +
+                           ", MemAvailable; --max-memory sets the limit)"};
+    }
+    if (!resuming) SceneEstimate::checkBodies(doc, kernel.registry(), sceneArg, limit);
     auto sim = resuming ? kernel.resume(ckpt, sceneArg) : kernel.loadScene(doc, sceneArg);
+    SceneEstimate::checkPairs(*sim, sceneArg, limit);
     sim->scene.threads = threads;
     sim->timing = timing;
     omp_set_dynamic(0);

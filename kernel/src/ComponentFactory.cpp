@@ -109,6 +109,10 @@ std::optional<std::vector<double>> ComponentFactory::numbers(const json& v, cons
 const TypeInfo* ComponentFactory::lookup(Kind kind, const std::string& name, const std::string& ptr) {
   const TypeInfo* t = registry_.find(name);
   if (t == nullptr) {
+    if (const std::string* why = SceneSchema::reservedType(name)) {
+      diag_.error(ptr, "'" + name + "': " + *why);
+      return nullptr;
+    }
     const std::string k = kindName(kind);
     diag_.error(ptr, unknownNameMessage("unknown " + k + " type", name, "", registry_.namesOfKind(kind), "registered",
                                         "(no " + k + " types are registered: is the plugin path right?)"));
@@ -264,7 +268,14 @@ std::optional<Params> ComponentFactory::checkObject(const Schema& schema, const 
     const std::string& key = it.key();
     if ((scene == nullptr && key == "type") || extraKeys.count(key)) continue;
     if (schema.find(key) == nullptr) {
-      diag_.error(ptr + "/" + pointerEscape(key), unknownNameMessage(wording.unknown, key, wording.context, valid));
+      // A key kept for a feature still to come says so instead of "unknown".
+      const std::string* why = nullptr;
+      if (scene != nullptr) {
+        if (auto r = scene->reserved.find(key); r != scene->reserved.end()) why = &r->second;
+      }
+      diag_.error(
+          ptr + "/" + pointerEscape(key),
+          why != nullptr ? "'" + key + "': " + *why : unknownNameMessage(wording.unknown, key, wording.context, valid));
       ok = false;
     }
   }

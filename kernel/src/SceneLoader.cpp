@@ -18,6 +18,7 @@
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/Expression.hpp"
 #include "sudodem/kernel/InteractionLoop.hpp"
+#include "sudodem/kernel/JsonReader.hpp"
 #include "sudodem/kernel/SceneSchema.hpp"
 #include "sudodem/kernel/StageParser.hpp"
 #include "sudodem/kernel/VariableResolver.hpp"
@@ -28,40 +29,10 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 json SceneLoader::parse(const std::string& text, const std::string& fileName) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into line and column, which is what an editor shows.
-    std::size_t line = 1, col = 1;
-    const std::size_t upto = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    for (std::size_t i = 0; i < upto; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    std::string what = e.what();
-    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 3, column 1: syntax error ..."
-    const auto colon = what.find(": ", what.find("parse error"));
-    const std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
-    throw InputError(
-        fileName + ":" + std::to_string(line) + ":" + std::to_string(col), "",
-        "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + detail);
-  }
+  return JsonReader::parse(text, fileName);
 }
 
-json SceneLoader::readFile(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw InputError(file.string(), "", "no such scene file");
-  if (fs::is_directory(file, ec)) throw InputError(file.string(), "", "is a directory, not a scene file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), "", "cannot read the scene file (permission denied?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), file.string());
-}
+json SceneLoader::readFile(const fs::path& file) { return JsonReader::readFile(file); }
 
 std::unique_ptr<Simulation> SceneLoader::load(const json& doc, const std::string& fileName) const {
   return build(doc, fileName, nullptr);

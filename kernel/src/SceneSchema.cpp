@@ -103,6 +103,11 @@ const SceneSchema& SceneSchema::scene() {
     d.nested["start"] = {&SceneSchema::start()};
     d.oneOf = {"run", "stages"};
     d.oneOfDoc = "how long to run: {\"iterations\": N} or {\"time\": T}, or stages that each have their own 'until'";
+    const std::string planned = " not supported yet (planned; docs/user-guide.md, \"Not supported yet\")";
+    d.reserved["periodic"] = "periodic cells are" + planned;
+    d.reserved["cell"] = "periodic cells are" + planned;
+    d.reserved["clumps"] = "clumps are" + planned;
+    d.reserved["trackEnergy"] = "energy tracking is" + planned;
     return d;
   }();
   return s;
@@ -187,6 +192,21 @@ const SceneSchema& SceneSchema::start() {
     return d;
   }();
   return s;
+}
+
+const std::string* SceneSchema::reservedType(const std::string& name) {
+  static const std::map<std::string, std::string> types = [] {
+    const std::string planned = " not supported yet (planned; docs/user-guide.md, \"Not supported yet\")";
+    std::map<std::string, std::string> t;
+    t["Clump"] = "clumps are" + planned;
+    t["VTKRecorder"] = "VTK output is" + planned + "; Recorder writes tables";
+    t["PolySuperellipsoid"] = "poly-superellipsoids are" + planned;
+    t["GJKParticle"] = "GJK shapes are" + planned;
+    t["Superellipse"] = "2D superellipses are" + planned;
+    return t;
+  }();
+  auto it = types.find(name);
+  return it == types.end() ? nullptr : &it->second;
 }
 
 std::vector<const SceneSchema*> SceneSchema::all() {

@@ -70,6 +70,12 @@ void Grid::configure() {
   }
 }
 
+long long Grid::plannedBodies(int dimension) const {
+  // A grid that does not fit the dimension makes nothing: generate() refuses it.
+  if ((dimension == 3 && given_ == 2) || (dimension == 2 && counts_[2] != 1)) return 0;
+  return counts_[0] * counts_[1] * counts_[2];
+}
+
 void Grid::generate(GeneratorContext& ctx) const {
   if (ctx.dimension() == 3 && given_ == 2) {
     throw ParamError("/counts", "'counts' has two entries but the scene is 3D: write [nx, ny, nz]");

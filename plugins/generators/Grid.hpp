@@ -20,6 +20,7 @@ class Grid final : public Generator {
   void configure() override;
 
   void generate(GeneratorContext& ctx) const override;
+  long long plannedBodies(int dimension) const override;
 
   /// Nodes along x, y, z (z is 1 when only [nx, ny] was given).
   const std::array<long long, 3>& counts() const { return counts_; }

@@ -150,6 +150,8 @@ void RandomBox::configure() {
   }
 }
 
+long long RandomBox::plannedBodies(int) const { return count_; }
+
 void RandomBox::generate(GeneratorContext& ctx) const {
   const bool flat = ctx.dimension() == 2;
   const int axes = flat ? 2 : 3;

@@ -18,6 +18,7 @@ class RandomBox final : public Generator {
   void configure() override;
 
   void generate(GeneratorContext& ctx) const override;
+  long long plannedBodies(int dimension) const override;
 
  private:
   long long count_ = 1;

@@ -60,3 +60,13 @@ sudodem_error_test(errors_selftest_wrong_message ${ERRORS_DIR}/misspelt-key-damp
   ${ERRORS_DIR}/selftest/wrong-message.expect)
 set_tests_properties(errors_selftest_good_scene_is_not_an_error errors_selftest_wrong_message
   PROPERTIES WILL_FAIL TRUE)
+
+# Hostile inputs written at test time (too large or not regular files: never committed).
+set(ERRORS_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_test(NAME errors_generate_inputs
+  COMMAND ${CMAKE_COMMAND} -DOUT_DIR=${ERRORS_GENERATED} -P ${ERRORS_DIR}/generate_inputs.cmake)
+set_tests_properties(errors_generate_inputs PROPERTIES LABELS errors FIXTURES_SETUP errors_generated)
+foreach(name deep-nesting too-large fifo)
+  sudodem_error_test(error_generated_${name} ${ERRORS_GENERATED}/${name}.json ${ERRORS_DIR}/generated/${name}.expect)
+  set_tests_properties(error_generated_${name} PROPERTIES FIXTURES_REQUIRED errors_generated)
+endforeach()

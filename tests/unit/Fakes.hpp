@@ -249,6 +249,7 @@ class FakeLine : public Generator {
   long long n = 1;
   Real spacing = 1;
   bool retractOdd = false;
+  long long plannedBodies(int) const override { return retractOdd ? -1 : n; }
   void generate(GeneratorContext& ctx) const override {
     for (long long i = 0; i < n; ++i) {
       ctx.emit(Vector3r(static_cast<Real>(i) * spacing, 0, 0), {{"i", static_cast<double>(i)}});

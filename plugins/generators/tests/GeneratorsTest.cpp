@@ -388,3 +388,39 @@ TEST(RandomBoxTest, FiveThousandBodiesAtAModerateDensity) {
 }
 
 }  // namespace
+
+namespace {
+
+// The kernel refuses a scene too large for the memory from plannedBodies() alone, so it
+// must be exactly what generate() makes, and known without generating.
+TEST(PlannedBodiesTest, GridPlansWhatItGenerates) {
+  for (const json& counts : {json{3, 2, 2}, json{1, 1, 1}, json{7, 5, 1}}) {
+    FakeContext ctx(0, 3);
+    const Grid g = grid({{"counts", counts}, {"spacing", {1, 1, 1}}});
+    const long long planned = g.plannedBodies(3);
+    g.generate(ctx);
+    EXPECT_EQ(planned, static_cast<long long>(ctx.bodies.size())) << counts.dump();
+  }
+  FakeContext flat(0, 2);
+  const Grid g2 = grid({{"counts", {4, 3}}, {"spacing", {1, 1}}});
+  EXPECT_EQ(g2.plannedBodies(2), 12);
+  g2.generate(flat);
+  EXPECT_EQ(flat.bodies.size(), 12u);
+  // A grid that does not fit the dimension makes nothing (generate() refuses it).
+  EXPECT_EQ(g2.plannedBodies(3), 0);
+  EXPECT_EQ(grid({{"counts", {2, 2, 3}}}).plannedBodies(2), 0);
+  // Two billion bodies are planned instantly, none built.
+  EXPECT_EQ(grid({{"counts", {2000, 1000, 1000}}}).plannedBodies(3), 2000000000LL);
+}
+
+TEST(PlannedBodiesTest, RandomBoxPlansWhatItGenerates) {
+  FakeContext ctx(5, 3);
+  ctx.radius = [](Rng& r) { return r.uniform(0.01, 0.02); };
+  const RandomBox b = randomBox({{"count", 321}, {"min", {0, 0, 0}}, {"max", {1, 1, 1}}, {"minGap", 0.0}});
+  EXPECT_EQ(b.plannedBodies(3), 321);
+  b.generate(ctx);
+  EXPECT_EQ(ctx.bodies.size(), 321u);
+  EXPECT_EQ(randomBox({{"count", 2000000000}, {"min", {0, 0, 0}}, {"max", {1, 1, 1}}}).plannedBodies(3), 2000000000LL);
+}
+
+}  // namespace

@@ -35,6 +35,14 @@ class Generator : public Component {
  public:
   using Component::Component;
   virtual void generate(GeneratorContext& ctx) const = 0;
+  /// How many bodies generate() will make in a scene of `dimension`, from the parameters
+  /// alone (configure() has run; no body is built): the kernel refuses a scene too large
+  /// for the memory (sudodem-run --max-memory) before generating it. -1: cannot tell
+  /// without generating (the scene is then not checked up front).
+  virtual long long plannedBodies(int dimension) const {
+    (void)dimension;
+    return -1;
+  }
 };
 
 }  // namespace sudodem

@@ -24,9 +24,11 @@ class SceneLoader {
   /// Rebuilds the simulation a decoded checkpoint holds, ready to continue (--resume).
   std::unique_ptr<Simulation> resume(const nlohmann::json& checkpoint, const std::string& fileName) const;
 
-  /// Parses JSON text; a syntax error becomes an InputError with line and column.
+  /// Parses JSON text within JsonReader's limits; a syntax error, a number out of range or
+  /// too deep a nesting becomes an InputError with line and column.
   static nlohmann::json parse(const std::string& text, const std::string& fileName);
-  /// Reads and parses a file (InputError if it is missing or unreadable).
+  /// Reads and parses a scene file (InputError if it is missing, unreadable, not a regular
+  /// file or larger than JsonReader::kMaxFileBytes).
   static nlohmann::json readFile(const std::filesystem::path& file);
 
  private:

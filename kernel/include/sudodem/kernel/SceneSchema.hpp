@@ -41,6 +41,9 @@ class SceneSchema {
   std::string oneOfDoc;
   /// At least one key must be present.
   bool nonEmpty = false;
+  /// Keys kept for features still to come (docs/user-guide.md, "Not supported yet"): their
+  /// message replaces "unknown key".
+  std::map<std::string, std::string> reserved;
 
   std::vector<std::string> keys() const;
   /// "an object with 'until' (and optionally 'label', ...)", or `expected`.
@@ -55,6 +58,9 @@ class SceneSchema {
   static const SceneSchema& run();
   static const SceneSchema& start();
   static std::vector<const SceneSchema*> all();
+  /// Why a component type name that is not registered is refused, when it names a feature
+  /// still to come (Clump, VTKRecorder, ...); nullptr for any other name.
+  static const std::string* reservedType(const std::string& name);
 };
 
 }  // namespace sudodem
