@@ -43,14 +43,19 @@ std::string num17(double v) {
 std::string dumpFinal(const Scene& s) {
   std::string out;
   const auto& b = s.bodies;
+  // Appended piecewise: GCC 12 reports a false -Wrestrict for " " + std::string&&.
+  auto field = [&out](double v) {
+    out += ' ';
+    out += num17(v);
+  };
   for (std::size_t i = 0; i < b.size(); ++i) {
     out += std::to_string(i);
-    for (int k = 0; k < 3; ++k) out += " " + num17(b.pos[i][k]);
-    for (int k = 0; k < 3; ++k) out += " " + num17(b.vel[i][k]);
+    for (int k = 0; k < 3; ++k) field(b.pos[i][k]);
+    for (int k = 0; k < 3; ++k) field(b.vel[i][k]);
     const auto& q = b.ori[i];
-    out += " " + num17(q.w()) + " " + num17(q.x()) + " " + num17(q.y()) + " " + num17(q.z());
-    for (int k = 0; k < 3; ++k) out += " " + num17(b.angVel[i][k]);
-    out += "\n";
+    field(q.w()), field(q.x()), field(q.y()), field(q.z());
+    for (int k = 0; k < 3; ++k) field(b.angVel[i][k]);
+    out += '\n';
   }
   return out;
 }
@@ -137,6 +142,37 @@ json observablesDocument(const Kernel& kernel, const Simulation& sim, const Obse
   return out;
 }
 
+/// A run resumed into another output directory continues the files of the original one
+/// (recorders cut them back to their length at the checkpoint and append): copies what
+/// `to` does not have yet, checkpoints and temporaries left out.
+void carryOutputsOver(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  if (!fs::is_directory(from, ec) || fs::equivalent(from, to, ec)) return;
+  std::size_t files = 0;
+  std::uintmax_t bytes = 0;
+  for (auto it = fs::recursive_directory_iterator(from, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    const fs::path rel = fs::relative(it->path(), from, ec);
+    const std::string name = rel.filename().string();
+    if (ec || it->path().extension() == ".sdck" || name.find(".tmp.") != std::string::npos) continue;
+    const fs::path dst = to / rel;
+    if (fs::exists(dst, ec)) continue;
+    fs::create_directories(dst.parent_path(), ec);
+    if (!fs::copy_file(it->path(), dst, ec)) {
+      throw InputError(
+          "--out", "",
+          "cannot copy the earlier output " + it->path().string() + " to " + dst.string() + ": " + ec.message());
+    }
+    ++files;
+    bytes += it->file_size(ec);
+  }
+  if (files > 0) {
+    spdlog::info("copied {} earlier output file(s) ({} bytes) from {} to {}: the resumed run continues them", files,
+                 bytes, from.string(), to.string());
+  }
+}
+
 void printTiming(const Simulation& sim, double wall) {
   std::printf("%-4s %-28s %10s %12s %10s %6s\n", "#", "engine", "runs", "total [s]", "per step", "share");
   double sum = 0;
@@ -173,8 +209,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", outDir, "output directory (default out/<scene-stem>/)");
   app.add_option("--threads", threads, "OpenMP threads (results are identical for any count)")
       ->check(CLI::Range(1, 1024));
-  app.add_option("--iterations", iterations,
-                 "run this many steps instead of the scene's 'run' (with stages or --resume: at most this many steps)")
+  app.add_option(
+         "--iterations", iterations,
+         "run this many steps instead of the scene's 'run' (with stages: at most this many; with --resume: this "
+         "many more, also past the end of a finished run)")
       ->check(CLI::NonNegativeNumber);
   // One value per occurrence: a repeatable option must not swallow the scene file.
   app.add_option("--set", sets, "override a scene value: /json/pointer=value (repeatable)")
@@ -338,11 +376,27 @@ int main(int argc, char** argv) {
     }
 
     auto sim = resuming ? kernel.resume(ckpt, sceneArg) : kernel.loadScene(doc, sceneArg);
+    std::string savedOutputDir;
+    if (resuming) {
+      if (ckpt.contains("outputDir") && ckpt["outputDir"].is_string())
+        savedOutputDir = ckpt["outputDir"].get<std::string>();
+      ckpt = json();  // the body arrays and contact records are in the simulation now
+    }
     sim->scene.threads = threads;
     sim->timing = timing;
     omp_set_dynamic(0);
     omp_set_num_threads(threads);
-    if (iterations >= 0 && (resuming || !sim->stages.empty())) {
+    if (iterations >= 0 && resuming) {
+      // N more steps, whether or not the saved run had reached its end: the run's end moves
+      // to here + N, so that a checkpoint written on the way resumes to the same end.
+      sim->maxSteps = iterations;
+      if (iterations > 0 && sim->stages.empty()) {
+        sim->limit.iterations = sim->position.runSteps + iterations;
+        sim->limit.time = -1;
+        sim->resolved["run"] = {{"iterations", sim->limit.iterations}};
+      }
+      if (iterations > 0) sim->extendPastStages = true;
+    } else if (iterations >= 0 && !sim->stages.empty()) {
       sim->maxSteps = iterations;
     } else if (iterations >= 0) {
       sim->limit.iterations = iterations;
@@ -372,9 +426,7 @@ int main(int argc, char** argv) {
 
     fs::path out = outDir.empty() ? fs::path("out") / fs::path(sceneArg).stem() : fs::path(outDir);
     // A resumed run writes where the original did (its recorders append to those files).
-    if (resuming && outDir.empty() && ckpt.contains("outputDir") && ckpt["outputDir"].is_string() &&
-        !ckpt["outputDir"].get<std::string>().empty())
-      out = ckpt["outputDir"].get<std::string>();
+    if (resuming && outDir.empty() && !savedOutputDir.empty()) out = savedOutputDir;
     {
       std::error_code ec;
       fs::create_directories(out, ec);
@@ -388,6 +440,7 @@ int main(int argc, char** argv) {
       }
     }
     sim->scene.outputDir = out;
+    if (resuming && !savedOutputDir.empty()) carryOutputsOver(savedOutputDir, out);
     std::shared_ptr<ObservablesRecorder> observer;
     if (!observablesFile.empty()) {
       // Last in the list: it sees the state after every engine of the step ran.

@@ -92,11 +92,13 @@ void OutputFile::resume(const fs::path& path, long long length, std::string_view
   close();
   path_ = path;
   length_ = 0;
+  if (length < 0) fail("cannot resume " + quoted(path) + ": the checkpoint gives a negative length of earlier output");
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec || static_cast<long long>(size) < length) {
     fail("cannot resume " + quoted(path) + ": the checkpoint expects " + std::to_string(length) +
-         " bytes of earlier output, the file " + (ec ? std::string("is missing") : "has " + std::to_string(size)));
+         " bytes of earlier output, the file " + (ec ? std::string("is missing") : "has " + std::to_string(size)) +
+         " (resume into the run's output directory, or copy its files into --out)");
   }
   fs::resize_file(path, static_cast<std::uintmax_t>(length), ec);
   if (ec) fail("cannot cut " + quoted(path) + " back: " + ec.message());

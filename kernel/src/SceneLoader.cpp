@@ -142,7 +142,11 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
     };
     if (auto start = factory.validateObject(SceneSchema::start(), *v, "/start", startChecks)) {
       try {
-        startCkpt = CheckpointFile::read(start->values()["checkpoint"].get<std::string>());
+        // Relative to the scene file's directory, so that a scene does not depend on the
+        // directory it is run from.
+        fs::path file = start->values()["checkpoint"].get<std::string>();
+        if (file.is_relative()) file = (fs::path(fileName).parent_path() / file).lexically_normal();
+        startCkpt = CheckpointFile::read(file);
         ckpt = &startCkpt;
       } catch (const InputError& e) {
         for (const auto& p : e.problems()) diag.error("/start/checkpoint", p.file + ": " + p.message);

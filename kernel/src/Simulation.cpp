@@ -131,6 +131,9 @@ long long Simulation::run(const Progress& progress) {
     }
     advance(total);
   }
+  if (extendPastStages && maxSteps >= 0) {
+    while (!scene.stopRequested && !capped()) advance(total);
+  }
   if (progress) progress(*this, done, std::max(total, done));
   return done;
 }

@@ -509,6 +509,8 @@ void Recorder::loadState(const nlohmann::json& in) {
   PeriodicEngine::loadState(in);
   rows_ = in.at("rows").get<long long>();
   resumeBytes_ = in.at("bytes").get<long long>();
+  // -1 would mean "not resumed" and start the file afresh: a damaged checkpoint, not a choice.
+  if (rows_ < 0 || resumeBytes_ < 0) throw std::runtime_error("state 'rows' or 'bytes' is negative");
 }
 
 void Recorder::appendNumber(std::string& out, double value, int precision) {

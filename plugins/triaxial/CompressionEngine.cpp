@@ -603,6 +603,7 @@ void CompressionEngine::loadState(const nlohmann::json& in) {
   if (in.contains("dataFile") && in["dataFile"].is_string()) {
     resumePath_ = in["dataFile"].get<std::string>();
     resumeBytes_ = in.value("dataBytes", -1LL);
+    if (resumeBytes_ < 0) throw std::runtime_error("state 'dataBytes' is missing or negative");
   } else {
     resumePath_.clear();
     resumeBytes_ = -1;

@@ -17,24 +17,32 @@ class ComponentFactory;
 class Diagnostics;
 class Simulation;
 
-/// The checkpoint file (.sdck): a fixed header (magic, format version, kernel ABI, sizes,
-/// CRC-32) followed by the zlib-compressed CBOR of the complete state. CBOR keeps every
-/// double exact; the sizes and the CRC detect truncated or damaged files before anything
-/// is decoded. Written atomically (temporary file and rename).
+/// The checkpoint file (.sdck), format version 2: a 64-byte header (signature, format
+/// version, kernel ABI, chunk size, file size, uncompressed size, chunk count, CRC-32 of the
+/// header) and a byte stream cut into chunks of at most `chunkSize` bytes, each deflated on
+/// its own with its sizes and CRC-32 in front. The stream holds a CBOR metadata document
+/// (scene, counters, materials, engines), then the body arrays as raw little-endian values,
+/// then one binary record per contact. Every size is checked against the file before
+/// anything is allocated and every chunk against its CRC before it is inflated, so a
+/// damaged, truncated or foreign file is refused (InputError) without reading it whole.
+/// Written and read in a stream, through a temporary file and a rename.
 class CheckpointFile {
  public:
-  static constexpr std::uint32_t kFormatVersion = 1;
-  static constexpr std::size_t kHeaderSize = 40;
-
-  /// The whole state of a simulation, as the payload of a checkpoint.
-  static nlohmann::json capture(const Simulation& sim);
-  static std::string encode(const nlohmann::json& payload);
-  /// InputError naming `fileName` and what is wrong (not a checkpoint, truncated, damaged,
-  /// another format version or kernel ABI).
-  static nlohmann::json decode(std::string_view bytes, const std::string& fileName);
+  static constexpr std::uint32_t kFormatVersion = 2;
+  static constexpr std::size_t kHeaderSize = 64;
+  /// Larger files are refused before reading (the 200 000 spheres of the benchmark take
+  /// some 100 MB).
+  static constexpr std::uint64_t kMaxFileSize = std::uint64_t{64} << 30;
 
   static void write(const std::filesystem::path& file, const Simulation& sim);
+  /// The decoded checkpoint: its metadata document with the body arrays and the contact
+  /// records as binary values, checked (finite positions, dt > 0, ...). InputError naming
+  /// `file` and what is wrong.
   static nlohmann::json read(const std::filesystem::path& file);
+
+  /// The same through memory (tests).
+  static std::string encode(const Simulation& sim);
+  static nlohmann::json decode(std::string_view bytes, const std::string& fileName);
 
   /// Appends the checkpoint's bodies to `scene` (shapes rebuilt from their parameters;
   /// every array restored exactly). Material indices are kept. Problems go to `diag` at

@@ -62,6 +62,9 @@ class Simulation {
   RunPosition position;
   /// At most this many steps in this invocation (-1: no cap; sudodem-run --iterations).
   long long maxSteps = -1;
+  /// With maxSteps: once the last stage ended, go on stepping with its settings until
+  /// maxSteps (a finished run extended by sudodem-run --resume --iterations).
+  bool extendPastStages = false;
   /// The scene document with every default filled in (for provenance.json and checkpoints).
   nlohmann::json resolved;
   /// Kernel and plugin versions, stored in checkpoints for the record.
