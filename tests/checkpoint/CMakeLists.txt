@@ -35,3 +35,17 @@ add_test(NAME checkpoint_resume_stages_demo
           -DCHECKPOINTS=settled.sdck,shake-5001.sdck,shake-7501.sdck -DRECORD=energy.dat
           -DWORK=${CK_WORK}/stages-demo -P ${CK_DIR}/resume_stages.cmake)
 set_tests_properties(checkpoint_resume_stages_demo PROPERTIES LABELS checkpoint TIMEOUT 300)
+
+# --resume --iterations extends a finished run bit-identically; --resume into a fresh --out
+# carries the outputs over; start.checkpoint is relative to the scene file; damaged files
+# are refused from the command line.
+add_test(NAME checkpoint_resume_extend_and_paths
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${CK_DIR}/spheres-pile.json
+          -DWORK=${CK_WORK}/extend -P ${CK_DIR}/resume_extend.cmake)
+set_tests_properties(checkpoint_resume_extend_and_paths PROPERTIES LABELS checkpoint TIMEOUT 300)
+
+# Size and speed of a 201 898-sphere checkpoint (some 10 s; label slow, not in make test).
+add_test(NAME checkpoint_large_write_read
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${CK_DIR}/spheres-200k.json
+          -DWORK=${CK_WORK}/large -P ${CK_DIR}/large.cmake)
+set_tests_properties(checkpoint_large_write_read PROPERTIES LABELS "checkpoint;slow" TIMEOUT 900)
