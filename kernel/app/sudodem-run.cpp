@@ -393,6 +393,7 @@ int main(int argc, char** argv) {
       // Last in the list: it sees the state after every engine of the step ran.
       observer = std::make_shared<ObservablesRecorder>(observeEvery);
       sim->scene.engines.push_back(observer);
+      sim->outputEngines.push_back(observer.get());
     }
     try {
       sim->setup();
@@ -422,7 +423,26 @@ int main(int argc, char** argv) {
         if (done == total) std::fputc('\n', stderr);
       };
     }
-    const long long steps = sim->run(progress);
+    long long steps = 0;
+    try {
+      steps = sim->run(progress);
+    } catch (const BlowUpError& e) {
+      if (tty) std::fputc('\n', stderr);
+      // The recorders close what they hold: the steps before the bad one. The final-state
+      // outputs are not written: the state is not finite (keeping a copy of the last good
+      // one would cost a copy of every body each step).
+      sim->finish();
+      const int rc = reportFatal(e);
+      std::string skipped;
+      for (const auto& [given, name] :
+           {std::pair{!dumpFile.empty(), "--dump-final"}, std::pair{!finalCheckpoint.empty(), "--checkpoint-final"},
+            std::pair{!observablesFile.empty(), "--dump-observables"}}) {
+        if (given) skipped += std::string(skipped.empty() ? "" : ", ") + name;
+      }
+      std::fprintf(stderr, "note: the outputs in %s hold the steps before step %lld%s\n", out.string().c_str(),
+                   e.step(), skipped.empty() ? "" : ("; not written: " + skipped).c_str());
+      return rc;
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!finalCheckpoint.empty()) CheckpointFile::write(finalCheckpoint, *sim);
     sim->finish();

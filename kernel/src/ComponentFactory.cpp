@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sudodem/kernel/ComponentFactory.hpp"
 
+#include <climits>
 #include <cmath>
 #include <sstream>
 
@@ -76,11 +77,21 @@ std::optional<double> ComponentFactory::number(const json& v, const std::string&
 }
 
 std::optional<long long> ComponentFactory::integer(const json& v, const std::string& ptr, const std::string& what) {
+  const std::string range = " is beyond the range of a 64-bit integer (at most 9223372036854775807 in magnitude)";
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(LLONG_MAX)) {
+    diag_.error(ptr, what + range + ": " + v.dump());
+    return std::nullopt;
+  }
   if (v.is_number_integer() || v.is_number_unsigned()) return v.get<long long>();
   auto x = number(v, ptr, what);
   if (!x) return std::nullopt;
-  if (std::floor(*x) != *x || std::abs(*x) > 9.0e15) {
+  if (std::floor(*x) != *x) {
     diag_.error(ptr, what + " must be a whole number, not " + fmtNumber(*x));
+    return std::nullopt;
+  }
+  // Every double this large is whole (1e18 is); 2^63 and beyond do not fit.
+  if (!(std::abs(*x) < 9223372036854775808.0)) {
+    diag_.error(ptr, what + range + ": " + fmtNumber(*x));
     return std::nullopt;
   }
   return static_cast<long long>(*x);

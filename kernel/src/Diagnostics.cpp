@@ -52,10 +52,20 @@ bool reportException(Diagnostics& diag, const std::string& pointer, const std::s
 int reportFatal(const std::exception& error) {
   if (const auto* input = dynamic_cast<const InputError*>(&error)) {
     for (const auto& p : input->problems()) std::fprintf(stderr, "%s\n", p.format().c_str());
-    return 2;
+    return exit_status::badInput;
+  }
+  if (dynamic_cast<const BlowUpError*>(&error) != nullptr) {
+    // One "error: " per line, as the problems of bad input are printed.
+    const std::string what = error.what();
+    for (std::size_t at = 0; at <= what.size();) {
+      const std::size_t end = std::min(what.find('\n', at), what.size());
+      std::fprintf(stderr, "error: %s\n", what.substr(at, end - at).c_str());
+      at = end + 1;
+    }
+    return exit_status::blowUp;
   }
   std::fprintf(stderr, "error: %s\n", error.what());
-  return 1;
+  return exit_status::runError;
 }
 
 std::size_t editDistance(const std::string& a, const std::string& b) {

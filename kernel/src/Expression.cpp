@@ -15,6 +15,7 @@ namespace sudodem {
 namespace {
 // muParser callbacks are plain functions; the generator in use is set around each evaluation.
 thread_local Rng* currentRng = nullptr;
+thread_local const std::function<double()>* currentCritical = nullptr;
 
 Rng& rngOrThrow() {
   if (currentRng == nullptr) throw mu::ParserError("random numbers are not available here");
@@ -27,6 +28,15 @@ double fnPow(double x, double y) { return std::pow(x, y); }
 double fnFloor(double x) { return std::floor(x); }
 double fnCeil(double x) { return std::ceil(x); }
 double fnFmod(double x, double y) { return std::fmod(x, y); }
+double fnPWaveTimeStep() {
+  if (currentCritical == nullptr || !*currentCritical)
+    throw mu::ParserError("PWaveTimeStep() needs the scene's bodies: it can be used in 'dt' only");
+  try {
+    return (*currentCritical)();
+  } catch (const std::exception& e) {
+    throw mu::ParserError(e.what());
+  }
+}
 }  // namespace
 
 struct Expression::Impl {
@@ -66,6 +76,7 @@ double Expression::evaluate(const std::string& text) {
   if (fresh) slot = std::make_unique<mu::Parser>();
   auto& p = *slot;
   currentRng = rng_;
+  currentCritical = &critical_;
   try {
     if (fresh) {
       p.DefineConst("pi", std::numbers::pi);
@@ -77,14 +88,18 @@ double Expression::evaluate(const std::string& text) {
       p.DefineFun("floor", fnFloor);
       p.DefineFun("ceil", fnCeil);
       p.DefineFun("fmod", fnFmod);
+      // Not optimisable: its value is the scene's, not a constant of the text.
+      p.DefineFun("PWaveTimeStep", fnPWaveTimeStep, false);
       for (auto& [k, v] : vars_) p.DefineVar(k, &v);
     }
     if (fresh) p.SetExpr(text);
     const double v = p.Eval();
     currentRng = nullptr;
+    currentCritical = nullptr;
     return v;
   } catch (mu::Parser::exception_type& e) {
     currentRng = nullptr;
+    currentCritical = nullptr;
     impl_->parsers.erase(text);
     const std::string tok = e.GetToken();
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && std::find(broken_.begin(), broken_.end(), tok) != broken_.end()) {

@@ -2,6 +2,7 @@
 #include "sudodem/kernel/SceneLoader.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <optional>
@@ -9,12 +10,14 @@
 
 #include "sudodem/Engine.hpp"
 #include "sudodem/Generator.hpp"
+#include "sudodem/Log.hpp"
 #include "sudodem/Material.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/Shape.hpp"
 #include "sudodem/kernel/BodyBuilder.hpp"
 #include "sudodem/kernel/CheckpointFile.hpp"
 #include "sudodem/kernel/ComponentFactory.hpp"
+#include "sudodem/kernel/CriticalTimeStep.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/Expression.hpp"
 #include "sudodem/kernel/InteractionLoop.hpp"
@@ -26,6 +29,15 @@ namespace sudodem {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
+
+namespace {
+// Six digits: enough to compare a time step with the critical one.
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+}  // namespace
 
 json SceneLoader::parse(const std::string& text, const std::string& fileName) {
   try {
@@ -152,8 +164,14 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
   if (resuming) ckptPtr = "";
 
   if (auto v = doc.find("variables"); v != doc.end()) VariableResolver(expr, diag).resolve(*v, "/variables");
+  // {"auto": f} and expressions with PWaveTimeStep() need the bodies: evaluated once they exist.
+  const json* dtAfterBodies = nullptr;
   if (auto v = doc.find("dt"); v != doc.end()) {
-    if (auto dt = factory.value(*top.schema.find("dt"), *v, "/dt")) scene.dt = dt->get<Real>();
+    if (v->is_object() || (v->is_string() && v->get<std::string>().find("PWaveTimeStep") != std::string::npos)) {
+      dtAfterBodies = &*v;
+    } else if (auto dt = factory.value(*top.schema.find("dt"), *v, "/dt")) {
+      scene.dt = dt->get<Real>();
+    }
   }
 
   json resolved = doc;
@@ -262,6 +280,45 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
     scene.bodies.shapeType[i] = s.shapeType;
   }
 
+  std::optional<CriticalTimeStep> crit;
+  auto critical = [&]() -> const CriticalTimeStep& {
+    if (!crit) crit = CriticalTimeStep::of(scene);
+    return *crit;
+  };
+  if (dtAfterBodies != nullptr && diag.ok()) {
+    const json& v = *dtAfterBodies;
+    if (v.is_object()) {
+      for (const auto& [k, x] : v.items()) {
+        if (k != "auto")
+          diag.error("/dt/" + pointerEscape(k), unknownNameMessage("unknown 'dt' key", k, "", {"auto"}, "valid"));
+      }
+      if (!v.contains("auto")) {
+        diag.error("/dt", "'dt' must be a number, an expression or {\"auto\": safety factor}");
+      } else if (auto f = factory.number(v["auto"], "/dt/auto", "'auto'")) {
+        if (*f <= 0) {
+          diag.error("/dt/auto", "'auto' (the safety factor) must be > 0, not " + v["auto"].dump());
+        } else if (!critical().limited()) {
+          diag.error("/dt/auto", std::string("\"dt\": {\"auto\": ...} needs the critical time step, but ") +
+                                     CriticalTimeStep::unlimitedReason() + "; give dt as a number");
+        } else {
+          scene.dt = *f * critical().dt;
+          log::info(fileName + ": dt = " + shortNumber(scene.dt) + " s (" + shortNumber(*f) +
+                    " times the critical time step " + shortNumber(critical().dt) + " s, " + critical().how + ")");
+        }
+      }
+    } else {
+      expr.setCriticalTimeStep([&critical]() {
+        if (!critical().limited())
+          throw std::runtime_error(std::string("PWaveTimeStep() is undefined: ") + CriticalTimeStep::unlimitedReason());
+        return critical().dt;
+      });
+      if (auto dt = factory.value(*top.schema.find("dt"), v, "/dt")) scene.dt = dt->get<Real>();
+      expr.setCriticalTimeStep({});
+    }
+    // The step in use, for provenance and checkpoints.
+    resolved["dt"] = scene.dt;
+  }
+
   // Engines.
   Dispatcher::Where where;
   if (auto v = doc.find("engines"); v != doc.end()) {
@@ -367,6 +424,21 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
       diag.error(ckptPtr, std::string("the checkpoint is damaged (") + e.what() + ")");
     }
     diag.throwIfAny();
+  }
+  // Run lengths in simulated time become step counts: they must fit the step counter.
+  auto checkSteps = [&](double time, const std::string& ptr) {
+    if (time < 0 || RunLimit::stepsIn(time, scene.dt) >= 0) return;
+    diag.error(ptr, "'time' = " + shortNumber(time) + " s is " + shortNumber(time / scene.dt) + " steps of dt = " +
+                        shortNumber(scene.dt) + " s, more than a run can count (at most 9223372036854775807 steps)");
+  };
+  checkSteps(sim->limit.time, "/run/time");
+  for (std::size_t i = 0; i < sim->stages.size(); ++i)
+    checkSteps(sim->stages[i].time, "/stages/" + std::to_string(i) + "/until/time");
+  diag.throwIfAny();
+  if (critical().limited() && scene.dt > critical().dt) {
+    log::warn(fileName + ": /dt: the time step " + shortNumber(scene.dt) + " s exceeds the critical time step " +
+              shortNumber(critical().dt) + " s (" + critical().how +
+              "); the run may blow up: use a smaller dt, or \"dt\": {\"auto\": 0.3}");
   }
   resolved["seed"] = scene.seed;
   resolved["dimension"] = scene.dimension;

@@ -87,7 +87,18 @@ const SceneSchema& SceneSchema::scene() {
            "name: number or expression; expressions elsewhere may use them (in any order of definition)");
     d.jsonSchema["variables"] = {{"type", "object"}, {"additionalProperties", numberOrExpressionSchema()}};
     c.strings("plugins", {}, "the plugins to load (default: all that are found)");
-    c.add("dt", ParamType::Float, nullptr, "the time step").units("s").min(0, true).required();
+    c.add("dt", ParamType::Float, nullptr,
+          "the time step: a number, an expression (PWaveTimeStep() is the scene's critical time step), or "
+          "{\"auto\": f}, f times the critical time step")
+        .units("s")
+        .min(0, true)
+        .required();
+    d.jsonSchema["dt"] = {
+        {"anyOf", json::array({json{{"type", "number"}, {"exclusiveMinimum", 0}}, json{{"type", "string"}},
+                               json{{"type", "object"},
+                                    {"properties", {{"auto", numberOrExpressionSchema()}}},
+                                    {"required", json::array({"auto"})},
+                                    {"additionalProperties", false}}})}};
     c.components("materials", Kind::Material, "materials; bodies name them by label or index");
     c.json("bodies", json::array(), "bodies, and generators {\"generate\": ..., \"body\": {template}}");
     d.jsonSchema["bodies"] = {

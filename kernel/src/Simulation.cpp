@@ -2,16 +2,31 @@
 #include "sudodem/kernel/Simulation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <chrono>
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
 
 #include "sudodem/Engine.hpp"
+#include "sudodem/PeriodicEngine.hpp"
 #include "sudodem/kernel/ActionRunner.hpp"
 #include "sudodem/kernel/CheckpointAction.hpp"
 #include "sudodem/kernel/CheckpointFile.hpp"
+#include "sudodem/kernel/CriticalTimeStep.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
 
 namespace sudodem {
+
+long long RunLimit::stepsIn(double time, double dt) {
+  const double n = std::round(std::max(0.0, time) / dt);
+  // LLONG_MAX as a double rounds up to 2^63, which no long long holds.
+  if (!(n < 9223372036854775808.0)) return -1;
+  return static_cast<long long>(n);
+}
 
 void Simulation::setup() {
   if (setUp_) return;
@@ -49,6 +64,12 @@ void Simulation::setup() {
       wire(stages[i].actions[j], "/stages/" + std::to_string(i) + "/actions/" + std::to_string(j));
   }
   diag.throwIfAny();
+  checkBefore_.assign(scene.engines.size(), 0);
+  for (std::size_t i = 0; i < scene.engines.size(); ++i) {
+    const Engine* e = scene.engines[i].get();
+    checkBefore_[i] = dynamic_cast<const PeriodicEngine*>(e) != nullptr ||
+                      std::find(outputEngines.begin(), outputEngines.end(), e) != outputEngines.end();
+  }
   engineSeconds.assign(scene.engines.size(), 0.0);
   engineRuns.assign(scene.engines.size(), 0);
 }
@@ -60,22 +81,29 @@ void Simulation::step() {
     ~InStep() { flag = false; }
   } inStep(inStep_);
   auto& engines = scene.engines;
-  if (timing) {
-    using clock = std::chrono::steady_clock;
-    for (std::size_t i = 0; i < engines.size(); ++i) {
-      Engine& e = *engines[i];
-      if (e.dead || !e.isActivated(scene)) continue;
+  // The state is checked once a step, after its engines, and also before an engine that
+  // writes what it sees when engines ran before it in the step; so a blown-up state never
+  // reaches an output, and a step with a recorder last costs a single check.
+  bool unchecked = false;
+  for (std::size_t i = 0; i < engines.size(); ++i) {
+    Engine& e = *engines[i];
+    if (e.dead || !e.isActivated(scene)) continue;
+    if (unchecked && i < checkBefore_.size() && checkBefore_[i] != 0) {
+      checkFinite();
+      unchecked = false;
+    }
+    if (timing) {
+      using clock = std::chrono::steady_clock;
       const auto t0 = clock::now();
       e.run(scene);
       engineSeconds[i] += std::chrono::duration<double>(clock::now() - t0).count();
       ++engineRuns[i];
+    } else {
+      e.run(scene);
     }
-  } else {
-    for (auto& e : engines) {
-      if (e->dead || !e->isActivated(scene)) continue;
-      e->run(scene);
-    }
+    unchecked = true;
   }
+  if (unchecked) checkFinite();
   ++scene.iter;
   scene.time += scene.dt;
 }
@@ -98,7 +126,8 @@ long long Simulation::run(const Progress& progress) {
     long long total = limit.iterations >= 0 ? limit.iterations - position.runSteps : -1;
     if (total < 0 && limit.time >= 0) {
       // Steps needed to reach the target time from now (rounded to the nearest step).
-      total = static_cast<long long>(std::llround(std::max(0.0, limit.time - scene.time) / scene.dt));
+      total = RunLimit::stepsIn(limit.time - scene.time, scene.dt);
+      if (total < 0) total = LLONG_MAX;
     }
     if (total < 0) total = 0;
     if (maxSteps >= 0) total = std::min(total, maxSteps);
@@ -112,10 +141,11 @@ long long Simulation::run(const Progress& progress) {
     const Stage& st = stages[i];
     long long n = st.iterations >= 0 ? st.iterations : -1;
     if (st.time >= 0) {
-      const auto t = static_cast<long long>(std::llround(st.time / scene.dt));
+      long long t = RunLimit::stepsIn(st.time, scene.dt);
+      if (t < 0) t = LLONG_MAX;
       n = n < 0 ? t : std::min(n, t);
     }
-    if (n > 0) total += n;
+    if (n > 0) total = n > LLONG_MAX - total ? LLONG_MAX : total + n;
   }
   total -= position.stageSteps;
   if (maxSteps >= 0) total = maxSteps;
@@ -165,7 +195,10 @@ void Simulation::startStage(Stage& st) {
 
 bool Simulation::stageDone(const Stage& st) const {
   if (st.iterations >= 0 && position.stageSteps >= st.iterations) return true;
-  if (st.time >= 0 && position.stageSteps >= static_cast<long long>(std::llround(st.time / scene.dt))) return true;
+  if (st.time >= 0) {
+    const long long n = RunLimit::stepsIn(st.time, scene.dt);
+    if (n >= 0 && position.stageSteps >= n) return true;
+  }
   for (const auto& e : st.events) {
     if (scene.events.count(e) != 0) return true;
   }
@@ -201,6 +234,151 @@ void Simulation::finish() {
   if (finished_) return;
   finished_ = true;
   for (auto& e : scene.engines) e->finish(scene);
+}
+
+namespace {
+
+static_assert(sizeof(Real) == sizeof(std::uint64_t));
+
+// Bit 63 of the result is set if some value is NaN or infinite: their exponent bits are all
+// ones, and only then does adding one to the exponent field carry into the sign bit. Bit
+// operations, no branches and no floating-point exceptions: the pass costs little.
+template <int N, class V, class Get>
+std::uint64_t nonFiniteBits(const std::vector<V>& values, Get get) {
+  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL, one = 1ULL << 52;
+  std::uint64_t acc = 0;
+  for (const auto& v : values) {
+    const Real* x = get(v);
+    for (int k = 0; k < N; ++k) acc |= (std::bit_cast<std::uint64_t>(x[k]) & exponent) + one;
+  }
+  return acc;
+}
+
+const Real* vectorData(const Vector3r& v) { return v.data(); }
+const Real* quaternionData(const Quaternionr& q) { return q.coeffs().data(); }
+
+struct Quantity {
+  const char* name;
+  const char* symbol;
+  const std::vector<Vector3r> BodyStore::*vector;
+};
+// In the order a step computes them: the first bad one is nearest the cause.
+constexpr Quantity kQuantities[] = {{"force", "force", &BodyStore::force},
+                                    {"torque", "torque", &BodyStore::torque},
+                                    {"velocity", "vel", &BodyStore::vel},
+                                    {"angular velocity", "angVel", &BodyStore::angVel},
+                                    {"angular momentum", "angMom", &BodyStore::angMom},
+                                    {"position", "pos", &BodyStore::pos}};
+
+std::string number(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+template <class V>
+std::string valueText(const V& x, int n) {
+  std::string s = "[";
+  for (int k = 0; k < n; ++k) s += (k != 0 ? ", " : "") + number(x[k]);
+  return s + "]";
+}
+
+bool finite(const Real* x, int n) {
+  for (int k = 0; k < n; ++k) {
+    if (!std::isfinite(x[k])) return false;
+  }
+  return true;
+}
+
+bool anyNaN(const Real* x, int n) {
+  for (int k = 0; k < n; ++k) {
+    if (std::isnan(x[k])) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void Simulation::updateReach() const {
+  const BodyStore& b = scene.bodies;
+  if (reach2_.size() == b.size() && reachVersion_ == scene.bodiesVersion && reachDt_ == scene.dt) return;
+  reach2_.assign(b.size(), std::numeric_limits<Real>::infinity());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.isFixed(static_cast<BodyId>(i)) || !b.shape[i]) continue;
+    const Real r = CriticalTimeStep::smallestRadius(*b.shape[i]);
+    if (std::isfinite(r) && r > 0 && scene.dt > 0) reach2_[i] = (r / scene.dt) * (r / scene.dt);
+  }
+  reachVersion_ = scene.bodiesVersion;
+  reachDt_ = scene.dt;
+}
+
+void Simulation::checkFinite() const {
+  const BodyStore& b = scene.bodies;
+  std::uint64_t acc = 0;
+  for (const auto& q : kQuantities) acc |= nonFiniteBits<3>(b.*(q.vector), vectorData);
+  acc |= nonFiniteBits<4>(b.ori, quaternionData);
+  updateReach();
+  // Comparisons with NaN are false: non-finite values are the pass above's.
+  bool tooFar = false;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    tooFar |= (b.vel[i].squaredNorm() > reach2_[i]) & (b.force[i].squaredNorm() > 0);
+  if ((acc >> 63) != 0 || tooFar) reportBlowUp();
+}
+
+void Simulation::reportBlowUp() const {
+  const BodyStore& b = scene.bodies;
+  // A fixed body's force goes bad through a dynamic one: the first dynamic body is named.
+  std::string first, firstFixed;
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    std::string what;
+    for (const auto& q : kQuantities) {
+      const Vector3r& v = (b.*(q.vector))[i];
+      if (finite(v.data(), 3)) continue;
+      what = std::string(q.name) + " is " + (anyNaN(v.data(), 3) ? "NaN" : "infinite") + " (" + q.symbol + " = " +
+             valueText(v, 3) + ")";
+      break;
+    }
+    if (what.empty() && !finite(b.ori[i].coeffs().data(), 4)) {
+      const auto& q = b.ori[i];
+      what = std::string("orientation is ") + (anyNaN(q.coeffs().data(), 4) ? "NaN" : "infinite") +
+             " (ori = " + valueText(std::array<Real, 4>{q.w(), q.x(), q.y(), q.z()}, 4) + ")";
+    }
+    if (what.empty() && i < reach2_.size() && b.vel[i].squaredNorm() > reach2_[i] && b.force[i].squaredNorm() > 0) {
+      const Real speed = b.vel[i].norm();
+      what = "moved " + number(speed * scene.dt) + " m in one step (|vel| = " + number(speed) + " m/s), more than " +
+             "its smallest radius " + number(std::sqrt(reach2_[i]) * scene.dt) +
+             " m while a force acts on it (force = " + valueText(b.force[i], 3) + "): no contact resolves that";
+    }
+    if (what.empty()) continue;
+    ++bad;
+    std::string& slot = b.isFixed(static_cast<BodyId>(i)) ? firstFixed : first;
+    if (slot.empty())
+      slot = "body " + std::to_string(i) + (b.label[i].empty() ? "" : " ('" + b.label[i] + "')") + " " + what;
+  }
+  if (first.empty()) first = firstFixed;
+  const std::string file = scene.sceneFile.empty() ? std::string("<scene>") : scene.sceneFile.string();
+  std::string msg = file + ": the run blew up: step " + std::to_string(scene.iter) + ": " + first;
+  if (bad > 1) msg += "; " + std::to_string(bad - 1) + " more bod" + (bad == 2 ? "y" : "ies") + " went bad too";
+  msg += " (simulated time " + number(scene.time) + " s)";
+  const CriticalTimeStep crit = CriticalTimeStep::of(scene);
+  msg += "\n" + file + ": ";
+  if (!crit.limited()) {
+    msg += "dt = " + number(scene.dt) + " s; there is no critical time step to compare it with (" +
+           CriticalTimeStep::unlimitedReason() + "): look for an absurd parameter of a material or an engine";
+  } else if (scene.dt > crit.dt) {
+    msg += "likely cause: dt = " + number(scene.dt) + " s is " + number(scene.dt / crit.dt) +
+           " times the critical time step " + number(crit.dt) + " s (" + crit.how +
+           "); the integration is unstable above it: use a smaller dt, or \"dt\": {\"auto\": 0.3}; if the "
+           "critical step itself is absurdly small, check the stiffness ('young', 'Kn') and the density";
+  } else {
+    msg += "dt = " + number(scene.dt) + " s is below the critical time step " + number(crit.dt) + " s (" + crit.how +
+           "), so the step alone does not explain it: look for an absurd parameter of a material or an engine, or "
+           "bodies that overlap deeply at the start";
+  }
+  throw BlowUpError(scene.iter, msg);
 }
 
 std::size_t Simulation::movableBodies() const {

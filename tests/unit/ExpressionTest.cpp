@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "Fakes.hpp"
@@ -73,13 +74,29 @@ TEST(Expression, EveryAdvertisedFunctionExists) {
   Rng rng(1);
   Expression e;
   e.setRng(&rng);
+  e.setCriticalTimeStep([] { return 1e-6; });
   for (const auto& f : Expression::functionNames()) {
     // One argument for most; the two-argument ones accept two; variadic ones accept two too.
     const bool two = f == "atan2" || f == "pow" || f == "fmod" || f == "min" || f == "max" || f == "sum" ||
                      f == "avg" || f == "uniform" || f == "normal";
-    const std::string text = f + (two ? "(0.5, 0.25)" : "(0.5)");
+    const bool none = f == "PWaveTimeStep";
+    const std::string text = f + (none ? "()" : two ? "(0.5, 0.25)" : "(0.5)");
     EXPECT_NO_THROW(e.evaluate(text)) << text << ": " << errorOf(e, text);
   }
+}
+
+TEST(Expression, PWaveTimeStepOnlyWhereTheLoaderSetsIt) {
+  Expression e;
+  EXPECT_TRUE(contains(errorOf(e, "0.3*PWaveTimeStep()"), "it can be used in 'dt' only"))
+      << errorOf(e, "0.3*PWaveTimeStep()");
+  double crit = 2e-6;
+  e.setCriticalTimeStep([&crit] { return crit; });
+  EXPECT_DOUBLE_EQ(e.evaluate("0.3*PWaveTimeStep()"), 0.3 * 2e-6);
+  // Not folded into a constant: the cached parser asks again.
+  crit = 4e-6;
+  EXPECT_DOUBLE_EQ(e.evaluate("0.3*PWaveTimeStep()"), 0.3 * 4e-6);
+  e.setCriticalTimeStep([]() -> double { throw std::runtime_error("PWaveTimeStep() is undefined: no bodies"); });
+  EXPECT_TRUE(contains(errorOf(e, "PWaveTimeStep()"), "undefined: no bodies")) << errorOf(e, "PWaveTimeStep()");
 }
 
 TEST(Expression, Constants) {

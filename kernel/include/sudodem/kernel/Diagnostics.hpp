@@ -52,6 +52,26 @@ class InputError : public std::runtime_error {
   std::vector<Problem> problems_;
 };
 
+/// A run whose state went non-finite (it "blew up"): the CLI prints the message and exits
+/// with status 3 (exit_status::blowUp), after writing the outputs of the steps before.
+class BlowUpError : public std::runtime_error {
+ public:
+  BlowUpError(long long step, const std::string& message) : std::runtime_error(message), step_(step) {}
+  /// The step (Scene::iter) during which the state went bad.
+  long long step() const { return step_; }
+
+ private:
+  long long step_;
+};
+
+/// Exit statuses of the command-line programs (docs/user-guide.md, "Errors and exit codes").
+namespace exit_status {
+constexpr int ok = 0;
+constexpr int runError = 1;  ///< anything else that ends a run: an I/O failure, a bug
+constexpr int badInput = 2;
+constexpr int blowUp = 3;
+}  // namespace exit_status
+
 /// What reportException() makes of a std::runtime_error that is not an InputError.
 enum class RuntimeErrors {
   Rethrow,  ///< not the user's input: the caller rethrows it
@@ -71,7 +91,7 @@ bool reportException(Diagnostics& diag, const std::string& pointer, const std::s
 
 /// What a command-line program does with the exception that ends it: prints it to stderr
 /// (an InputError one problem per line, anything else as "error: <what>") and returns the
-/// exit status, 2 for bad input, else 1.
+/// exit status: 2 for bad input, 3 for a run that blew up, else 1.
 int reportFatal(const std::exception& error);
 
 /// Escapes a key for use in a JSON pointer.

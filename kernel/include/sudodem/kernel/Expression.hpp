@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -40,6 +41,10 @@ class Expression {
   }
   std::vector<std::string> variableNames() const;
   void setRng(Rng* rng) { rng_ = rng; }
+  /// What PWaveTimeStep() evaluates to: the scene's critical time step, which needs the
+  /// bodies, so the loader sets it only where they exist ('dt'); unset, the function is
+  /// refused with a message saying where it can be used.
+  void setCriticalTimeStep(std::function<double()> f) { critical_ = std::move(f); }
   /// A variable the scene defines but that could not be evaluated (messages point there).
   void markBroken(const std::string& name) { broken_.push_back(name); }
 
@@ -56,6 +61,7 @@ class Expression {
   std::vector<std::string> broken_;
   bool dirty_ = true;
   Rng* rng_ = nullptr;
+  std::function<double()> critical_;
 };
 
 }  // namespace sudodem

@@ -20,6 +20,9 @@ namespace sudodem {
 struct RunLimit {
   long long iterations = -1;
   double time = -1;
+  /// The steps of dt in `time`, rounded to the nearest; -1 if more than a step counter
+  /// (long long) holds, about 9.2e18 (the loader refuses such limits).
+  static long long stepsIn(double time, double dt);
 };
 
 /// One entry of the scene's `stages`: parameter changes and actions at its start, then
@@ -92,9 +95,28 @@ class Simulation {
   /// Bodies that are not fixed (the "particles" of particle-steps per second).
   std::size_t movableBodies() const;
 
+  /// Engines, besides the periodic ones (recorders, actions), that write what they see
+  /// (sudodem-run's observables sampler): the state is checked before they run, so that
+  /// no output holds a state that blew up.
+  std::vector<const Engine*> outputEngines;
+  /// Throws BlowUpError, naming the step, the first body, the quantity and the likely
+  /// cause, if the state blew up: a position, orientation, velocity, angular velocity or
+  /// momentum, force or torque is NaN or infinite, or a dynamic body on which a force acts
+  /// (it touches something) moved more than its smallest radius in the step, which no
+  /// contact can resolve. step() calls it after the engines of every step.
+  void checkFinite() const;
+
  private:
   void startStage(Stage& st);
   bool stageDone(const Stage& st) const;
+  [[noreturn]] void reportBlowUp() const;
+  std::vector<std::uint8_t> checkBefore_;  ///< per engine: check the state before it runs
+  /// Per body, (smallest radius / dt)^2: the squared speed beyond which a touching body
+  /// moves more than its radius in a step (infinite for fixed bodies and walls).
+  void updateReach() const;
+  mutable std::vector<Real> reach2_;
+  mutable std::uint64_t reachVersion_ = 0;
+  mutable Real reachDt_ = 0;
   bool setUp_ = false;
   bool finished_ = false;
   bool inStep_ = false;
