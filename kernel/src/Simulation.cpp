@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <chrono>
 #include <climits>
 #include <cmath>
@@ -238,24 +237,9 @@ void Simulation::finish() {
 
 namespace {
 
-static_assert(sizeof(Real) == sizeof(std::uint64_t));
-
-// Bit 63 of the result is set if some value is NaN or infinite: their exponent bits are all
-// ones, and only then does adding one to the exponent field carry into the sign bit. Bit
-// operations, no branches and no floating-point exceptions: the pass costs little.
-template <int N, class V, class Get>
-std::uint64_t nonFiniteBits(const std::vector<V>& values, Get get) {
-  constexpr std::uint64_t exponent = 0x7ff0000000000000ULL, one = 1ULL << 52;
-  std::uint64_t acc = 0;
-  for (const auto& v : values) {
-    const Real* x = get(v);
-    for (int k = 0; k < N; ++k) acc |= (std::bit_cast<std::uint64_t>(x[k]) & exponent) + one;
-  }
-  return acc;
-}
-
-const Real* vectorData(const Vector3r& v) { return v.data(); }
-const Real* quaternionData(const Quaternionr& q) { return q.coeffs().data(); }
+// The arrays are read as flat runs of numbers (Eigen's fixed-size vectors hold no padding).
+static_assert(sizeof(Vector3r) == 3 * sizeof(Real));
+static_assert(sizeof(Quaternionr) == 4 * sizeof(Real));
 
 struct Quantity {
   const char* name;
@@ -315,16 +299,34 @@ void Simulation::updateReach() const {
 }
 
 void Simulation::checkFinite() const {
-  const BodyStore& b = scene.bodies;
-  std::uint64_t acc = 0;
-  for (const auto& q : kQuantities) acc |= nonFiniteBits<3>(b.*(q.vector), vectorData);
-  acc |= nonFiniteBits<4>(b.ori, quaternionData);
   updateReach();
-  // Comparisons with NaN are false: non-finite values are the pass above's.
-  bool tooFar = false;
-  for (std::size_t i = 0; i < b.size(); ++i)
-    tooFar |= (b.vel[i].squaredNorm() > reach2_[i]) & (b.force[i].squaredNorm() > 0);
-  if ((acc >> 63) != 0 || tooFar) reportBlowUp();
+  const BodyStore& b = scene.bodies;
+  const std::size_t n = b.size();
+  if (n == 0) return;
+  const Real* pos = b.pos.front().data();
+  const Real* vel = b.vel.front().data();
+  const Real* force = b.force.front().data();
+  const Real* ori = b.ori.front().coeffs().data();
+  const Real* reach2 = reach2_.data();
+  // One pass, no branch: a sum is NaN or infinite if a term is, so `sum` stays finite
+  // while the state is (or turns infinite on an absurd finite value, such as a speed
+  // above 1e154 m/s, which is reported too). Torque, angular velocity and momentum are
+  // not read here: the integrator turns them into the orientation within the same step,
+  // so a bad one shows there (the report looks at every quantity). Comparisons with NaN
+  // are false, so `far` only sees finite states.
+  Real sum = 0;
+  int far = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real* x = pos + 3 * i;
+    const Real* v = vel + 3 * i;
+    const Real* f = force + 3 * i;
+    const Real* q = ori + 4 * i;
+    const Real v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    const Real f1 = std::abs(f[0]) + std::abs(f[1]) + std::abs(f[2]);
+    sum += (v2 + f1) + (std::abs(x[0]) + std::abs(x[1]) + std::abs(x[2])) + ((q[0] + q[1]) + (q[2] + q[3]));
+    far |= static_cast<int>(v2 > reach2[i]) & static_cast<int>(f1 > 0);
+  }
+  if (!std::isfinite(sum) || far != 0) reportBlowUp();
 }
 
 void Simulation::reportBlowUp() const {
@@ -359,6 +361,18 @@ void Simulation::reportBlowUp() const {
       slot = "body " + std::to_string(i) + (b.label[i].empty() ? "" : " ('" + b.label[i] + "')") + " " + what;
   }
   if (first.empty()) first = firstFixed;
+  if (first.empty()) {
+    // Finite, but too large to compute with (the check's sums overflowed).
+    for (std::size_t i = 0; i < b.size() && first.empty(); ++i) {
+      const Real size = b.vel[i].squaredNorm() + b.force[i].cwiseAbs().sum() + b.pos[i].cwiseAbs().sum();
+      if (!std::isfinite(size)) {
+        ++bad;
+        first = "body " + std::to_string(i) + " has values too large to compute with (pos = " + valueText(b.pos[i], 3) +
+                ", vel = " + valueText(b.vel[i], 3) + ", force = " + valueText(b.force[i], 3) + ")";
+      }
+    }
+    if (first.empty()) first = "a sum of the bodies' positions, velocities and forces overflows";
+  }
   const std::string file = scene.sceneFile.empty() ? std::string("<scene>") : scene.sceneFile.string();
   std::string msg = file + ": the run blew up: step " + std::to_string(scene.iter) + ": " + first;
   if (bad > 1) msg += "; " + std::to_string(bad - 1) + " more bod" + (bad == 2 ? "y" : "ies") + " went bad too";

@@ -100,8 +100,9 @@ class Simulation {
   /// no output holds a state that blew up.
   std::vector<const Engine*> outputEngines;
   /// Throws BlowUpError, naming the step, the first body, the quantity and the likely
-  /// cause, if the state blew up: a position, orientation, velocity, angular velocity or
-  /// momentum, force or torque is NaN or infinite, or a dynamic body on which a force acts
+  /// cause, if the state blew up: a position, orientation, velocity or force is NaN or
+  /// infinite (bad torques and angular velocities reach the orientation within the step),
+  /// or a dynamic body on which a force acts
   /// (it touches something) moved more than its smallest radius in the step, which no
   /// contact can resolve. step() calls it after the engines of every step.
   void checkFinite() const;
