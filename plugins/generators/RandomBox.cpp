@@ -108,6 +108,15 @@ class PlacedSpheres {
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;
 };
 
+/// Rejected candidate positions one generator entry may draw in total: an overfull box
+/// then ends in seconds even with a large maxAttempts and count.
+constexpr long long kRejectionBudget = 100'000'000;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Volume (area in 2D) of a sphere (disk) of radius r.
+double ballVolume(double r, bool flat) { return flat ? kPi * r * r : 4.0 / 3.0 * kPi * r * r * r; }
+
 }  // namespace
 
 void RandomBox::declare(Declaration<RandomBox>& d) {
@@ -125,8 +134,10 @@ void RandomBox::declare(Declaration<RandomBox>& d) {
          "smallest allowed distance between the bounding spheres of two placed bodies; negative: overlaps allowed "
          "(positions are then not tested at all)")
       .units("m");
-  d.integer("maxAttempts", &RandomBox::maxAttempts_, 1000, "candidate positions tried per body before placement fails")
-      .min(1);
+  d.integer("maxAttempts", &RandomBox::maxAttempts_, 1000,
+            "candidate positions tried per body before placement fails; at most 1e8 rejected candidates in total per "
+            "generator entry")
+      .range(1, 1e8);
   d.boolean("keepInside", &RandomBox::keepInside_, true,
             "keep each body's bounding sphere inside the box (else only its centre)");
 }
@@ -178,6 +189,13 @@ void RandomBox::generate(GeneratorContext& ctx) const {
   const Real extent = (max_ - min_).head(axes).maxCoeff();
   PlacedSpheres placed(std::max<Real>(minGap_, 0), extent / 1024, flat);
   const Vector3r centre = 0.5 * (min_ + max_);
+  // Spheres grown by half the gap are disjoint and lie in the box grown by half the gap
+  // (plus the largest radius without keepInside): their summed volume bounds what fits,
+  // whatever the packing, so a box too small is refused without drawing candidates.
+  const Real halfGap = std::max<Real>(minGap_, 0) / 2;
+  double solidVolume = 0;
+  Real largest = 0;
+  long long rejected = 0;
   for (long long n = 0; n < count_; ++n) {
     const GeneratorContext::Variables vars = {{"n", static_cast<double>(n)}};
     const Rng before = rng;
@@ -201,10 +219,33 @@ void RandomBox::generate(GeneratorContext& ctx) const {
         }
       }
     }
+    if (minGap_ >= 0) {
+      largest = std::max(largest, r);
+      const Real grow = halfGap + (keepInside_ ? 0 : largest);
+      double room = 1;
+      for (int a = 0; a < axes; ++a) room *= max_[a] - min_[a] + 2 * grow;
+      const double need = solidVolume + ballVolume(r + halfGap, flat);
+      if (need > room) {
+        throw ParamError("", "placed " + std::to_string(n) + " of " + std::to_string(count_) +
+                                 " bodies: the box cannot hold body " + std::to_string(n) + " (bounding radius " +
+                                 num(r) + "): the bounding spheres grown by minGap/2 would fill " + num(need) + " of " +
+                                 num(room) + (flat ? " m^2" : " m^3") +
+                                 " even without gaps; enlarge the box, lower 'count' or 'minGap'");
+      }
+      solidVolume = need;
+    }
     bool done = false;
     for (long long attempt = 0; attempt < maxAttempts_ && !done; ++attempt) {
       const Vector3r p = draw(lo, hi);
-      if (minGap_ >= 0 && placed.conflicts(p, r)) continue;
+      if (minGap_ >= 0 && placed.conflicts(p, r)) {
+        if (++rejected >= kRejectionBudget) {
+          throw ParamError("", "placed " + std::to_string(n) + " of " + std::to_string(count_) +
+                                   " bodies: gave up after " + std::to_string(kRejectionBudget) +
+                                   " rejected candidate positions in total (the limit per generator entry); the "
+                                   "box is too full: enlarge the box, lower 'count' or 'minGap'");
+        }
+        continue;
+      }
       const Rng after = rng;  // the stream continues from here for the next body
       rng = before;
       ctx.emit(p, vars);

@@ -330,6 +330,25 @@ TEST(RandomBoxTest, TooManyAttempts) {
   EXPECT_NE(msg.find("placed " + std::to_string(ctx.bodies.size()) + " of 10 bodies"), std::string::npos) << msg;
 }
 
+TEST(RandomBoxTest, BoxTooSmallForTheirVolumeFailsWithoutSearching) {
+  // Two spheres of radius 0.5 (0.524 m^3 each) cannot share a unit cube however packed: the
+  // second is refused by volume before any of its 1e8 allowed candidates is drawn (the rejection
+  // budget case, which takes seconds, is tests/errors/generator-rejection-budget).
+  FakeContext ctx(2, 3);
+  ctx.radius = [](Rng&) { return 0.5; };
+  const std::string msg = invalidArgument([&] {
+    randomBox({{"count", 100}, {"min", {0, 0, 0}}, {"max", {1, 1, 1}}, {"minGap", 0}, {"maxAttempts", 100000000}})
+        .generate(ctx);
+  });
+  EXPECT_NE(msg.find("placed 1 of 100 bodies: the box cannot hold body 1"), std::string::npos) << msg;
+  EXPECT_EQ(ctx.bodies.size(), 1u);
+}
+
+TEST(RandomBoxTest, MaxAttemptsRange) {
+  const Schema& s = sudodem::declarationOf<RandomBox>().schema();
+  EXPECT_EQ(spec(s, "maxAttempts").max, 1e8);
+}
+
 TEST(RandomBoxTest, BodyLargerThanTheBox) {
   FakeContext ctx(2, 3);
   ctx.radius = [](Rng&) { return 0.6; };
