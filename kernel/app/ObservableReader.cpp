@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ObservableReader.hpp"
 
+#include "sudodem/kernel/JsonReader.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -75,9 +77,11 @@ ObservableReader::Record ObservableReader::next() {
     }
     return Record::Sample;
   }
+  // The stream comes from a child that may be broken: the limited parser, so that a
+  // record nested too deep or with a number beyond a double is an error, not a crash.
   try {
-    doc_ = nlohmann::json::parse(payload_);
-  } catch (const nlohmann::json::exception& e) {
+    doc_ = JsonReader::parse(payload_, "record");
+  } catch (const std::exception& e) {
     error_ = std::string("a malformed record: ") + e.what();
     return Record::Broken;
   }

@@ -29,6 +29,7 @@
 
 #include "sudodem/kernel/AtomicFile.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
+#include "sudodem/kernel/JsonReader.hpp"
 
 #include "ObservableComparison.hpp"
 #include "ObservableReader.hpp"
@@ -52,14 +53,34 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-json readJson(const std::string& file, const std::string& what) {
+/// The text of a JSON input of sudodem-compare (a reference, possibly edited by hand or
+/// not what it claims to be): a regular file of at most the size of a scene file, read in
+/// chunks so that a file growing meanwhile cannot take all memory.
+std::string readJsonText(const std::string& file, const std::string& what) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw InputError(file, "", what + " does not exist or is not a file");
-  try {
-    return json::parse(slurp(file));
-  } catch (const json::parse_error& e) {
-    throw InputError(file, "", what + " is not valid JSON: " + e.what());
+  const fs::file_status st = fs::status(file, ec);
+  if (ec || !fs::exists(st)) throw InputError(file, "", what + " does not exist");
+  if (!fs::is_regular_file(st)) throw InputError(file, "", what + " is not a regular file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "", "cannot read " + what);
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > JsonReader::kMaxFileBytes) {
+      throw InputError(file, "",
+                       what + " has more than " + std::to_string(JsonReader::kMaxFileBytes >> 20) +
+                           " MiB; a reference holds a short run (sample it with --observe-every)");
+    }
   }
+  if (in.bad()) throw InputError(file, "", "cannot read " + what + " (read error)");
+  return text;
+}
+
+/// Parsed within the limits of a scene file (nesting depth, numbers of a double): a hostile
+/// reference is bad input with its line and column, never a crash.
+json readJson(const std::string& file, const std::string& what) {
+  return JsonReader::parse(readJsonText(file, what), file);
 }
 
 /// The sudodem-run next to this executable (staged build/bin or installed bin).
@@ -577,11 +598,8 @@ int main(int argc, char** argv) {
       json old;
       std::error_code ec;
       if (fs::exists(update, ec)) {
-        try {
-          old = json::parse(slurp(update));
-        } catch (const json::exception&) {
-          old = json();
-        }
+        // Not JSON at all: overwritten as before; beyond the limits or not a file: bad input.
+        old = JsonReader::parseIfJson(readJsonText(update, "the reference to update"), update).value_or(json());
       }
       // A regenerated reference keeps its sampling, as it keeps hand-edited tolerances.
       if (everyOpt->count() == 0 && old.is_object() && old.contains("observeEvery") &&

@@ -52,6 +52,20 @@ add_test(NAME compare_bad_input
   COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=2 -DEXPECT_OUT=no-such-reference.json
     -DARGS=--reference\;no-such-reference.json\;--scene\;${_scene}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
+# Hostile references: parsed within the scene limits, exit 2 with file and position.
+add_test(NAME compare_reference_deep_nesting
+  COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=2 -DDEEP_REF=${CMAKE_CURRENT_BINARY_DIR}/deep-reference.json
+    -DEXPECT_OUT=deep-reference.json:1:201:\ JSON\ nested\ deeper\ than\ 200\ levels
+    -DARGS=--reference\;${CMAKE_CURRENT_BINARY_DIR}/deep-reference.json\;--scene\;${_scene}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
+add_test(NAME compare_reference_is_device
+  COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=2 -DEXPECT_OUT=/dev/zero:\ the\ reference\ is\ not\ a\ regular\ file
+    -DARGS=--reference\;/dev/zero\;--scene\;${_scene}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
+add_test(NAME compare_update_is_directory
+  COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=2 -DEXPECT_OUT=the\ reference\ to\ update\ is\ not\ a\ regular\ file
+    -DARGS=--update\;${CMAKE_CURRENT_BINARY_DIR}\;--scene\;${_scene}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.cmake)
 add_test(NAME compare_bad_tolerance_field
   COMMAND ${CMAKE_COMMAND} -DCOMPARE=${_compare} -DEXPECT_RC=2 -DEXPECT_OUT=did\ you\ mean\ 'force'
     -DARGS=--a\;${_dirs}/same\;--b\;${_dirs}/same\;--scene\;${_scene}\;--tol\;forse.rtol=1

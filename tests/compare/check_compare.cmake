@@ -1,5 +1,6 @@
 # cmake -DCOMPARE=<sudodem-compare> -DEXPECT_RC=<status> -DEXPECT_OUT=<regex> -DARGS=<a;b;...> -P check_compare.cmake
 # cmake -DCOMPARE=<sudodem-compare> -DROUND_TRIP=ON -DWORK=<dir> -DSCENE=<scene> -P check_compare.cmake
+# With -DDEEP_REF=<file>, first writes <file>: a JSON array nested 60 000 levels (never committed).
 # With -DMAX_MB=<n>, also that the peak memory sudodem-compare reports for itself is below n MB.
 #
 # Runs sudodem-compare and checks its exit status and that its output matches a regex; the
@@ -54,4 +55,9 @@ if(ROUND_TRIP)
   return()
 endif()
 
+if(DEFINED DEEP_REF)
+  string(REPEAT "[" 60000 open)
+  string(REPEAT "]" 60000 close)
+  file(WRITE ${DEEP_REF} "${open}${close}\n")
+endif()
 run_compare(${EXPECT_RC} "${EXPECT_OUT}" ${ARGS})
