@@ -26,6 +26,7 @@
 #include "sudodem/kernel/AtomicFile.hpp"
 #include "sudodem/kernel/ComponentFactory.hpp"
 #include "sudodem/kernel/Diagnostics.hpp"
+#include "sudodem/kernel/JsonReader.hpp"
 #include "sudodem/kernel/Simulation.hpp"
 
 namespace sudodem {
@@ -517,12 +518,12 @@ class StateDecoder {
     if (ref == kBlob) {
       const auto n = c.value<std::uint32_t>();
       const auto* p = c.take(n);
-      return json::from_cbor(p, p + n);
+      return JsonReader::fromCbor(p, n);
     }
     if (ref == layouts_.size() && ref < kMaxLayouts) {
       const auto n = c.value<std::uint32_t>();
       const auto* p = c.take(n);
-      const json desc = json::from_cbor(p, p + n);
+      const json desc = JsonReader::fromCbor(p, n);
       Layout l;
       if (!desc.is_array()) throw std::runtime_error("a state layout is not an array");
       for (const auto& e : desc) {
@@ -797,8 +798,8 @@ json decodeStream(ChunkReader& r, const std::string& file) {
     std::vector<std::uint8_t> cbor(metaLen);
     r.get(cbor.data(), cbor.size());
     try {
-      meta = json::from_cbor(cbor);
-    } catch (const json::exception& e) {
+      meta = JsonReader::fromCbor(cbor.data(), cbor.size());
+    } catch (const std::exception& e) {
       damaged(file, std::string("its metadata do not decode: ") + e.what());
     }
   }
@@ -1033,7 +1034,7 @@ void CheckpointFile::restoreContacts(const json& ckpt, Simulation& sim, Diagnost
       try {
         if ((flags & kHasGeom) != 0) geom = dec.decode(cur);
         if ((flags & kHasPhys) != 0) phys = dec.decode(cur);
-      } catch (const json::exception& e) {
+      } catch (const std::exception& e) {
         throw std::runtime_error(which + ": its history does not decode (" + e.what() + ")");
       }
       if (!scene.contacts.insert(id1, id2)) throw std::runtime_error(which + " is listed twice");

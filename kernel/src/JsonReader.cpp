@@ -157,6 +157,16 @@ std::string JsonReader::position(const std::string& text, std::size_t offset, st
   return "line " + std::to_string(l) + ", column " + std::to_string(c);
 }
 
+json JsonReader::fromCbor(const std::uint8_t* data, std::size_t size, std::size_t maxDepth) {
+  BoundedDomBuilder builder(maxDepth);
+  if (json::sax_parse(data, data + size, &builder, json::input_format_t::cbor)) return std::move(builder.document());
+  if (builder.tooDeep()) {
+    throw std::runtime_error("CBOR nested deeper than " + std::to_string(maxDepth) + " levels (in " +
+                             builder.deepPointer() + ")");
+  }
+  throw std::runtime_error(builder.errorWhat());
+}
+
 json JsonReader::parse(const std::string& text, const std::string& fileName, std::size_t maxDepth) {
   return parseOrThrow(text, fileName, maxDepth, true);
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "sudodem/kernel/Diagnostics.hpp"
 #include "sudodem/kernel/JsonReader.hpp"
@@ -105,6 +106,25 @@ TEST(JsonReaderTest, OnlyRegularFilesOfBoundedSize) {
   const std::string big = problemOf([&] { JsonReader::readFile(f, 8); });
   EXPECT_TRUE(has(big, "the scene file has 17 bytes, more than the limit of 8")) << big;
   fs::remove_all(dir);
+}
+
+// Checkpoint metadata and contact states are CBOR: a crafted file (its CRCs recomputed)
+// nested 100 000 deep must be refused, not overflow the stack of a recursive decoder.
+TEST(JsonReaderTest, CborWithinTheDepthLimit) {
+  const json doc = {{"scene", {{"dt", 1e-5}, {"bodies", json::array({1, 2, 3})}}}};
+  const std::vector<std::uint8_t> bytes = json::to_cbor(doc);
+  EXPECT_EQ(JsonReader::fromCbor(bytes.data(), bytes.size()), doc);
+
+  std::vector<std::uint8_t> deep(100000, 0x81);  // an array of one element, 100 000 times
+  deep.push_back(0x00);
+  try {
+    JsonReader::fromCbor(deep.data(), deep.size());
+    ADD_FAILURE() << "a CBOR document nested 100 000 deep was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 200 levels"), std::string::npos) << e.what();
+  }
+  const std::vector<std::uint8_t> cut(bytes.begin(), bytes.end() - 3);
+  EXPECT_THROW(JsonReader::fromCbor(cut.data(), cut.size()), std::runtime_error);
 }
 
 }  // namespace

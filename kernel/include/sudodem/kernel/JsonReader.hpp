@@ -34,6 +34,9 @@ class JsonReader {
   /// Reads and parses a regular file of at most `maxBytes`.
   static nlohmann::json readFile(const std::filesystem::path& file, std::uintmax_t maxBytes = kMaxFileBytes,
                                  std::size_t maxDepth = kMaxDepth);
+  /// Decodes CBOR (checkpoint metadata and states) with the same depth limit; a document
+  /// that does not decode or nests too deep throws std::runtime_error saying which.
+  static nlohmann::json fromCbor(const std::uint8_t* data, std::size_t size, std::size_t maxDepth = kMaxDepth);
   /// "line L, column C" of byte `offset` (0-based) in `text`.
   static std::string position(const std::string& text, std::size_t offset, std::size_t* line = nullptr,
                               std::size_t* column = nullptr);
