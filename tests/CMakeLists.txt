@@ -62,7 +62,9 @@ endif()
 # What `make test-sanitize` builds: the tests labelled `unit` and the plugins they load,
 # not the scene tests, tools and fixtures that only the full suite runs.
 add_custom_target(sudodem-unit-tests)
-foreach(_t unit_tests collider_sap_unit_tests test_generators test_recorder test_superquadric test_triaxial)
+# The conformance tests are labelled `unit` too: the harness and its broken fixture plugin.
+foreach(_t unit_tests collider_sap_unit_tests test_generators test_recorder test_superquadric test_triaxial
+        sudodem-conformance sudodem_plugin_conformance-broken)
   if(TARGET ${_t})
     add_dependencies(sudodem-unit-tests ${_t})
   endif()

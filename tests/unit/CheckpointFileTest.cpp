@@ -153,9 +153,11 @@ TEST(CheckpointFile, FlippedDataBitsAreRefused) {
 }
 
 TEST(CheckpointFile, SizeBombsAreRefusedBeforeAllocating) {
+  // The pile is simulated once per process (slow in a sanitizer build): not part of the
+  // time the refusals may take.
+  std::string b = pileBytes();
   const auto t0 = std::chrono::steady_clock::now();
   // A resealed header claiming 16 GB of data in a file of a few kB.
-  std::string b = pileBytes();
   poke<std::uint64_t>(b, 32, std::uint64_t{16} << 30);
   resealHeader(b);
   EXPECT_NE(refusal(b).find("damaged"), std::string::npos);
@@ -181,7 +183,13 @@ TEST(CheckpointFile, SizeBombsAreRefusedBeforeAllocating) {
   meta2["bodies"]["count"] = 0;
   meta2["contacts"]["count"] = 1000000000000ULL;
   EXPECT_NE(refusal(container(streamWithMeta(meta2))).find("contacts cannot be in"), std::string::npos);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  // Allocating (and zero-filling) any of the claimed sizes would take far longer.
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr double kLimit = 30.0;
+#else
+  constexpr double kLimit = 5.0;
+#endif
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), kLimit);
 }
 
 TEST(CheckpointFile, StatesARunMustNotStartFromAreRefused) {
