@@ -63,15 +63,11 @@ std::string readJsonText(const std::string& file, const std::string& what) {
   if (!fs::is_regular_file(st)) throw InputError(file, "", what + " is not a regular file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, "", "cannot read " + what);
-  std::string text;
-  std::vector<char> buf(1 << 16);
-  while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
-    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > JsonReader::kMaxFileBytes) {
-      throw InputError(file, "",
-                       what + " has more than " + std::to_string(JsonReader::kMaxFileBytes >> 20) +
-                           " MiB; a reference holds a short run (sample it with --observe-every)");
-    }
+  std::string text = JsonReader::readAtMost(in, JsonReader::kMaxFileBytes);
+  if (text.size() > JsonReader::kMaxFileBytes) {
+    throw InputError(file, "",
+                     what + " has more than " + std::to_string(JsonReader::kMaxFileBytes >> 20) +
+                         " MiB; a reference holds a short run (sample it with --observe-every)");
   }
   if (in.bad()) throw InputError(file, "", "cannot read " + what + " (read error)");
   return text;

@@ -212,6 +212,16 @@ json JsonReader::parseOrThrow(const std::string& text, const std::string& fileNa
   throw InputError(where(fileName, line, col), "", "invalid JSON at " + at + ": " + detail);
 }
 
+std::string JsonReader::readAtMost(std::istream& in, std::uintmax_t maxBytes) {
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > maxBytes) break;
+  }
+  return text;
+}
+
 json JsonReader::readFile(const fs::path& file, std::uintmax_t maxBytes, std::size_t maxDepth) {
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);
@@ -240,14 +250,8 @@ json JsonReader::readFile(const fs::path& file, std::uintmax_t maxBytes, std::si
   if (!ec && size > maxBytes) throw tooLarge(size);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), "", "cannot read the scene file (permission denied?)");
-  // Read in chunks and stop past the limit: the file may have grown since it was measured.
-  std::string text;
-  if (!ec) text.reserve(static_cast<std::size_t>(size));
-  std::vector<char> buf(1 << 16);
-  while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
-    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > maxBytes) throw tooLarge(text.size());
-  }
+  const std::string text = readAtMost(in, maxBytes);
+  if (text.size() > maxBytes) throw tooLarge(text.size());
   if (in.bad()) throw InputError(file.string(), "", "cannot read the scene file (read error)");
   return parse(text, file.string(), maxDepth);
 }

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <istream>
 #include <optional>
 #include <string>
 
@@ -37,6 +38,9 @@ class JsonReader {
   /// Decodes CBOR (checkpoint metadata and states) with the same depth limit; a document
   /// that does not decode or nests too deep throws std::runtime_error saying which.
   static nlohmann::json fromCbor(const std::uint8_t* data, std::size_t size, std::size_t maxDepth = kMaxDepth);
+  /// Reads `in` in chunks and stops once more than `maxBytes` were read (a file may grow
+  /// after it was measured): the caller refuses a result longer than `maxBytes`.
+  static std::string readAtMost(std::istream& in, std::uintmax_t maxBytes);
   /// "line L, column C" of byte `offset` (0-based) in `text`.
   static std::string position(const std::string& text, std::size_t offset, std::size_t* line = nullptr,
                               std::size_t* column = nullptr);
