@@ -142,7 +142,7 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
   const MassProperties mp = shape->massProperties(mat.density);
   b.mass[i] = mp.mass;
   b.inertia[i] = mp.inertia;
-  b.ori[i] = ori;
+  b.ori[i] = (ori * mp.principalFrame).normalized();
   b.vel[i] = vel;
   b.angVel[i] = angVel;
   b.color[i] = color;
@@ -159,7 +159,7 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
   }
   // Aspherical bodies start with the angular momentum of their initial spin.
   if (b.aspherical[i]) {
-    const Matrix3r R = ori.toRotationMatrix();
+    const Matrix3r R = b.ori[i].toRotationMatrix();
     b.angMom[i] = R * mp.inertia.asDiagonal() * R.transpose() * angVel;
   }
   if (filled != nullptr) {

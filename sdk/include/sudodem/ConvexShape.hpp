@@ -15,6 +15,15 @@ class ConvexShape : public Shape {
   /// The surface point farthest along the unit direction n (body frame); h = n . p. J, if
   /// given, receives the derivative of the point with respect to n.
   virtual Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const = 0;
+  /// The support point in the direction d of any nonzero length, starting the search from
+  /// `hint` and writing back where it ended: a polyhedron climbs its vertex graph from the
+  /// last support vertex (a contact keeps the hint between steps); other shapes ignore it.
+  /// The GJK/EPA routine (sudodem/ConvexContact.hpp) calls only this.
+  virtual Vector3r supportPointFrom(const Vector3r& d, int& hint) const {
+    (void)hint;
+    Real h = 0;
+    return supportPoint(d.normalized(), h, nullptr);
+  }
   /// h(n) alone.
   virtual Real supportValue(const Vector3r& n) const {
     Real h = 0;

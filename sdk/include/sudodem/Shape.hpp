@@ -10,6 +10,10 @@ namespace sudodem {
 struct MassProperties {
   Real mass = 0;
   Vector3r inertia = Vector3r::Zero();  ///< principal moments [kg m^2]
+  /// The principal frame in the frame the shape was given in: a polyhedron given by its
+  /// vertices keeps them in its principal frame, and the body's orientation becomes the
+  /// scene's `ori` times this, so the body appears as the vertices were given.
+  Quaternionr principalFrame = Quaternionr::Identity();
 };
 
 class Shape : public Component {

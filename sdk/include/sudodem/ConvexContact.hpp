@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+#include "sudodem/ConvexShape.hpp"
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+/// Contact of two convex bodies given by support mappings, each rounded by a margin (the
+/// body is its "core" ConvexShape dilated by a ball of radius `margin`): GJK for the
+/// distance between the cores, EPA for the penetration of cores that overlap. Both
+/// margins count: the rounded bodies touch when the cores are closer than
+/// margin1 + margin2, and the depth is margin1 + margin2 - (core distance), or
+/// margin1 + margin2 + (core penetration) when the cores overlap (the contact is kept
+/// however deep; docs/shapes/gjk.md).
+namespace convex {
+
+/// A core shape placed in the scene: local -> global by R, then + pos.
+struct PlacedShape {
+  const ConvexShape* shape = nullptr;
+  Vector3r pos = Vector3r::Zero();
+  Matrix3r R = Matrix3r::Identity();
+  Real margin = 0;  ///< rounding radius added to the core (>= 0)
+  /// A length of the body (its bounding radius, say): the tolerances are relative to it.
+  Real size = 1;
+
+  /// Global support point of the core in the global direction d (any nonzero length);
+  /// `hint` is passed to ConvexShape::supportPointFrom (polyhedra climb from it).
+  Vector3r support(const Vector3r& d, int& hint) const;
+};
+
+/// What a contact keeps between steps to start the next search where the last ended.
+struct WarmStart {
+  Vector3r direction = Vector3r::Zero();  ///< last separating / penetration direction (from 1 to 2), or zero
+  int hint1 = -1, hint2 = -1;            ///< last support vertices of bodies 1 and 2 (polyhedra), or -1
+};
+
+struct Tolerances {
+  /// GJK stops when the distance bound improves by less than this times the bodies' size.
+  Real relative = 1e-9;
+  int maxGjkIterations = 64;
+  int maxEpaIterations = 96;
+};
+
+/// Counters of the routine, summed over all calls of one functor; relaxed atomics, so that
+/// the parallel interaction loop may share them (only rare events are counted, plus the
+/// calls). Reported by `sudodem-run --timing`.
+struct Counters {
+  std::atomic<std::int64_t> calls{0};
+  std::atomic<std::int64_t> epa{0};               ///< cores overlapped: penetration by EPA
+  std::atomic<std::int64_t> gjkIterationLimit{0};  ///< GJK stopped at maxGjkIterations (best bound used)
+  std::atomic<std::int64_t> epaFallback{0};       ///< EPA could not expand (degenerate): fallback answer used
+};
+
+struct Result {
+  bool touching = false;
+  /// Distance between the cores (>= 0), or minus their penetration depth when they overlap.
+  Real coreDistance = 0;
+  /// margin1 + margin2 - coreDistance: the overlap of the rounded bodies (> 0 when touching).
+  Real depth = 0;
+  Vector3r normal = Vector3r::UnitX();  ///< unit, from body 1 towards body 2
+  Vector3r point1 = Vector3r::Zero();   ///< deepest point of rounded body 1 (on its surface, along +normal)
+  Vector3r point2 = Vector3r::Zero();   ///< deepest point of rounded body 2 (along -normal)
+  int iterations = 0;                   ///< GJK + EPA iterations
+  bool usedEpa = false;
+  bool fallback = false;  ///< a counted fallback gave this answer
+};
+
+/// The contact of a and b. `warm` is read (a zero direction: start from the centre line)
+/// and updated for the next call; `counters` may be null. When the rounded bodies are
+/// apart (result.touching false) only coreDistance, normal and the warm start are
+/// meaningful. Deterministic: the result depends only on the arguments.
+Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, const Tolerances& tol = {},
+               Counters* counters = nullptr);
+
+/// True when the direction d (from a to b, any nonzero length) separates the rounded bodies
+/// by the support values alone: the cheap test for the pairs the collider keeps that do
+/// not touch, which the next step's warm direction usually proves again.
+bool separatedAlong(const PlacedShape& a, const PlacedShape& b, const Vector3r& d, int& hint1, int& hint2);
+
+}  // namespace convex
+}  // namespace sudodem
