@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "sudodem/ConvexShape.hpp"
+#include "sudodem/Declaration.hpp"
+
+namespace sudodem {
+
+/// The family of SudoDEM's GJK particles: a convex "core" given by its support mapping
+/// (sphere, polyhedron, cone, cylinder, cuboid), rounded by a margin. The particle is the
+/// core dilated by a ball of radius `margin`: contacts between particles and with walls see
+/// the rounded shape (both margins count; docs/shapes/gjk.md), mass and inertia are the
+/// core's (as in SudoDEM). The core is centred on its centroid and given in its principal
+/// frame, so the body's position is the centroid and its orientation the principal axes.
+///
+/// The ConvexShape interface describes the core; the contact functors add the margin.
+class GJKParticle : public ConvexShape {
+ public:
+  static constexpr const char* kTypeName = "GJKParticle";
+  using Super = ConvexShape;
+
+  /// Rounding radius (>= 0).
+  Real margin = 0;
+
+  /// Radius of a ball about the centroid that holds the core (the particle: + margin).
+  virtual Real coreBoundingRadius() const = 0;
+  /// Bounding radius of the rounded particle.
+  Real boundingRadius() const override { return coreBoundingRadius() + margin; }
+  bool aspherical() const override { return true; }
+};
+
+}  // namespace sudodem
