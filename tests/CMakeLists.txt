@@ -16,7 +16,7 @@ target_compile_definitions(sudodem_test_support PUBLIC
 
 # Every plugin of the tree must be built before tests that load them run.
 set(SUDODEM_ALL_PLUGIN_TARGETS "")
-foreach(p dem-basic collider-sap recorder generators superquadric triaxial)
+foreach(p dem-basic collider-sap recorder generators superquadric triaxial gjk)
   if(TARGET sudodem_plugin_${p})
     list(APPEND SUDODEM_ALL_PLUGIN_TARGETS sudodem_plugin_${p})
   endif()

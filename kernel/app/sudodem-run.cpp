@@ -223,6 +223,26 @@ void printTiming(const Simulation& sim, double wall) {
                 1e6 * sim.engineSeconds[i] / steps, sum > 0 ? 100.0 * sim.engineSeconds[i] / sum : 0.0);
   }
   std::printf("     %-28s %10s %12.4f (engines), %.4f (wall)\n", "total", "", sum, wall);
+  // The functors' own counters (their declared read-only attributes): how often a contact
+  // search took a fallback, for instance, which a timing alone would not show.
+  const auto& f = sim.dispatcher.functors();
+  bool header = false;
+  for (const auto* list : {&f.bound, &f.geom, &f.phys, &f.law}) {
+    for (const auto& c : *list) {
+      if (c == nullptr || c->declaration == nullptr || c->declaration->attributeDocs().empty()) continue;
+      if (!header) std::printf("functor counters (over the whole run):\n");
+      header = true;
+      std::string line = "  " + c->typeName + ":";
+      for (const auto& [name, doc] : c->declaration->attributeDocs()) {
+        double v = 0;
+        if (!c->attribute(name, v)) continue;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " %s %.15g", name.c_str(), v);
+        line += buf;
+      }
+      std::printf("%s\n", line.c_str());
+    }
+  }
 }
 
 }  // namespace
