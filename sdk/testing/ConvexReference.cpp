@@ -1,0 +1,257 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The only translation unit that includes CGAL: its templates are instantiated once here,
+// and the tests that call the checker compile without them.
+#include "ConvexReference.hpp"
+
+#include <CGAL/Cartesian.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Gmpq.h>
+#include <CGAL/Mpzf.h>
+#include <CGAL/Polytope_distance_d.h>
+#include <CGAL/Polytope_distance_d_traits_3.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace sudodem::testing {
+
+namespace {
+
+// The quadratic program runs on the input doubles with an exact number type: Mpzf holds
+// every double exactly and is the fastest exact type CGAL offers the QP solver.
+using DistanceKernel = CGAL::Cartesian<double>;
+using DistanceTraits = CGAL::Polytope_distance_d_traits_3<DistanceKernel, CGAL::Mpzf, double>;
+using PolytopeDistance = CGAL::Polytope_distance_d<DistanceTraits>;
+
+using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
+using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+using Triangle = std::array<std::size_t, 3>;
+
+IK::Point_3 toIK(const Vector3r& p) { return {p.x(), p.y(), p.z()}; }
+
+std::vector<IK::Point_3> toIK(const PointSet& points) {
+  std::vector<IK::Point_3> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(toIK(p));
+  return out;
+}
+
+Vector3r toVector(const IK::Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+// Exact predicates: no rounding can make a flat set look solid or the other way round.
+bool spansVolume(const std::vector<IK::Point_3>& pts) {
+  const std::size_t n = pts.size();
+  std::size_t i = 1;
+  while (i < n && pts[i] == pts[0]) ++i;
+  std::size_t j = i + 1;
+  while (j < n && CGAL::collinear(pts[0], pts[i], pts[j])) ++j;
+  std::size_t k = j + 1;
+  while (k < n && CGAL::coplanar(pts[0], pts[i], pts[j], pts[k])) ++k;
+  return k < n;
+}
+
+void requireVolume(const std::vector<IK::Point_3>& pts, const char* what) {
+  if (!spansVolume(pts))
+    throw std::invalid_argument(std::string(what) + ": the points do not span a volume (fewer than 4 or coplanar)");
+}
+
+// The hull's vertices are input points, so dropping the interior ones loses nothing; it
+// shrinks the |A| |B| differences the penetration hulls.
+std::vector<IK::Point_3> extremePoints(const PointSet& points) {
+  auto pts = toIK(points);
+  if (!spansVolume(pts)) return pts;
+  std::vector<IK::Point_3> out;
+  CGAL::extreme_points_3(pts, std::back_inserter(out));
+  return out;
+}
+
+// Exact values (Gmpq here, the exact kernel's rational there), rounded once.
+template <class Exact>
+Real toReal(const Exact& q) {
+  return CGAL::to_double(q);
+}
+
+}  // namespace
+
+DistanceResult distance(const PointSet& A, const PointSet& B) {
+  if (A.empty() || B.empty()) throw std::invalid_argument("distance: empty point set");
+  std::vector<DistanceKernel::Point_3> pa, pb;
+  pa.reserve(A.size());
+  pb.reserve(B.size());
+  for (const auto& p : A) pa.emplace_back(p.x(), p.y(), p.z());
+  for (const auto& p : B) pb.emplace_back(p.x(), p.y(), p.z());
+  const PolytopeDistance pd(pa.begin(), pa.end(), pb.begin(), pb.end());
+
+  // Homogeneous coordinates (x, y, z, w): divided exactly, rounded once.
+  auto point = [](auto first) {
+    std::array<CGAL::Gmpq, 4> c;
+    for (auto& x : c) x = CGAL::Gmpq(*first++);
+    return std::array<CGAL::Gmpq, 3>{c[0] / c[3], c[1] / c[3], c[2] / c[3]};
+  };
+  const auto qa = point(pd.realizing_point_p_coordinates_begin());
+  const auto qb = point(pd.realizing_point_q_coordinates_begin());
+  const CGAL::Gmpq sq = CGAL::Gmpq(pd.squared_distance_numerator()) / CGAL::Gmpq(pd.squared_distance_denominator());
+
+  DistanceResult r;
+  r.pointA = {toReal(qa[0]), toReal(qa[1]), toReal(qa[2])};
+  r.pointB = {toReal(qb[0]), toReal(qb[1]), toReal(qb[2])};
+  r.squaredDistance = toReal(sq);
+  r.distance = std::sqrt(r.squaredDistance);
+  r.separated = CGAL::is_positive(sq);
+  if (r.separated) {
+    const Vector3r d(toReal(qb[0] - qa[0]), toReal(qb[1] - qa[1]), toReal(qb[2] - qa[2]));
+    r.direction = d.normalized();
+  }
+  return r;
+}
+
+PenetrationResult penetration(const PointSet& A, const PointSet& B) {
+  if (A.empty() || B.empty()) throw std::invalid_argument("penetration: empty point set");
+  const auto ea = extremePoints(A);
+  const auto eb = extremePoints(B);
+
+  // The differences a - b of doubles are generally not doubles: formed in the exact kernel.
+  std::vector<EK::Point_3> diff;
+  diff.reserve(ea.size() * eb.size());
+  for (const auto& a : ea) {
+    const EK::Point_3 pa(a.x(), a.y(), a.z());
+    for (const auto& b : eb) diff.push_back(pa - EK::Vector_3(b.x(), b.y(), b.z()));
+  }
+  // Four differences that span a volume; their mean lies strictly inside the hull.
+  std::size_t i = 1;
+  while (i < diff.size() && diff[i] == diff[0]) ++i;
+  std::size_t j = i + 1;
+  while (j < diff.size() && CGAL::collinear(diff[0], diff[i], diff[j])) ++j;
+  std::size_t k = j + 1;
+  while (k < diff.size() && CGAL::coplanar(diff[0], diff[i], diff[j], diff[k])) ++k;
+  if (k >= diff.size()) throw std::invalid_argument("penetration: A - B does not span a volume");
+  const EK::Point_3 inside = CGAL::centroid(diff[0], diff[i], diff[j], diff[k]);
+  std::vector<EK::Point_3> verts;
+  std::vector<Triangle> tris;
+  CGAL::convex_hull_3(diff.begin(), diff.end(), verts, tris);
+
+  // n = (q - p) x (r - p), turned outwards (CGAL orients the hull of four points inwards),
+  // and s = n . p is |n| times the signed distance of the plane from the origin (> 0 with
+  // the origin inside). The key sign(s) s^2 / |n|^2 orders the facets exactly.
+  struct Facet {
+    EK::Vector_3 n;
+    EK::FT key;
+  };
+  std::vector<Facet> facets;
+  facets.reserve(tris.size());
+  std::optional<std::size_t> best;
+  for (const auto& t : tris) {
+    const auto& p = verts[t[0]];
+    EK::Vector_3 n = CGAL::cross_product(verts[t[1]] - p, verts[t[2]] - p);
+    if (CGAL::orientation(p, verts[t[1]], verts[t[2]], inside) == CGAL::POSITIVE) n = -n;
+    const EK::FT s = n * (p - CGAL::ORIGIN);
+    EK::FT key = s * s / n.squared_length();
+    if (CGAL::is_negative(s)) key = -key;
+    facets.push_back({n, key});
+    if (!best || facets.back().key < facets[*best].key) best = facets.size() - 1;
+  }
+
+  PenetrationResult r;
+  r.facets = static_cast<int>(tris.size());
+  const Facet& f = facets[*best];
+  const auto key = CGAL::exact(f.key);
+  r.overlapping = CGAL::is_positive(key);
+  r.depth = (CGAL::is_negative(key) ? -1.0 : 1.0) * std::sqrt(std::abs(toReal(key)));
+  r.normal =
+      Vector3r(toReal(CGAL::exact(f.n.x())), toReal(CGAL::exact(f.n.y())), toReal(CGAL::exact(f.n.z()))).normalized();
+  // Triangles of one plane share its key; count the planes (outward normals differ).
+  std::vector<const EK::Vector_3*> planes;
+  for (const auto& g : facets) {
+    if (g.key != f.key) continue;
+    bool seen = false;
+    for (const auto* n : planes)
+      if (CGAL::cross_product(*n, g.n) == CGAL::NULL_VECTOR && CGAL::is_positive((*n) * g.n)) seen = true;
+    if (!seen) planes.push_back(&g.n);
+  }
+  r.nearestPlanes = static_cast<int>(planes.size());
+  return r;
+}
+
+MassProperties massProperties(const PointSet& points) {
+  const auto pts = toIK(points);
+  requireVolume(pts, "massProperties");
+  std::vector<IK::Point_3> verts;
+  std::vector<Triangle> tris;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), verts, tris);
+
+  // Tetrahedra from the vertex mean (inside the hull), in coordinates relative to it: no
+  // cancellation against a far origin. Their volumes are taken unsigned: CGAL orients the
+  // hull of four points inwards. With v0 = 0, v1..v3 and s = v1 + v2 + v3 a
+  // tetrahedron of volume V has int x dV = V s / 4 and
+  // int x x^T dV = V / 20 (sum v_i v_i^T + s s^T) (Tonon 2004, eqs. for a, b, c, a', b', c').
+  Vector3r c = Vector3r::Zero();
+  for (const auto& v : verts) c += toVector(v);
+  c /= static_cast<Real>(verts.size());
+  Real volume = 0;
+  Vector3r first = Vector3r::Zero();
+  Matrix3r second = Matrix3r::Zero();
+  for (const auto& t : tris) {
+    const Vector3r v1 = toVector(verts[t[0]]) - c, v2 = toVector(verts[t[1]]) - c, v3 = toVector(verts[t[2]]) - c;
+    const Real V = std::abs(v1.dot(v2.cross(v3))) / 6;
+    const Vector3r s = v1 + v2 + v3;
+    volume += V;
+    first += V * s / 4;
+    second += V / 20 * (v1 * v1.transpose() + v2 * v2.transpose() + v3 * v3.transpose() + s * s.transpose());
+  }
+  MassProperties m;
+  m.volume = volume;
+  m.vertices = static_cast<int>(verts.size());
+  const Vector3r rel = first / volume;
+  m.centroid = c + rel;
+  const Matrix3r central = second - volume * rel * rel.transpose();
+  m.inertia = central.trace() * Matrix3r::Identity() - central;
+  return m;
+}
+
+std::vector<Vector3r> fibonacciDirections(int n, Real twist) {
+  if (n <= 0) throw std::invalid_argument("fibonacciDirections: n must be positive");
+  const Real golden = std::numbers::pi * (3 - std::sqrt(Real(5)));
+  std::vector<Vector3r> dirs;
+  dirs.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Real z = 1 - (2 * i + 1) / static_cast<Real>(n);
+    const Real rho = std::sqrt(std::max(Real(0), 1 - z * z));
+    const Real phi = golden * i + twist;
+    dirs.emplace_back(rho * std::cos(phi), rho * std::sin(phi), z);
+  }
+  return dirs;
+}
+
+PointSet hullOfSamples(const SupportFunction& support, int n) {
+  PointSet pts;
+  for (const auto& d : fibonacciDirections(n)) pts.push_back(support(d));
+  return pts;
+}
+
+Real samplingTolerance(const SupportFunction& support, const PointSet& samples, int checkDirections) {
+  if (samples.empty()) throw std::invalid_argument("samplingTolerance: no samples");
+  const int n = checkDirections > 0 ? checkDirections : 8 * static_cast<int>(samples.size());
+  Real worst = 0;
+  // An irrational twist: the check lattice shares no direction with the samples'.
+  for (const auto& d : fibonacciDirections(n, std::numbers::sqrt2)) {
+    Real hs = -std::numeric_limits<Real>::infinity();
+    for (const auto& p : samples) hs = std::max(hs, d.dot(p));
+    worst = std::max(worst, d.dot(support(d)) - hs);
+  }
+  return worst;
+}
+
+PointSet transformed(const PointSet& points, const Matrix3r& R, const Vector3r& pos) {
+  PointSet out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(R * p + pos);
+  return out;
+}
+
+}  // namespace sudodem::testing
