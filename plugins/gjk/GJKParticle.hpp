@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cmath>
+#include <string>
+
 #include "sudodem/ConvexShape.hpp"
 #include "sudodem/Declaration.hpp"
+#include "sudodem/ParamError.hpp"
 
 namespace sudodem {
 
@@ -27,6 +31,29 @@ class GJKParticle : public ConvexShape {
   /// Bounding radius of the rounded particle.
   Real boundingRadius() const override { return coreBoundingRadius() + margin; }
   bool aspherical() const override { return true; }
+
+  /// The margin parameter, declared by every concrete shape (declarationOf<T> reads T::declare
+  /// only, not the bases').
+  template <class T>
+  static void declareMargin(Declaration<T>& d) {
+    d.real("margin", &GJKParticle::margin, 0,
+           "rounding radius: the particle is the core dilated by a ball of this radius (contacts see it, "
+           "mass and inertia are the core's)")
+        .min(0)
+        .units("m");
+  }
+
+ protected:
+  /// For configure(): the schema checks the margin, this guards construction without the
+  /// kernel's validation (make() in tests and tools).
+  void checkMargin() const {
+    if (!(margin >= 0) || !std::isfinite(margin)) throw ParamError("/margin", "margin must be a finite length >= 0");
+  }
+  /// A positive finite size, or ParamError at `pointer`.
+  static void checkPositive(Real v, const char* pointer, const char* what) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw ParamError(pointer, std::string(what) + " must be a positive finite length");
+  }
 };
 
 }  // namespace sudodem

@@ -1,0 +1,18 @@
+# Convex particles given by support mappings (SudoDEM's GJK particles): shapes, bounds.
+find_package(CGAL REQUIRED)
+
+set(GJK_SOURCES
+  Bo1_GJKParticle_Aabb.cpp ConvexHull.cpp GJKCone.cpp GJKCuboid.cpp GJKCylinder.cpp GJKPolyhedron.cpp
+  GJKSphere.cpp VoronoiCell.cpp)
+sudodem_add_plugin(gjk VERSION 1.0.0 SOURCES ${GJK_SOURCES} Plugin.cpp LIBRARIES CGAL::CGAL)
+
+if(SUDODEM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  # The plugin's sources are compiled into the test itself: no module is loaded.
+  add_executable(test_gjk tests/ShapeTest.cpp ${GJK_SOURCES})
+  target_include_directories(test_gjk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_gjk PRIVATE GTest::gtest_main sudodem_core sudodem_warnings CGAL::CGAL)
+  gtest_discover_tests(test_gjk TEST_PREFIX gjk. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "GJKCuboid.hpp"
+
+#include <cmath>
+
+namespace sudodem {
+
+void GJKCuboid::declare(Declaration<GJKCuboid>& d) {
+  d.vector3("extent", &GJKCuboid::extent, {0, 0, 0}, "half-sizes of the core along local x, y, z (each > 0)")
+      .required()
+      .units("m");
+  declareMargin(d);
+}
+
+void GJKCuboid::configure() {
+  for (int k = 0; k < 3; ++k) {
+    if (!(extent[k] > 0) || !std::isfinite(extent[k])) {
+      throw ParamError("/extent/" + std::to_string(k), "each half-size must be a positive finite length");
+    }
+  }
+  checkMargin();
+}
+
+Real GJKCuboid::volume() const { return 8 * extent[0] * extent[1] * extent[2]; }
+
+MassProperties GJKCuboid::massProperties(Real density) const {
+  MassProperties mp;
+  mp.mass = density * volume();
+  const Vector3r e2 = extent.cwiseProduct(extent);
+  mp.inertia = mp.mass / 3.0 * Vector3r(e2[1] + e2[2], e2[0] + e2[2], e2[0] + e2[1]);
+  return mp;
+}
+
+Vector3r GJKCuboid::support(const Vector3r& d) const {
+  return {d[0] >= 0 ? extent[0] : -extent[0], d[1] >= 0 ? extent[1] : -extent[1], d[2] >= 0 ? extent[2] : -extent[2]};
+}
+
+Vector3r GJKCuboid::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const {
+  const Vector3r p = support(n);
+  h = n.dot(p);
+  if (J) J->setZero();
+  return p;
+}
+
+Vector3r GJKCuboid::supportPointFrom(const Vector3r& d, int& /*hint*/) const { return support(d); }
+
+Real GJKCuboid::supportValue(const Vector3r& n) const { return n.cwiseAbs().dot(extent); }
+
+Real GJKCuboid::insideFunction(const Vector3r& x) const { return x.cwiseAbs().cwiseQuotient(extent).maxCoeff(); }
+
+}  // namespace sudodem
