@@ -63,7 +63,7 @@ endif()
 # not the scene tests, tools and fixtures that only the full suite runs.
 add_custom_target(sudodem-unit-tests)
 # The conformance tests are labelled `unit` too: the harness and its broken fixture plugin.
-foreach(_t unit_tests collider_sap_unit_tests test_generators test_recorder test_superquadric test_triaxial
+foreach(_t unit_tests collider_sap_unit_tests test_generators test_recorder test_superquadric test_triaxial test_gjk
         sudodem-conformance sudodem_plugin_conformance-broken)
   if(TARGET ${_t})
     add_dependencies(sudodem-unit-tests ${_t})

@@ -2,6 +2,7 @@
 #include "ConvexHull.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
