@@ -1,9 +1,11 @@
-# Convex particles given by support mappings (SudoDEM's GJK particles): shapes, bounds.
+# GJK particles: rounded convex cores (sphere, polyhedron, cone, cylinder, cuboid) and their bounds.
+# The polyhedra's hulls come from CGAL (header-only, Debian libcgal-dev).
 find_package(CGAL REQUIRED)
 
-set(GJK_SOURCES
+set(GJK_SHAPE_SOURCES
   Bo1_GJKParticle_Aabb.cpp ConvexHull.cpp GJKCone.cpp GJKCuboid.cpp GJKCylinder.cpp GJKPolyhedron.cpp
   GJKSphere.cpp VoronoiCell.cpp)
+set(GJK_SOURCES ${GJK_SHAPE_SOURCES})
 sudodem_add_plugin(gjk VERSION 1.0.0 SOURCES ${GJK_SOURCES} Plugin.cpp LIBRARIES CGAL::CGAL)
 
 if(SUDODEM_BUILD_TESTS)

@@ -149,7 +149,8 @@ void GJKPolyhedron::configure() {
     const Vector3r& a = verts_[static_cast<std::size_t>(t[0])];
     const Vector3r n = (verts_[static_cast<std::size_t>(t[1])] - a).cross(verts_[static_cast<std::size_t>(t[2])] - a);
     const Real len = n.norm();
-    if (!(len > 0)) continue;  // a sliver of a triangulated facet: its plane is its neighbours'
+    // A sliver of a triangulated facet has a normal of no accuracy; its plane is its neighbours'.
+    if (!(len > 1e-12 * rMax_ * rMax_)) continue;
     Facet f{n / len, 0};
     f.offset = f.normal.dot(a);
     if (!(f.offset > 0)) continue;  // cannot happen for a centroid inside a solid hull

@@ -47,8 +47,9 @@ std::vector<Vector3r> VoronoiCell::cell(const std::vector<Vector3r>& nuclei) {
   }
   const ConvexHull hull = ConvexHull::of(dual);
   std::vector<Vector3r> out;
-  // Coplanar dual facets (four planes through one vertex) give one vertex several times.
-  const Real tol = 1e-12 * (kBoxHigh - kBoxLow);
+  // Coplanar dual facets (four planes through one vertex) give one vertex several times,
+  // each rounded differently: merged well above the rounding, far below any real edge.
+  const Real tol = 1e-9 * (kBoxHigh - kBoxLow);
   for (const auto& t : hull.triangles) {
     const Vector3r& p = hull.vertices[static_cast<std::size_t>(t[0])];
     const Vector3r n =
