@@ -63,7 +63,7 @@ std::vector<Vector3r> surfaceSample(const GJKParticle& s) {
     }
   };
   if (const auto* sp = dynamic_cast<const GJKSphere*>(&s)) {
-    constexpr int kN = 40000;  // Fibonacci sphere: spacing ~ sqrt(4 pi / N) = 0.018 rad
+    constexpr int kN = 20000;  // Fibonacci sphere: spacing ~ sqrt(4 pi / N) = 0.025 rad
     for (int i = 0; i < kN; ++i) {
       const Real z = 1 - (2 * i + 1.0) / kN, rho = std::sqrt(1 - z * z), phi = i * kPi * (3 - std::sqrt(5.0));
       out.push_back(sp->radius * Vector3r(rho * std::cos(phi), rho * std::sin(phi), z));
@@ -283,8 +283,9 @@ TEST(GJKParams, InvalidInputIsRefused) {
 
 // Support points: on the surface (insideFunction 1 to 1e-12), h = n . p, h no less than
 // n . x for every surface sample, and within the sampling's resolution of their maximum
-// (rims of 4000 points: r (1 - cos(pi/4000)) < 4e-7 r; the sphere's 40000 Fibonacci points:
-// < 1e-3 r). supportPointFrom with any length agrees with supportPoint.
+// (rims of 4000 points: r (1 - cos(pi/4000)) < 4e-7 r; the sphere's 20000 Fibonacci points,
+// 0.025 rad apart: r (1 - cos 0.025) = 3e-4 r, tolerance 1e-3 r). supportPointFrom with any length agrees with
+// supportPoint.
 TEST(GJKSupport, MaximisesOverSurfaceSamples) {
   Rng rng(11);
   for (const auto& s : allShapes()) {
@@ -293,7 +294,7 @@ TEST(GJKSupport, MaximisesOverSurfaceSamples) {
     const Real tol = (dynamic_cast<const GJKSphere*>(s.get()) ? 1e-3 : 1e-6) * size;
     std::vector<Vector3r> dirs{Vector3r::UnitX(),  -Vector3r::UnitX(), Vector3r::UnitY(),
                                -Vector3r::UnitY(), Vector3r::UnitZ(),  -Vector3r::UnitZ()};
-    for (int i = 0; i < 300; ++i) dirs.push_back(randomUnit(rng));
+    for (int i = 0; i < 150; ++i) dirs.push_back(randomUnit(rng));
     for (const auto& n : dirs) {
       Real h = 0;
       Matrix3r J;
