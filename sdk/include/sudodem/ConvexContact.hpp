@@ -35,7 +35,7 @@ struct PlacedShape {
 /// What a contact keeps between steps to start the next search where the last ended.
 struct WarmStart {
   Vector3r direction = Vector3r::Zero();  ///< last separating / penetration direction (from 1 to 2), or zero
-  int hint1 = -1, hint2 = -1;            ///< last support vertices of bodies 1 and 2 (polyhedra), or -1
+  int hint1 = -1, hint2 = -1;             ///< last support vertices of bodies 1 and 2 (polyhedra), or -1
 };
 
 struct Tolerances {
@@ -50,9 +50,12 @@ struct Tolerances {
 /// calls). Reported by `sudodem-run --timing`.
 struct Counters {
   std::atomic<std::int64_t> calls{0};
-  std::atomic<std::int64_t> epa{0};               ///< cores overlapped: penetration by EPA
+  std::atomic<std::int64_t> epa{0};                ///< cores overlapped: penetration by EPA
   std::atomic<std::int64_t> gjkIterationLimit{0};  ///< GJK stopped at maxGjkIterations (best bound used)
-  std::atomic<std::int64_t> epaFallback{0};       ///< EPA could not expand (degenerate): fallback answer used
+  /// EPA could not build or expand its polytope (degenerate, or its iteration cap): a
+  /// fallback answer was used (the best face so far, or the least support overlap among a
+  /// few directions when the cores' difference is flat)
+  std::atomic<std::int64_t> epaFallback{0};
 };
 
 struct Result {
@@ -72,7 +75,11 @@ struct Result {
 /// The contact of a and b. `warm` is read (a zero direction: start from the centre line)
 /// and updated for the next call; `counters` may be null. When the rounded bodies are
 /// apart (result.touching false) only coreDistance, normal and the warm start are
-/// meaningful. Deterministic: the result depends only on the arguments.
+/// meaningful, and coreDistance may be only a lower bound of the core distance: the search
+/// stops as soon as a support pair proves the gap wider than margin1 + margin2 (a caller
+/// that needs the exact distance of bodies apart passes margins larger than it).
+/// Deterministic: the result depends only on the arguments. No heap allocation; the EPA
+/// stage keeps its polytope on the stack (some 50 kB).
 Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, const Tolerances& tol = {},
                Counters* counters = nullptr);
 

@@ -1,0 +1,684 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sudodem/ConvexContact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+// GJK on the Minkowski difference D = B - A of the two cores (a point w = pb - pa of D keeps
+// the support points it came from, so barycentric sums give the witness points), with the
+// signed-volumes distance sub-algorithm of Montanari, Petrinic & Barbieri (ACM TOG 36(3),
+// 2017); EPA on D when the cores overlap. The closest point v of D to the origin points from
+// body 1 to body 2 (v = pb - pa); the penetration direction of overlapping cores is minus the
+// outward normal of D's face nearest to the origin.
+
+namespace sudodem::convex {
+
+Vector3r PlacedShape::support(const Vector3r& d, int& hint) const {
+  return pos + R * shape->supportPointFrom(R.transpose() * d, hint);
+}
+
+namespace {
+
+constexpr Real kInf = std::numeric_limits<Real>::infinity();
+
+struct Vertex {
+  Vector3r w, pa, pb;
+};
+
+/// The point of D farthest along d (d from body 1 to body 2 counts positive for body 2).
+inline Vertex supportD(const PlacedShape& a, const PlacedShape& b, const Vector3r& d, int& h1, int& h2) {
+  Vertex s;
+  s.pb = b.support(d, h2);
+  s.pa = a.support(-d, h1);
+  s.w = s.pb - s.pa;
+  return s;
+}
+
+inline bool sameSign(Real a, Real b) { return (a > 0 && b > 0) || (a < 0 && b < 0); }
+
+/// Closest point of a sub-simplex to the origin: the vertices (indices into the caller's
+/// array) that carry it and their barycentric weights.
+struct Closest {
+  int n = 0;
+  int idx[4] = {0, 0, 0, 0};
+  Real lambda[4] = {0, 0, 0, 0};
+  Vector3r v = Vector3r::Zero();
+  Real vv = kInf;
+};
+
+void closestVertex(const Vector3r* w, int i, Closest& r) {
+  r.n = 1;
+  r.idx[0] = i;
+  r.lambda[0] = 1;
+  r.v = w[i];
+  r.vv = w[i].squaredNorm();
+}
+
+void keepBetter(const Closest& c, Closest& best) {
+  if (c.vv < best.vv) best = c;
+}
+
+void closestSegment(const Vector3r* w, int i0, int i1, Closest& r) {
+  const Vector3r t = w[i1] - w[i0];
+  const Real tt = t.squaredNorm();
+  const Real s = -w[i0].dot(t);  // the projection's parameter times tt
+  if (!(tt > 0) || s <= 0) return closestVertex(w, i0, r);
+  if (s >= tt) return closestVertex(w, i1, r);
+  const Real l1 = s / tt;
+  r.n = 2;
+  r.idx[0] = i0;
+  r.idx[1] = i1;
+  r.lambda[0] = 1 - l1;
+  r.lambda[1] = l1;
+  r.v = r.lambda[0] * w[i0] + l1 * w[i1];
+  r.vv = r.v.squaredNorm();
+}
+
+// S2D: the origin's projection on the plane, then signed areas in the coordinate plane where
+// the triangle's projection is largest; a sign that differs from the whole triangle's sends
+// the search to the edge opposite that vertex (a degenerate triangle fails every test).
+void closestTriangle(const Vector3r* w, int i0, int i1, int i2, Closest& r) {
+  const Vector3r& s0 = w[i0];
+  const Vector3r& s1 = w[i1];
+  const Vector3r& s2 = w[i2];
+  const Vector3r n = (s1 - s0).cross(s2 - s0);
+  const Real nn = n.squaredNorm();
+  bool fail[3] = {true, true, true};
+  if (nn > 0) {
+    const Vector3r p = n * (s0.dot(n) / nn);
+    int I = 0;
+    n.cwiseAbs().maxCoeff(&I);
+    const int j = (I + 1) % 3, k = (I + 2) % 3;
+    const auto area = [j, k](const Vector3r& a, const Vector3r& b, const Vector3r& c) {
+      return (b[j] - a[j]) * (c[k] - a[k]) - (b[k] - a[k]) * (c[j] - a[j]);
+    };
+    const Real mu = n[I];
+    const Real c[3] = {area(p, s1, s2), area(s0, p, s2), area(s0, s1, p)};
+    for (int m = 0; m < 3; ++m) fail[m] = !sameSign(mu, c[m]);
+    if (!fail[0] && !fail[1] && !fail[2]) {
+      const Real sum = c[0] + c[1] + c[2];
+      r.n = 3;
+      r.idx[0] = i0;
+      r.idx[1] = i1;
+      r.idx[2] = i2;
+      for (int m = 0; m < 3; ++m) r.lambda[m] = c[m] / sum;
+      r.v = r.lambda[0] * s0 + r.lambda[1] * s1 + r.lambda[2] * s2;
+      r.vv = r.v.squaredNorm();
+      return;
+    }
+  }
+  const int ids[3] = {i0, i1, i2};
+  r.vv = kInf;
+  for (int m = 0; m < 3; ++m) {
+    if (!fail[m]) continue;
+    Closest c;
+    closestSegment(w, ids[(m + 1) % 3], ids[(m + 2) % 3], c);
+    keepBetter(c, r);
+  }
+}
+
+inline Real volume6(const Vector3r& a, const Vector3r& b, const Vector3r& c, const Vector3r& d) {
+  return (b - a).dot((c - a).cross(d - a));
+}
+
+// S3D: the origin's barycentric coordinates are signed volumes with one vertex replaced by
+// the origin; where a sign differs from the tetrahedron's, the face opposite is searched.
+void closestTetrahedron(const Vector3r* w, Closest& r) {
+  const Vector3r o = Vector3r::Zero();
+  const Real mu = volume6(w[0], w[1], w[2], w[3]);
+  const Real c[4] = {volume6(o, w[1], w[2], w[3]), volume6(w[0], o, w[2], w[3]), volume6(w[0], w[1], o, w[3]),
+                     volume6(w[0], w[1], w[2], o)};
+  bool fail[4];
+  for (int m = 0; m < 4; ++m) fail[m] = !sameSign(mu, c[m]);
+  if (!fail[0] && !fail[1] && !fail[2] && !fail[3]) {
+    const Real sum = c[0] + c[1] + c[2] + c[3];
+    r.n = 4;
+    for (int m = 0; m < 4; ++m) {
+      r.idx[m] = m;
+      r.lambda[m] = c[m] / sum;
+    }
+    r.v = Vector3r::Zero();
+    r.vv = 0;
+    return;
+  }
+  static constexpr int kFace[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  r.vv = kInf;
+  for (int m = 0; m < 4; ++m) {
+    if (!fail[m]) continue;
+    Closest t;
+    closestTriangle(w, kFace[m][0], kFace[m][1], kFace[m][2], t);
+    keepBetter(t, r);
+  }
+}
+
+void closestSimplex(const Vector3r* w, int n, Closest& r) {
+  switch (n) {
+    case 1:
+      closestVertex(w, 0, r);
+      break;
+    case 2:
+      closestSegment(w, 0, 1, r);
+      break;
+    case 3:
+      closestTriangle(w, 0, 1, 2, r);
+      break;
+    default:
+      closestTetrahedron(w, r);
+      break;
+  }
+}
+
+struct Simplex {
+  int n = 0;
+  Vector3r w[4], pa[4], pb[4];
+  Real lambda[4] = {1, 0, 0, 0};
+
+  void push(const Vertex& s) {
+    w[n] = s.w;
+    pa[n] = s.pa;
+    pb[n] = s.pb;
+    ++n;
+  }
+  /// Keep the vertices that carry the closest point, in the order the sub-algorithm gave.
+  void reduceTo(const Closest& c) {
+    Vector3r w2[4], pa2[4], pb2[4];
+    for (int m = 0; m < c.n; ++m) {
+      w2[m] = w[c.idx[m]];
+      pa2[m] = pa[c.idx[m]];
+      pb2[m] = pb[c.idx[m]];
+    }
+    for (int m = 0; m < c.n; ++m) {
+      w[m] = w2[m];
+      pa[m] = pa2[m];
+      pb[m] = pb2[m];
+      lambda[m] = c.lambda[m];
+    }
+    n = c.n;
+  }
+  void witnesses(Vector3r& a, Vector3r& b) const {
+    a = Vector3r::Zero();
+    b = Vector3r::Zero();
+    for (int m = 0; m < n; ++m) {
+      a += lambda[m] * pa[m];
+      b += lambda[m] * pb[m];
+    }
+  }
+};
+
+void countIf(Counters* counters, std::atomic<std::int64_t> Counters::*which) {
+  if (counters != nullptr) (counters->*which).fetch_add(1, std::memory_order_relaxed);
+}
+
+/// Fill the rounded-body fields from the core witness points and the unit normal.
+void finish(const PlacedShape& a, const PlacedShape& b, Real coreDistance, const Vector3r& n, const Vector3r& pa,
+            const Vector3r& pb, Result& res) {
+  res.coreDistance = coreDistance;
+  res.depth = a.margin + b.margin - coreDistance;
+  res.touching = res.depth > 0;
+  res.normal = n;
+  res.point1 = pa + a.margin * n;
+  res.point2 = pb - b.margin * n;
+}
+
+// ---------------------------------------------------------------------------------------
+// EPA
+
+constexpr int kMaxVerts = 160;
+constexpr int kMaxFaces = 2 * kMaxVerts;  // a closed triangulated polytope has 2V - 4 faces
+constexpr int kMaxEdges = 3 * kMaxFaces;
+
+struct Face {
+  int v[3];
+  Vector3r m;  // outward unit normal
+  Real d;      // signed distance of the plane from the origin (> 0: the origin is inside)
+};
+
+class Epa {
+ public:
+  Epa(const PlacedShape& a, const PlacedShape& b, int& h1, int& h2, Real tolAbs)
+      : a_(a), b_(b), h1_(h1), h2_(h2), tolAbs_(tolAbs) {}
+
+  enum class Outcome { Converged, Capped, Stuck, Degenerate };
+
+  /// Grow GJK's final simplex into a tetrahedron and expand it. On Degenerate (D is flat
+  /// near the origin, no tetrahedron) `hintNormal()` is a normal of the flat set, if known.
+  Outcome run(const Simplex& s, int maxIterations, int& iterations) {
+    for (int m = 0; m < s.n; ++m) addVertex(Vertex{s.w[m], s.pa[m], s.pb[m]});
+    if (!growToTetrahedron(iterations)) return Outcome::Degenerate;
+    if (!initialFaces()) return Outcome::Degenerate;
+    const int cap = maxIterations < kMaxVerts - 5 ? maxIterations : kMaxVerts - 5;
+    for (int it = 0;; ++it) {
+      best_ = closestFace();
+      if (best_ < 0) return Outcome::Degenerate;
+      if (it >= cap) return Outcome::Capped;
+      const Face& f = faces_[best_];
+      const Vertex s2 = supportD(a_, b_, f.m, h1_, h2_);
+      ++iterations;
+      if (f.m.dot(s2.w) - f.d <= tolAbs_) return Outcome::Converged;
+      if (!expand(s2)) return Outcome::Stuck;
+    }
+  }
+
+  /// The face nearest the origin when run() stopped (not for Degenerate).
+  const Face& bestFace() const { return faces_[best_]; }
+  /// Witness points: the origin's projection on the best face in barycentric coordinates.
+  /// A facet of D that is a polygon is split into coplanar triangles of (nearly) equal
+  /// distance, and the best may not be the one the projection falls in: the triangle of
+  /// the plane that holds it best (largest least weight) gives the weights.
+  void witnesses(Vector3r& pa, Vector3r& pb) const {
+    const Face& best = faces_[best_];
+    const Vector3r p = best.d * best.m;
+    int chosen = best_;
+    Real l[3];
+    Real worst = weights(best, p, l);
+    for (int f = 0; f < nf_ && worst < 0; ++f) {
+      const Face& F = faces_[f];
+      if (f == best_ || std::abs(F.m.dot(p) - F.d) > tolAbs_ || F.m.dot(best.m) < Real(0.5)) continue;
+      Real lf[3];
+      const Real wf = weights(F, p, lf);
+      if (wf > worst) {
+        worst = wf;
+        chosen = f;
+        for (int m = 0; m < 3; ++m) l[m] = lf[m];
+      }
+    }
+    Real sum = 0;
+    for (Real& x : l) {
+      if (!(x > 0)) x = 0;
+      sum += x;
+    }
+    if (!(sum > 0)) {
+      l[0] = l[1] = l[2] = 1;
+      sum = 3;
+    }
+    const Face& f = faces_[chosen];
+    pa = Vector3r::Zero();
+    pb = Vector3r::Zero();
+    for (int m = 0; m < 3; ++m) {
+      pa += (l[m] / sum) * pa_[f.v[m]];
+      pb += (l[m] / sum) * pb_[f.v[m]];
+    }
+  }
+  bool hasHintNormal() const { return hasHint_; }
+  const Vector3r& hintNormal() const { return hint_; }
+
+ private:
+  const PlacedShape& a_;
+  const PlacedShape& b_;
+  int& h1_;
+  int& h2_;
+  Real tolAbs_;
+
+  Vector3r w_[kMaxVerts], pa_[kMaxVerts], pb_[kMaxVerts];
+  int nv_ = 0;
+  Face faces_[kMaxFaces];
+  int nf_ = 0;
+  int best_ = -1;
+  Vector3r interior_ = Vector3r::Zero();
+  Vector3r hint_ = Vector3r::Zero();
+  bool hasHint_ = false;
+
+  /// Barycentric weights of p (in the face's plane) by signed areas, normalised; returns
+  /// the least (negative: p lies outside the triangle).
+  Real weights(const Face& f, const Vector3r& p, Real* l) const {
+    const Vector3r& x0 = w_[f.v[0]];
+    const Vector3r& x1 = w_[f.v[1]];
+    const Vector3r& x2 = w_[f.v[2]];
+    l[0] = (x1 - p).cross(x2 - p).dot(f.m);
+    l[1] = (x2 - p).cross(x0 - p).dot(f.m);
+    l[2] = (x0 - p).cross(x1 - p).dot(f.m);
+    const Real sum = l[0] + l[1] + l[2];
+    if (!(sum > 0)) return -kInf;
+    for (int m = 0; m < 3; ++m) l[m] /= sum;
+    return std::min(l[0], std::min(l[1], l[2]));
+  }
+
+  void addVertex(const Vertex& s) {
+    w_[nv_] = s.w;
+    pa_[nv_] = s.pa;
+    pb_[nv_] = s.pb;
+    ++nv_;
+  }
+  void setVertex(int i, const Vertex& s) {
+    w_[i] = s.w;
+    pa_[i] = s.pa;
+    pb_[i] = s.pb;
+  }
+
+  // A lone point or segment grows by the support point farthest from it among a few fixed
+  // directions; a triangle by the support along its normal on the origin's side. Support
+  // points closer than the tolerance to the hull so far mean D is flat there.
+  bool growToTetrahedron(int& iterations) {
+    if (nv_ == 1) {
+      static constexpr Real kAxes[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+      Vertex best{w_[0], pa_[0], pb_[0]};
+      Real bestDist = -1;
+      for (const auto& ax : kAxes) {
+        const Vertex s = supportD(a_, b_, Vector3r(ax[0], ax[1], ax[2]), h1_, h2_);
+        ++iterations;
+        const Real dist = (s.w - w_[0]).norm();
+        if (dist > bestDist) {
+          bestDist = dist;
+          best = s;
+        }
+      }
+      if (!(bestDist > tolAbs_)) return false;
+      addVertex(best);
+    }
+    if (nv_ == 2) {
+      const Vector3r e = w_[1] - w_[0];
+      const Real len = e.norm();
+      if (!(len > tolAbs_)) return false;
+      int k = 0;
+      e.cwiseAbs().minCoeff(&k);
+      const Vector3r u = e.cross(Vector3r::Unit(k)).normalized();
+      const Vector3r t = e.cross(u) / len;
+      const Vector3r dirs[4] = {u, -u, t, -t};
+      Vertex best{w_[0], pa_[0], pb_[0]};
+      Real bestDist = -1;
+      for (const Vector3r& d : dirs) {
+        const Vertex s = supportD(a_, b_, d, h1_, h2_);
+        ++iterations;
+        const Real dist = (s.w - w_[0]).cross(e).norm() / len;
+        if (dist > bestDist) {
+          bestDist = dist;
+          best = s;
+        }
+      }
+      if (!(bestDist > tolAbs_)) {
+        hint_ = u;
+        hasHint_ = true;
+        return false;
+      }
+      addVertex(best);
+    }
+    if (nv_ == 3) {
+      Vector3r n = (w_[1] - w_[0]).cross(w_[2] - w_[0]);
+      const Real nl = n.norm();
+      if (!(nl > 0)) {
+        // collinear: keep the longest edge and grow it again
+        const Real l01 = (w_[1] - w_[0]).squaredNorm(), l02 = (w_[2] - w_[0]).squaredNorm(),
+                   l12 = (w_[2] - w_[1]).squaredNorm();
+        if (l02 > l01 && l02 >= l12) setVertex(1, Vertex{w_[2], pa_[2], pb_[2]});
+        if (l12 > l01 && l12 > l02) setVertex(0, Vertex{w_[2], pa_[2], pb_[2]});
+        nv_ = 2;
+        return growToTetrahedron(iterations);
+      }
+      n /= nl;
+      hint_ = n;
+      hasHint_ = true;
+      const Real side = -n.dot(w_[0]);  // the origin's offset from the plane along n
+      const Vertex sp = supportD(a_, b_, n, h1_, h2_);
+      const Vertex sm = supportD(a_, b_, -n, h1_, h2_);
+      iterations += 2;
+      const Real hp = n.dot(sp.w - w_[0]), hm = -n.dot(sm.w - w_[0]);
+      bool plus = side > 0 ? true : (side < 0 ? false : hp >= hm);
+      if (!((plus ? hp : hm) > tolAbs_)) plus = !plus;
+      if (!((plus ? hp : hm) > tolAbs_)) return false;
+      addVertex(plus ? sp : sm);
+    }
+    return true;
+  }
+
+  bool makeFace(int i, int j, int k, Face& f) const {
+    f.v[0] = i;
+    f.v[1] = j;
+    f.v[2] = k;
+    f.m = (w_[j] - w_[i]).cross(w_[k] - w_[i]);
+    const Real len = f.m.norm();
+    if (!(len > 0)) return false;
+    f.m /= len;
+    f.d = f.m.dot(w_[i] + w_[j] + w_[k]) / 3;
+    // A face whose normal does not point away from the interior means the expansion went
+    // non-convex (numerically): refuse it.
+    return f.m.dot(w_[i] - interior_) > 0;
+  }
+
+  bool initialFaces() {
+    if (volume6(w_[0], w_[1], w_[2], w_[3]) < 0) {
+      const Vertex t{w_[1], pa_[1], pb_[1]};
+      setVertex(1, Vertex{w_[2], pa_[2], pb_[2]});
+      setVertex(2, t);
+    }
+    interior_ = (w_[0] + w_[1] + w_[2] + w_[3]) / 4;
+    static constexpr int kFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    nf_ = 0;
+    for (const auto& t : kFaces) {
+      if (!makeFace(t[0], t[1], t[2], faces_[nf_])) return false;
+      ++nf_;
+    }
+    return true;
+  }
+
+  int closestFace() const {
+    int best = -1;
+    Real bestD = kInf;
+    for (int f = 0; f < nf_; ++f) {
+      if (faces_[f].d < bestD) {
+        bestD = faces_[f].d;
+        best = f;
+      }
+    }
+    return best;
+  }
+
+  // Remove the faces the new point sees, close the hole with a fan from the horizon. The
+  // step is checked before it is committed: the horizon must be one simple loop and every
+  // new face well formed; otherwise the polytope stays as it was (Stuck).
+  bool expand(const Vertex& s) {
+    if (nv_ >= kMaxVerts) return false;
+    bool visible[kMaxFaces];
+    int from[kMaxEdges], to[kMaxEdges];
+    int ne = 0, nVisible = 0;
+    for (int f = 0; f < nf_; ++f) {
+      const Face& F = faces_[f];
+      visible[f] = f == best_ || F.m.dot(s.w - w_[F.v[0]]) > 0;
+      if (!visible[f]) continue;
+      ++nVisible;
+      for (int e = 0; e < 3; ++e) {
+        from[ne] = F.v[e];
+        to[ne] = F.v[(e + 1) % 3];
+        ++ne;
+      }
+    }
+    int hFrom[kMaxVerts], hTo[kMaxVerts];
+    int nh = 0;
+    for (int e = 0; e < ne; ++e) {
+      bool shared = false;
+      for (int g = 0; g < ne && !shared; ++g) shared = from[g] == to[e] && to[g] == from[e];
+      if (shared) continue;
+      if (nh >= kMaxVerts) return false;
+      hFrom[nh] = from[e];
+      hTo[nh] = to[e];
+      ++nh;
+    }
+    if (nh < 3) return false;
+    // one simple loop: follow the edges from the first and come back after nh steps, every
+    // start vertex used once
+    for (int e = 0; e < nh; ++e)
+      for (int g = e + 1; g < nh; ++g)
+        if (hFrom[g] == hFrom[e]) return false;
+    int cur = 0, steps = 0;
+    do {
+      int next = -1;
+      for (int g = 0; g < nh; ++g)
+        if (hFrom[g] == hTo[cur]) next = g;
+      if (next < 0) return false;
+      cur = next;
+      ++steps;
+    } while (cur != 0 && steps <= nh);
+    if (steps != nh) return false;
+    if (nf_ - nVisible + nh > kMaxFaces) return false;
+
+    const int iv = nv_;
+    addVertex(s);
+    Face fresh[kMaxVerts];
+    for (int e = 0; e < nh; ++e) {
+      if (!makeFace(hFrom[e], hTo[e], iv, fresh[e])) {
+        --nv_;
+        return false;
+      }
+    }
+    int k = 0;
+    for (int f = 0; f < nf_; ++f)
+      if (!visible[f]) faces_[k++] = faces_[f];
+    for (int e = 0; e < nh; ++e) faces_[k++] = fresh[e];
+    nf_ = k;
+    return true;
+  }
+};
+
+/// The answer when EPA cannot build or expand a polytope: among a few directions (both
+/// senses), the one along which the cores overlap least by their support values; the overlap
+/// along it is real, so the contact is sound.
+void supportFallback(const PlacedShape& a, const PlacedShape& b, const Vector3r* candidates, int nc, int& h1, int& h2,
+                     int& iterations, Result& res) {
+  const Vector3r centre = b.pos - a.pos;
+  Real bestPen = kInf;
+  Vector3r bestN = Vector3r::UnitX();
+  Real bestT0 = 0, bestT1 = 0;
+  for (int c = 0; c < nc; ++c) {
+    const Real len = candidates[c].norm();
+    if (!(len > 0) || !std::isfinite(len)) continue;
+    for (int sense = 0; sense < 2; ++sense) {
+      const Vector3r n = (sense == 0 ? candidates[c] : Vector3r(-candidates[c])) / len;
+      const Real t0 = n.dot(a.support(n, h1));   // body 1 reaches this far along n
+      const Real t1 = n.dot(b.support(-n, h2));  // body 2 starts here
+      ++iterations;
+      const Real pen = t0 - t1;
+      // ties go to the sense that points from body 1 to body 2
+      if (pen < bestPen || (pen == bestPen && n.dot(centre) > bestN.dot(centre))) {
+        bestPen = pen;
+        bestN = n;
+        bestT0 = t0;
+        bestT1 = t1;
+      }
+    }
+  }
+  const Vector3r mid = (a.pos + b.pos) / 2;
+  const Vector3r tangential = mid - bestN.dot(mid) * bestN;
+  finish(a, b, -bestPen, bestN, tangential + bestT0 * bestN, tangential + bestT1 * bestN, res);
+}
+
+}  // namespace
+
+bool separatedAlong(const PlacedShape& a, const PlacedShape& b, const Vector3r& d, int& hint1, int& hint2) {
+  const Real len = d.norm();
+  if (!(len > 0)) return false;
+  const Vector3r pb = b.support(-d, hint2);
+  const Vector3r pa = a.support(d, hint1);
+  return d.dot(pb - pa) > (a.margin + b.margin) * len;
+}
+
+Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, const Tolerances& tol, Counters* counters) {
+  countIf(counters, &Counters::calls);
+  Result res;
+  const Real size = a.size > b.size ? a.size : b.size;
+  const Real tolAbs = tol.relative * size;
+  const Real marginSum = a.margin + b.margin;
+  int h1 = warm.hint1, h2 = warm.hint2;
+
+  Vector3r v = warm.direction;
+  if (!(v.squaredNorm() > 0) || !v.allFinite()) v = b.pos - a.pos;
+  if (!(v.squaredNorm() > 0)) v = Vector3r::UnitX();
+  const Vector3r start = v;
+
+  const auto separated = [&](const Vector3r& dir, Real lowerBound, const Vertex& s) {
+    const Vector3r n = dir.normalized();
+    finish(a, b, lowerBound, n, s.pa, s.pb, res);
+    res.touching = false;
+    warm.direction = n;
+    warm.hint1 = h1;
+    warm.hint2 = h2;
+    return res;
+  };
+
+  // The first support pair along the warm direction: most kept pairs that do not touch
+  // are proven apart here.
+  Simplex S;
+  Real lowerBound = -kInf;
+  {
+    const Vertex s = supportD(a, b, -v, h1, h2);
+    res.iterations = 1;
+    lowerBound = v.dot(s.w) / v.norm();
+    if (lowerBound > marginSum) return separated(v, lowerBound, s);
+    S.push(s);
+    S.lambda[0] = 1;
+    v = s.w;
+  }
+
+  Real vv = v.squaredNorm();
+  bool overlap = vv <= tolAbs * tolAbs;
+  while (!overlap) {
+    if (res.iterations >= tol.maxGjkIterations) {
+      countIf(counters, &Counters::gjkIterationLimit);
+      break;
+    }
+    const Vertex s = supportD(a, b, -v, h1, h2);
+    ++res.iterations;
+    const Real vlen = std::sqrt(vv);
+    const Real lb = v.dot(s.w) / vlen;
+    if (lb > lowerBound) lowerBound = lb;
+    if (lowerBound > marginSum) return separated(v, lowerBound, s);
+    if (vlen - lowerBound <= tolAbs) break;  // |v| is the distance to the tolerance
+    S.push(s);
+    Closest c;
+    closestSimplex(S.w, S.n, c);
+    if (c.n == 4) {
+      S.reduceTo(c);
+      overlap = true;
+      break;
+    }
+    if (!(c.vv < vv)) {
+      // no progress (rounding): the previous simplex is the best bound
+      --S.n;
+      break;
+    }
+    S.reduceTo(c);
+    v = c.v;
+    vv = c.vv;
+    overlap = vv <= tolAbs * tolAbs;
+  }
+
+  if (!overlap) {
+    const Real dist = std::sqrt(vv);
+    Vector3r pa, pb;
+    S.witnesses(pa, pb);
+    finish(a, b, dist, v / dist, pa, pb, res);
+    warm.direction = res.normal;
+    warm.hint1 = h1;
+    warm.hint2 = h2;
+    return res;
+  }
+
+  // The cores overlap (or touch to the tolerance): penetration by EPA.
+  countIf(counters, &Counters::epa);
+  res.usedEpa = true;
+  Epa epa(a, b, h1, h2, tolAbs);
+  const Epa::Outcome out = epa.run(S, tol.maxEpaIterations, res.iterations);
+  if (out == Epa::Outcome::Degenerate) {
+    countIf(counters, &Counters::epaFallback);
+    res.fallback = true;
+    Vector3r candidates[6] = {start,           b.pos - a.pos, Vector3r::UnitX(), Vector3r::UnitY(), Vector3r::UnitZ(),
+                              Vector3r::Zero()};
+    int nc = 5;
+    if (epa.hasHintNormal()) candidates[nc++] = epa.hintNormal();
+    supportFallback(a, b, candidates, nc, h1, h2, res.iterations, res);
+  } else {
+    if (out != Epa::Outcome::Converged) {
+      countIf(counters, &Counters::epaFallback);
+      res.fallback = true;
+    }
+    const Face& f = epa.bestFace();
+    Vector3r pa, pb;
+    epa.witnesses(pa, pb);
+    finish(a, b, -f.d, -f.m, pa, pb, res);
+  }
+  warm.direction = res.normal;
+  warm.hint1 = h1;
+  warm.hint2 = h2;
+  return res;
+}
+
+}  // namespace sudodem::convex
