@@ -210,6 +210,13 @@ void countIf(Counters* counters, std::atomic<std::int64_t> Counters::*which) {
   if (counters != nullptr) (counters->*which).fetch_add(1, std::memory_order_relaxed);
 }
 
+/// Keep a simplex vertex for the next call in the bodies' own frames.
+inline void cache(const PlacedShape& a, const PlacedShape& b, const Vector3r& pa, const Vector3r& pb, int m,
+                  WarmStart& warm) {
+  warm.local1[m] = a.R.transpose() * (pa - a.pos);
+  warm.local2[m] = b.R.transpose() * (pb - b.pos);
+}
+
 /// Fill the rounded-body fields from the core witness points and the unit normal.
 void finish(const PlacedShape& a, const PlacedShape& b, Real coreDistance, const Vector3r& n, const Vector3r& pa,
             const Vector3r& pb, Result& res) {
@@ -266,7 +273,8 @@ class Epa {
   /// A facet of D that is a polygon is split into coplanar triangles of (nearly) equal
   /// distance, and the best may not be the one the projection falls in: the triangle of
   /// the plane that holds it best (largest least weight) gives the weights.
-  void witnesses(Vector3r& pa, Vector3r& pb) const {
+  /// Returns the face whose weights were used.
+  const Face& witnesses(Vector3r& pa, Vector3r& pb) const {
     const Face& best = faces_[best_];
     const Vector3r p = best.d * best.m;
     int chosen = best_;
@@ -299,7 +307,10 @@ class Epa {
       pa += (l[m] / sum) * pa_[f.v[m]];
       pb += (l[m] / sum) * pb_[f.v[m]];
     }
+    return f;
   }
+  const Vector3r& pa(int i) const { return pa_[i]; }
+  const Vector3r& pb(int i) const { return pb_[i]; }
   bool hasHintNormal() const { return hasHint_; }
   const Vector3r& hintNormal() const { return hint_; }
 
@@ -561,6 +572,10 @@ void supportFallback(const PlacedShape& a, const PlacedShape& b, const Vector3r*
   finish(a, b, -bestPen, bestN, tangential + bestT0 * bestN, tangential + bestT1 * bestN, res);
 }
 
+void penetration(const PlacedShape& a, const PlacedShape& b, const Simplex& S, const Vector3r& start,
+                 const Tolerances& tol, Real tolAbs, int& h1, int& h2, Counters* counters, WarmStart& warm,
+                 Result& res);
+
 }  // namespace
 
 bool separatedAlong(const PlacedShape& a, const PlacedShape& b, const Vector3r& d, int& hint1, int& hint2) {
@@ -589,6 +604,7 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     finish(a, b, lowerBound, n, s.pa, s.pb, res);
     res.touching = false;
     warm.direction = n;
+    warm.simplexSize = 0;
     warm.hint1 = h1;
     warm.hint2 = h2;
     return res;
@@ -598,30 +614,61 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
   // are proven apart here.
   Simplex S;
   Real lowerBound = -kInf;
+  Real vv = 0;
+  bool overlap = false;
   {
     const Vertex s = supportD(a, b, -v, h1, h2);
     res.iterations = 1;
     lowerBound = v.dot(s.w) / v.norm();
     if (lowerBound > marginSum) return separated(v, lowerBound, s);
-    S.push(s);
-    S.lambda[0] = 1;
-    v = s.w;
+    // The last simplex, moved with the bodies: if its closest point meets the lower bound
+    // of the warm direction, the search is over; else the new point joins it.
+    const int cached = warm.simplexSize < 0 ? 0 : (warm.simplexSize > 3 ? 3 : warm.simplexSize);
+    for (int m = 0; m < cached; ++m) {
+      Vertex c;
+      c.pa = a.pos + a.R * warm.local1[m];
+      c.pb = b.pos + b.R * warm.local2[m];
+      c.w = c.pb - c.pa;
+      S.push(c);
+    }
+    if (cached > 0) {
+      Closest c;
+      closestSimplex(S.w, S.n, c);
+      S.reduceTo(c);
+      v = c.v;
+      vv = c.vv;
+    } else {
+      vv = kInf;
+    }
+    if (vv > tolAbs * tolAbs && std::sqrt(vv) - lowerBound > tolAbs) {
+      S.push(s);
+      Closest c;
+      closestSimplex(S.w, S.n, c);
+      if (c.vv < vv) {
+        S.reduceTo(c);
+        v = c.v;
+        vv = c.vv;
+        overlap = c.n == 4;
+      } else {
+        --S.n;  // the new point does not help the old simplex
+      }
+    }
+    overlap = overlap || vv <= tolAbs * tolAbs;
   }
 
-  Real vv = v.squaredNorm();
-  bool overlap = vv <= tolAbs * tolAbs;
   while (!overlap) {
+    const Real vlen = std::sqrt(vv);
+    if (vlen - lowerBound <= tolAbs) break;  // |v| is the distance to the tolerance
     if (res.iterations >= tol.maxGjkIterations) {
       countIf(counters, &Counters::gjkIterationLimit);
       break;
     }
     const Vertex s = supportD(a, b, -v, h1, h2);
     ++res.iterations;
-    const Real vlen = std::sqrt(vv);
     const Real lb = v.dot(s.w) / vlen;
     if (lb > lowerBound) lowerBound = lb;
     if (lowerBound > marginSum) return separated(v, lowerBound, s);
-    if (vlen - lowerBound <= tolAbs) break;  // |v| is the distance to the tolerance
+    if (vlen - lowerBound <= tolAbs) break;
     S.push(s);
     Closest c;
     closestSimplex(S.w, S.n, c);
@@ -649,12 +696,26 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     warm.direction = res.normal;
     warm.hint1 = h1;
     warm.hint2 = h2;
+    warm.simplexSize = S.n;
+    for (int m = 0; m < S.n; ++m) cache(a, b, S.pa[m], S.pb[m], m, warm);
     return res;
   }
 
   // The cores overlap (or touch to the tolerance): penetration by EPA.
   countIf(counters, &Counters::epa);
   res.usedEpa = true;
+  penetration(a, b, S, start, tol, tolAbs, h1, h2, counters, warm, res);
+  warm.hint1 = h1;
+  warm.hint2 = h2;
+  return res;
+}
+
+namespace {
+
+// Out of line: the polytope's arrays stay off the stack frame of the GJK path.
+[[gnu::noinline]] void penetration(const PlacedShape& a, const PlacedShape& b, const Simplex& S, const Vector3r& start,
+                                   const Tolerances& tol, Real tolAbs, int& h1, int& h2, Counters* counters,
+                                   WarmStart& warm, Result& res) {
   Epa epa(a, b, h1, h2, tolAbs);
   const Epa::Outcome out = epa.run(S, tol.maxEpaIterations, res.iterations);
   if (out == Epa::Outcome::Degenerate) {
@@ -665,6 +726,7 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     int nc = 5;
     if (epa.hasHintNormal()) candidates[nc++] = epa.hintNormal();
     supportFallback(a, b, candidates, nc, h1, h2, res.iterations, res);
+    warm.simplexSize = 0;
   } else {
     if (out != Epa::Outcome::Converged) {
       countIf(counters, &Counters::epaFallback);
@@ -672,13 +734,14 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     }
     const Face& f = epa.bestFace();
     Vector3r pa, pb;
-    epa.witnesses(pa, pb);
+    const Face& carrier = epa.witnesses(pa, pb);
     finish(a, b, -f.d, -f.m, pa, pb, res);
+    warm.simplexSize = 3;
+    for (int m = 0; m < 3; ++m) cache(a, b, epa.pa(carrier.v[m]), epa.pb(carrier.v[m]), m, warm);
   }
   warm.direction = res.normal;
-  warm.hint1 = h1;
-  warm.hint2 = h2;
-  return res;
 }
+
+}  // namespace
 
 }  // namespace sudodem::convex

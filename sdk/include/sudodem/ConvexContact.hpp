@@ -36,6 +36,14 @@ struct PlacedShape {
 struct WarmStart {
   Vector3r direction = Vector3r::Zero();  ///< last separating / penetration direction (from 1 to 2), or zero
   int hint1 = -1, hint2 = -1;             ///< last support vertices of bodies 1 and 2 (polyhedra), or -1
+  /// The last search's final simplex (GJK's, or the triangle of EPA's nearest face) as
+  /// pairs of core points in the bodies' own frames: still points of the cores after the
+  /// bodies moved, so the next search resumes from it (a contact that barely changed is
+  /// then confirmed by one support pair). simplexSize 0: none (a new contact, or the last
+  /// call ended apart or by a fallback).
+  int simplexSize = 0;
+  Vector3r local1[3] = {Vector3r::Zero(), Vector3r::Zero(), Vector3r::Zero()};
+  Vector3r local2[3] = {Vector3r::Zero(), Vector3r::Zero(), Vector3r::Zero()};
 };
 
 struct Tolerances {
