@@ -262,7 +262,15 @@ class Epa {
       const Face& f = faces_[best_];
       const Vertex s2 = supportD(a_, b_, f.m, h1_, h2_);
       ++iterations;
-      if (f.m.dot(s2.w) - f.d <= tolAbs_) return Outcome::Converged;
+      // The penetration lies between the nearest face's distance and the least support
+      // value seen (the overlap along that face's normal).
+      const Real h = f.m.dot(s2.w);
+      if (h < upperH_) {
+        upperH_ = h;
+        upperM_ = f.m;
+        upperS_ = s2;
+      }
+      if (upperH_ - f.d <= tolAbs_) return Outcome::Converged;
       if (!expand(s2)) return Outcome::Stuck;
     }
   }
@@ -311,6 +319,11 @@ class Epa {
   }
   const Vector3r& pa(int i) const { return pa_[i]; }
   const Vector3r& pb(int i) const { return pb_[i]; }
+  /// The least support value seen, its direction (outward from D) and support pair: the
+  /// overlap along that direction, an upper bound of the penetration.
+  Real upperBound() const { return upperH_; }
+  const Vector3r& upperDirection() const { return upperM_; }
+  const Vertex& upperSupport() const { return upperS_; }
   bool hasHintNormal() const { return hasHint_; }
   const Vector3r& hintNormal() const { return hint_; }
 
@@ -329,6 +342,9 @@ class Epa {
   Vector3r interior_ = Vector3r::Zero();
   Vector3r hint_ = Vector3r::Zero();
   bool hasHint_ = false;
+  Real upperH_ = kInf;
+  Vector3r upperM_ = Vector3r::Zero();
+  Vertex upperS_{Vector3r::Zero(), Vector3r::Zero(), Vector3r::Zero()};
 
   /// Barycentric weights of p (in the face's plane) by signed areas, normalised; returns
   /// the least (negative: p lies outside the triangle).
@@ -728,14 +744,23 @@ namespace {
     supportFallback(a, b, candidates, nc, h1, h2, res.iterations, res);
     warm.simplexSize = 0;
   } else {
-    if (out != Epa::Outcome::Converged) {
+    if (out == Epa::Outcome::Stuck) {
       countIf(counters, &Counters::epaFallback);
       res.fallback = true;
     }
     const Face& f = epa.bestFace();
     Vector3r pa, pb;
     const Face& carrier = epa.witnesses(pa, pb);
-    finish(a, b, -f.d, -f.m, pa, pb, res);
+    if (out == Epa::Outcome::Capped && epa.upperBound() < kInf) {
+      // Round cores refine slowly (the polytope only approximates them), and the nearest
+      // face's normal may be off where its distance is close: the least support overlap
+      // seen is a real overlap along a real direction, and the better normal.
+      countIf(counters, &Counters::epaIterationLimit);
+      const Vertex& s = epa.upperSupport();
+      finish(a, b, -epa.upperBound(), -epa.upperDirection(), s.pa, s.pb, res);
+    } else {
+      finish(a, b, -f.d, -f.m, pa, pb, res);
+    }
     warm.simplexSize = 3;
     for (int m = 0; m < 3; ++m) cache(a, b, epa.pa(carrier.v[m]), epa.pb(carrier.v[m]), m, warm);
   }

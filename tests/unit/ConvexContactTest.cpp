@@ -88,6 +88,30 @@ class HullCore : public ConvexShape {
   }
 };
 
+/// An ellipsoid core with semi-axes e (a ball when they are equal): a round core, which
+/// GJK approaches with ever smaller steps and EPA only approximates by its polytope.
+class EllipsoidCore : public ConvexShape {
+ public:
+  explicit EllipsoidCore(const Vector3r& semiAxes) : e(semiAxes) {}
+  Vector3r e;
+  Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const override {
+    int hint = -1;
+    const Vector3r p = supportPointFrom(n, hint);
+    h = n.dot(p);
+    if (J != nullptr) J->setZero();
+    return p;
+  }
+  Vector3r supportPointFrom(const Vector3r& d, int&) const override {
+    const Vector3r q = e.cwiseProduct(d);
+    return e.cwiseProduct(q) / q.norm();
+  }
+  Real inscribedRadius() const override { return e.minCoeff(); }
+  Real insideFunction(const Vector3r& x) const override { return x.cwiseQuotient(e).squaredNorm(); }
+  Real volume() const override { return 0; }
+  MassProperties massProperties(Real) const override { return {}; }
+  Real boundingRadius() const override { return e.maxCoeff(); }
+};
+
 PlacedShape placed(const ConvexShape& s, const Vector3r& pos, Real margin, const Matrix3r& R = Matrix3r::Identity(),
                    Real size = 1) {
   PlacedShape p;
@@ -290,6 +314,60 @@ TEST(ConvexContact, FlatCoresFallBack) {
   EXPECT_EQ(c.epaFallback.load(), r.fallback ? 1 : 0);
 }
 
+// Ball cores (radii 1 and 0.5, margins 0.05): apart, GJK gives L - 1.5 to its tolerance
+// (1e-9 of the size); overlapping, EPA on round cores may stop at its iteration cap
+// (counted, not a fallback), the answer then the least support overlap seen: never below
+// the true penetration, within 1e-6 of it (measured: < 1e-7) and the normal within 1e-3 rad
+// of the centre line (measured: < 3e-4).
+TEST(ConvexContact, BallCores) {
+  EllipsoidCore A(Vector3r(1, 1, 1)), B(Vector3r(0.5, 0.5, 0.5));
+  const Vector3r dir = Vector3r(1, 0.01, 0.02).normalized();
+  for (const Real L : {1.6, 1.51, 1.49, 1.4, 1.0}) {
+    Counters c;
+    WarmStart w;
+    const Result r = contact(placed(A, Vector3r::Zero(), 0.05), placed(B, L * dir, 0.05), w, Tolerances{}, &c);
+    ASSERT_TRUE(r.touching) << L;
+    EXPECT_FALSE(r.fallback) << L;
+    EXPECT_EQ(c.epaFallback.load(), 0);
+    EXPECT_LT((r.normal - dir).norm(), 1e-3) << L;
+    if (L > 1.5) {
+      EXPECT_NEAR(r.coreDistance, L - 1.5, 1e-9) << L;
+      EXPECT_LT((r.normal - dir).norm(), 1e-6) << L;
+    } else {
+      EXPECT_TRUE(r.usedEpa) << L;
+      EXPECT_LE(r.coreDistance, L - 1.5 + 1e-12) << L;  // the overlap along a real direction
+      EXPECT_NEAR(r.coreDistance, L - 1.5, 1e-6) << L;
+    }
+    // warm: the same answer to the same tolerances
+    const Result r2 = contact(placed(A, Vector3r::Zero(), 0.05), placed(B, L * dir, 0.05), w, Tolerances{}, &c);
+    EXPECT_NEAR(r2.coreDistance, L - 1.5, L > 1.5 ? 1e-9 : 1e-6) << L;
+    EXPECT_LT((r2.normal - dir).norm(), 1e-3) << L;
+  }
+}
+
+// Ellipsoid cores turned against each other, apart: the distance agrees with a
+// tight-tolerance run (relative 1e-13) to the default tolerance, 1e-9.
+TEST(ConvexContact, EllipsoidCoresConverge) {
+  EllipsoidCore A(Vector3r(1, 0.5, 0.3)), B(Vector3r(0.4, 0.8, 0.5));
+  const Matrix3r Ra = AngleAxisr(0.4, Vector3r(1, 2, 3).normalized()).matrix();
+  const Matrix3r Rb = AngleAxisr(-0.9, Vector3r(2, -1, 1).normalized()).matrix();
+  Tolerances tight;
+  tight.relative = 1e-13;
+  tight.maxGjkIterations = 1000;
+  for (const Real x : {1.9, 1.7, 1.45}) {
+    const PlacedShape a = placed(A, Vector3r::Zero(), 0.5, Ra), b = placed(B, Vector3r(x, 0.2, 0.1), 0.5, Rb);
+    WarmStart w1, w2;
+    Counters c;
+    const Result r = contact(a, b, w1, Tolerances{}, &c), t = contact(a, b, w2, tight);
+    ASSERT_FALSE(r.usedEpa) << x;
+    EXPECT_EQ(c.gjkIterationLimit.load(), 0) << x;
+    EXPECT_NEAR(r.coreDistance, t.coreDistance, 1e-9) << x;
+    EXPECT_LT((r.normal - t.normal).norm(), 1e-4) << x;
+    std::printf("[ConvexContact] ellipsoids apart %.4f: %d support pairs (tight tolerance: %d)\n", t.coreDistance,
+                r.iterations, t.iterations);
+  }
+}
+
 // ---- warm start, fast exit, separatedAlong, counters, determinism ----------------------
 
 std::vector<Vector3r> randomHull(std::mt19937_64& rng, int n, const Vector3r& scale) {
@@ -424,8 +502,8 @@ std::vector<Facet> facets(const std::vector<Vector3r>& s) {
         nn /= len;
         const Real off = nn.dot(s[i]);
         bool below = true, above = true;
-        for (const Vector3r& x : s) {
-          const Real e = nn.dot(x) - off;
+        for (int m = 0; m < n && (below || above); ++m) {
+          const Real e = nn.dot(s[m]) - off;
           below = below && e <= 1e-12;
           above = above && e >= -1e-12;
         }
@@ -466,6 +544,43 @@ Real overlapAlong(const HullCore& A, const PlacedShape& a, const HullCore& B, co
   for (const Vector3r& p : A.v) ha = std::max(ha, n.dot(a.pos + a.R * p));
   for (const Vector3r& q : B.v) lb = std::min(lb, n.dot(b.pos + b.R * q));
   return ha - lb;
+}
+
+// A body moving past another (apart, touching through the margins, cores overlapping,
+// apart again) with small turns each step: the warm-started answers (direction, hints and
+// cached simplex carried along) equal the cold ones to the tolerances (1e-9 of the size)
+// and realise their depth along their normal; warm starts cost fewer support pairs.
+TEST(ConvexContact, WarmStartAlongATrajectory) {
+  std::mt19937_64 rng(5);
+  HullCore A(randomHull(rng, 10, Vector3r(1, 0.7, 0.5))), B(randomHull(rng, 10, Vector3r(0.6, 0.8, 0.5)));
+  const Matrix3r Ra = randomRotation(rng);
+  Matrix3r Rb = randomRotation(rng);
+  const Matrix3r dR = AngleAxisr(0.01, Vector3r(1, 2, -1).normalized()).matrix();
+  WarmStart w;
+  int warmPairs = 0, coldPairs = 0, touchingSteps = 0, epaSteps = 0;
+  for (int step = 0; step <= 300; ++step) {
+    const Real t = step / 300.0;
+    const Vector3r x(3 - 6 * t, 0.3 * std::sin(6 * t), 0.2);
+    Rb = dR * Rb;
+    const PlacedShape a = placed(A, Vector3r::Zero(), 0.05, Ra), b = placed(B, x, 0.05, Rb);
+    const Result r = contact(a, b, w);
+    WarmStart coldStart;
+    const Result c = contact(a, b, coldStart);
+    warmPairs += r.iterations;
+    coldPairs += c.iterations;
+    ASSERT_EQ(r.touching, c.touching) << step;
+    if (!c.touching) continue;
+    ++touchingSteps;
+    if (c.usedEpa) ++epaSteps;
+    EXPECT_NEAR(r.depth, c.depth, 2e-9) << step;
+    // the core overlap along the normal is the depth less the margins (1e-9 + rounding)
+    EXPECT_NEAR(overlapAlong(A, a, B, b, r.normal), r.depth - 0.1, 2e-9) << step;
+  }
+  std::printf("[ConvexContact] trajectory: %d touching steps (%d with EPA), support pairs %d warm, %d cold\n",
+              touchingSteps, epaSteps, warmPairs, coldPairs);
+  EXPECT_GT(touchingSteps, 20);
+  EXPECT_GT(epaSteps, 5);
+  EXPECT_LT(warmPairs, coldPairs);
 }
 
 // Random poses of random 7-vertex hulls, apart or overlapping. Margins larger than any gap
@@ -526,10 +641,13 @@ TEST(ConvexContact, RandomHullsAgainstBruteForce) {
   EXPECT_EQ(c.epa.load(), overlapping);
 }
 
-// EPA against the sampled upper bound: the least support overlap over many directions
-// bounds the penetration from above; EPA must not exceed it and must come close.
+// EPA against sampled upper bounds: the support overlap along any direction bounds the
+// penetration from above; EPA must not exceed the least one over 2000 random directions and
+// 2000 directions within 0.05 rad of its normal, and must come within 5e-3 of it (the
+// sampling's resolution: the nearest sample lies some 1e-3 rad from the optimum).
 TEST(ConvexContact, EpaBelowSampledUpperBound) {
   std::mt19937_64 rng(99);
+  std::uniform_real_distribution<Real> cone(0, 0.05);
   for (int k = 0; k < 10; ++k) {
     HullCore A(randomHull(rng, 16, Vector3r(1, 0.7, 0.5))), B(randomHull(rng, 16, Vector3r(0.6, 0.9, 0.7)));
     const PlacedShape a = placed(A, Vector3r::Zero(), 0.01, randomRotation(rng));
@@ -537,10 +655,14 @@ TEST(ConvexContact, EpaBelowSampledUpperBound) {
     const Result r = run(a, b);
     ASSERT_TRUE(r.usedEpa) << k;
     Real upper = 1e300;
-    for (int i = 0; i < 20000; ++i) upper = std::min(upper, overlapAlong(A, a, B, b, randomUnit(rng)));
+    for (int i = 0; i < 2000; ++i) upper = std::min(upper, overlapAlong(A, a, B, b, randomUnit(rng)));
+    for (int i = 0; i < 2000; ++i) {
+      const Vector3r t = randomUnit(rng).cross(r.normal).normalized();
+      upper = std::min(upper, overlapAlong(A, a, B, b, AngleAxisr(cone(rng), t) * r.normal));
+    }
     const Real pen = -r.coreDistance;
     EXPECT_LE(pen, upper + 1e-12) << k;
-    EXPECT_GT(pen, upper - 0.03) << k;  // 20000 directions: sampling error of order 1e-2
+    EXPECT_GT(pen, upper - 5e-3) << k;
   }
 }
 
@@ -580,7 +702,7 @@ TEST(ConvexContact, TimingCuboids) {
   const PlacedShape touching = placed(B, Vector3r(lo, 0, 0), 0.05, Rb, 0.7);
   const PlacedShape overlapping = placed(B, Vector3r(lo - 0.15, 0, 0), 0.05, Rb, 0.7);
   const PlacedShape apart = placed(B, Vector3r(lo + 0.3, 0, 0), 0.05, Rb, 0.7);
-  const int n = 20000;
+  const int n = 5000;
   volatile Real sink = 0;
   Result last;
   auto measure = [&](const PlacedShape& b, bool warmStart, const char* what) {

@@ -60,10 +60,14 @@ struct Counters {
   std::atomic<std::int64_t> calls{0};
   std::atomic<std::int64_t> epa{0};                ///< cores overlapped: penetration by EPA
   std::atomic<std::int64_t> gjkIterationLimit{0};  ///< GJK stopped at maxGjkIterations (best bound used)
-  /// EPA could not build or expand its polytope (degenerate, or its iteration cap): a
-  /// fallback answer was used (the best face so far, or the least support overlap among a
-  /// few directions when the cores' difference is flat)
+  /// EPA could not build or expand its polytope (degenerate): a fallback answer was used
+  /// (the best face so far, or the least support overlap among a few directions when the
+  /// cores' difference is flat)
   std::atomic<std::int64_t> epaFallback{0};
+  /// EPA stopped at maxEpaIterations (round cores refine slowly: the polytope only
+  /// approximates them): the least support overlap seen is used (the core overlap along
+  /// its direction, an upper bound of the penetration)
+  std::atomic<std::int64_t> epaIterationLimit{0};
 };
 
 struct Result {
