@@ -748,6 +748,7 @@ namespace {
       countIf(counters, &Counters::epaFallback);
       res.fallback = true;
     }
+    if (out == Epa::Outcome::Capped) countIf(counters, &Counters::epaIterationLimit);
     const Face& f = epa.bestFace();
     Vector3r pa, pb;
     const Face& carrier = epa.witnesses(pa, pb);
@@ -755,7 +756,6 @@ namespace {
       // Round cores refine slowly (the polytope only approximates them), and the nearest
       // face's normal may be off where its distance is close: the least support overlap
       // seen is a real overlap along a real direction, and the better normal.
-      countIf(counters, &Counters::epaIterationLimit);
       const Vertex& s = epa.upperSupport();
       finish(a, b, -epa.upperBound(), -epa.upperDirection(), s.pa, s.pb, res);
     } else {

@@ -583,6 +583,29 @@ TEST(ConvexContact, WarmStartAlongATrajectory) {
   EXPECT_LT(warmPairs, coldPairs);
 }
 
+// EPA's iteration cap is counted (not as a fallback) and answers with the least support
+// overlap seen: a real overlap along its normal, so never below the penetration.
+TEST(ConvexContact, EpaCapCounted) {
+  std::mt19937_64 rng(13);
+  HullCore A(randomHull(rng, 30, Vector3r(1, 1, 1))), B(randomHull(rng, 30, Vector3r(1, 1, 1)));
+  const PlacedShape a = placed(A, Vector3r::Zero(), 0.05, randomRotation(rng));
+  const PlacedShape b = placed(B, Vector3r(0.6, 0.1, 0.1), 0.05, randomRotation(rng));
+  const Result ref = run(a, b);
+  ASSERT_TRUE(ref.usedEpa);
+  ASSERT_FALSE(ref.fallback);
+  Tolerances tol;
+  tol.maxEpaIterations = 2;
+  Counters c;
+  WarmStart w;
+  const Result r = contact(a, b, w, tol, &c);
+  EXPECT_EQ(c.epaIterationLimit.load(), 1);
+  EXPECT_EQ(c.epaFallback.load(), 0);
+  EXPECT_FALSE(r.fallback);
+  ASSERT_TRUE(r.touching);
+  EXPECT_GE(r.depth, ref.depth - 1e-12);
+  EXPECT_NEAR(overlapAlong(A, a, B, b, r.normal), r.depth - 0.1, 1e-12);
+}
+
 // Random poses of random 7-vertex hulls, apart or overlapping. Margins larger than any gap
 // make every pair touch, so that GJK reports exact distances. Tolerances: GJK and EPA stop
 // when their bounds are within 1e-9 * size (size 1 here), so the distance and the

@@ -40,7 +40,8 @@ struct WarmStart {
   /// pairs of core points in the bodies' own frames: still points of the cores after the
   /// bodies moved, so the next search resumes from it (a contact that barely changed is
   /// then confirmed by one support pair). simplexSize 0: none (a new contact, or the last
-  /// call ended apart or by a fallback).
+  /// call ended apart or by a fallback). A warm start belongs to one pair of cores in one
+  /// order (body 1, body 2).
   int simplexSize = 0;
   Vector3r local1[3] = {Vector3r::Zero(), Vector3r::Zero(), Vector3r::Zero()};
   Vector3r local2[3] = {Vector3r::Zero(), Vector3r::Zero(), Vector3r::Zero()};
