@@ -18,6 +18,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace sudodem::testing {
 
@@ -33,6 +34,21 @@ using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
 using EK = CGAL::Exact_predicates_exact_constructions_kernel;
 using Triangle = std::array<std::size_t, 3>;
 
+// The hull as vertices and triangles. CGAL 5.5's overload for that output passes the bare
+// kernel as traits: with Epick its planes are constructed in double and the predicates on
+// them are not exact (an assertion in the quickhull on rounded coplanar points). The
+// traits with filtered predicates on point triples (what the mesh overloads use) are exact;
+// Epeck constructs its planes exactly and is its own traits.
+template <class Point>
+void hull(const std::vector<Point>& pts, std::vector<Point>& verts, std::vector<Triangle>& tris) {
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using Traits =
+      std::conditional_t<std::is_same_v<K, IK>, CGAL::Convex_hull_traits_3<IK, CGAL::Default, CGAL::Tag_true>, K>;
+  using It = typename std::vector<Point>::const_iterator;
+  CGAL::convex_hull_3<It, void, std::vector<Point>, std::vector<Triangle>, Traits>(pts.begin(), pts.end(), verts, tris,
+                                                                                   Traits());
+}
+
 IK::Point_3 toIK(const Vector3r& p) { return {p.x(), p.y(), p.z()}; }
 
 std::vector<IK::Point_3> toIK(const PointSet& points) {
@@ -44,8 +60,10 @@ std::vector<IK::Point_3> toIK(const PointSet& points) {
 
 Vector3r toVector(const IK::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-// Exact predicates: no rounding can make a flat set look solid or the other way round.
-bool spansVolume(const std::vector<IK::Point_3>& pts) {
+// Four of the points that span a volume, if there are: with exact predicates no rounding
+// can make a flat set look solid or the other way round. Their mean is strictly inside.
+template <class Point>
+std::optional<std::array<std::size_t, 4>> spanningPoints(const std::vector<Point>& pts) {
   const std::size_t n = pts.size();
   std::size_t i = 1;
   while (i < n && pts[i] == pts[0]) ++i;
@@ -53,8 +71,11 @@ bool spansVolume(const std::vector<IK::Point_3>& pts) {
   while (j < n && CGAL::collinear(pts[0], pts[i], pts[j])) ++j;
   std::size_t k = j + 1;
   while (k < n && CGAL::coplanar(pts[0], pts[i], pts[j], pts[k])) ++k;
-  return k < n;
+  if (k >= n) return std::nullopt;
+  return std::array<std::size_t, 4>{0, i, j, k};
 }
+
+bool spansVolume(const std::vector<IK::Point_3>& pts) { return spanningPoints(pts).has_value(); }
 
 void requireVolume(const std::vector<IK::Point_3>& pts, const char* what) {
   if (!spansVolume(pts))
@@ -111,11 +132,9 @@ DistanceResult distance(const PointSet& A, const PointSet& B) {
   return r;
 }
 
-PenetrationResult penetration(const PointSet& A, const PointSet& B) {
-  if (A.empty() || B.empty()) throw std::invalid_argument("penetration: empty point set");
-  const auto ea = extremePoints(A);
-  const auto eb = extremePoints(B);
+namespace {
 
+PenetrationResult penetrationExact(const std::vector<IK::Point_3>& ea, const std::vector<IK::Point_3>& eb) {
   // The differences a - b of doubles are generally not doubles: formed in the exact kernel.
   std::vector<EK::Point_3> diff;
   diff.reserve(ea.size() * eb.size());
@@ -123,20 +142,15 @@ PenetrationResult penetration(const PointSet& A, const PointSet& B) {
     const EK::Point_3 pa(a.x(), a.y(), a.z());
     for (const auto& b : eb) diff.push_back(pa - EK::Vector_3(b.x(), b.y(), b.z()));
   }
-  // Four differences that span a volume; their mean lies strictly inside the hull.
-  std::size_t i = 1;
-  while (i < diff.size() && diff[i] == diff[0]) ++i;
-  std::size_t j = i + 1;
-  while (j < diff.size() && CGAL::collinear(diff[0], diff[i], diff[j])) ++j;
-  std::size_t k = j + 1;
-  while (k < diff.size() && CGAL::coplanar(diff[0], diff[i], diff[j], diff[k])) ++k;
-  if (k >= diff.size()) throw std::invalid_argument("penetration: A - B does not span a volume");
-  const EK::Point_3 inside = CGAL::centroid(diff[0], diff[i], diff[j], diff[k]);
+  const auto four = spanningPoints(diff);
+  if (!four) throw std::invalid_argument("penetration: A - B does not span a volume");
+  const auto& q = *four;
+  const EK::Point_3 inside = CGAL::centroid(diff[q[0]], diff[q[1]], diff[q[2]], diff[q[3]]);
   std::vector<EK::Point_3> verts;
   std::vector<Triangle> tris;
-  CGAL::convex_hull_3(diff.begin(), diff.end(), verts, tris);
+  hull(diff, verts, tris);
 
-  // n = (q - p) x (r - p), turned outwards (CGAL orients the hull of four points inwards),
+  // n = (q - p) x (r - p), turned outwards by an exact test (CGAL 5.5 gave the hull of four points inwards),
   // and s = n . p is |n| times the signed distance of the plane from the origin (> 0 with
   // the origin inside). The key sign(s) s^2 / |n|^2 orders the facets exactly.
   struct Facet {
@@ -149,6 +163,7 @@ PenetrationResult penetration(const PointSet& A, const PointSet& B) {
   for (const auto& t : tris) {
     const auto& p = verts[t[0]];
     EK::Vector_3 n = CGAL::cross_product(verts[t[1]] - p, verts[t[2]] - p);
+    if (n == CGAL::NULL_VECTOR) continue;  // never from a hull of a solid; guards the division
     if (CGAL::orientation(p, verts[t[1]], verts[t[2]], inside) == CGAL::POSITIVE) n = -n;
     const EK::FT s = n * (p - CGAL::ORIGIN);
     EK::FT key = s * s / n.squared_length();
@@ -159,6 +174,7 @@ PenetrationResult penetration(const PointSet& A, const PointSet& B) {
 
   PenetrationResult r;
   r.facets = static_cast<int>(tris.size());
+  if (!best) throw std::logic_error("penetration: the hull has no facet");
   const Facet& f = facets[*best];
   const auto key = CGAL::exact(f.key);
   r.overlapping = CGAL::is_positive(key);
@@ -178,18 +194,88 @@ PenetrationResult penetration(const PointSet& A, const PointSet& B) {
   return r;
 }
 
+// The same in double precision: the differences rounded (half an ulp), the hull by exact
+// predicates on them, the candidate normals and support values in double.
+PenetrationResult penetrationDouble(const std::vector<IK::Point_3>& ea, const std::vector<IK::Point_3>& eb) {
+  std::vector<IK::Point_3> diff;
+  diff.reserve(ea.size() * eb.size());
+  Real scale = 0;
+  for (const auto& a : ea)
+    for (const auto& b : eb) {
+      diff.emplace_back(a.x() - b.x(), a.y() - b.y(), a.z() - b.z());
+      scale = std::max({scale, std::abs(diff.back().x()), std::abs(diff.back().y()), std::abs(diff.back().z())});
+    }
+  const auto four = spanningPoints(diff);
+  if (!four) throw std::invalid_argument("penetration: A - B does not span a volume");
+  const auto& q = *four;
+  const IK::Point_3 inside = CGAL::centroid(diff[q[0]], diff[q[1]], diff[q[2]], diff[q[3]]);
+  std::vector<IK::Point_3> verts;
+  std::vector<Triangle> tris;
+  hull(diff, verts, tris);
+
+  struct Facet {
+    Vector3r n;  // unit, outwards
+    Real offset;
+  };
+  std::vector<Facet> facets;
+  facets.reserve(tris.size());
+  std::size_t best = 0;
+  for (const auto& t : tris) {
+    const Vector3r p = toVector(verts[t[0]]);
+    Vector3r n = (toVector(verts[t[1]]) - p).cross(toVector(verts[t[2]]) - p);
+    if (!(n.squaredNorm() > 0)) continue;  // collinear in double: no direction to score
+    n.normalize();
+    if (CGAL::orientation(verts[t[0]], verts[t[1]], verts[t[2]], inside) == CGAL::POSITIVE) n = -n;
+    // Not n . p: the rounded differences of coplanar points make slivers whose normals are
+    // noise, and their planes could cut into the true difference. The support value
+    // h_A(n) + h_B(-n) of the true A - B is, for any unit n, at least the depth, and equal
+    // to it for the nearest facet's normal: noisy normals can only lose the minimum.
+    Real hA = -std::numeric_limits<Real>::infinity(), lowB = std::numeric_limits<Real>::infinity();
+    for (const auto& a : ea) hA = std::max(hA, n.dot(toVector(a)));
+    for (const auto& b : eb) lowB = std::min(lowB, n.dot(toVector(b)));
+    facets.push_back({n, hA - lowB});
+    if (facets.back().offset < facets[best].offset) best = facets.size() - 1;
+  }
+  PenetrationResult r;
+  r.facets = static_cast<int>(tris.size());
+  if (facets.empty()) throw std::logic_error("penetration: the hull has no facet");
+  r.depth = facets[best].offset;
+  r.normal = facets[best].n;
+  r.overlapping = r.depth > 0;
+  // Ties within the rounding of the offsets (a few ulps of the coordinates).
+  const Real tieTolerance = 64 * std::numeric_limits<Real>::epsilon() * scale;
+  std::vector<Vector3r> planes;
+  for (const auto& f : facets) {
+    if (f.offset > r.depth + tieTolerance) continue;
+    bool seen = false;
+    for (const auto& n : planes) seen = seen || (n - f.n).norm() < 1e-9;
+    if (!seen) planes.push_back(f.n);
+  }
+  r.nearestPlanes = static_cast<int>(planes.size());
+  return r;
+}
+
+}  // namespace
+
+PenetrationResult penetration(const PointSet& A, const PointSet& B, Arithmetic arithmetic) {
+  if (A.empty() || B.empty()) throw std::invalid_argument("penetration: empty point set");
+  const auto ea = extremePoints(A);
+  const auto eb = extremePoints(B);
+  return arithmetic == Arithmetic::Exact ? penetrationExact(ea, eb) : penetrationDouble(ea, eb);
+}
+
 MassProperties massProperties(const PointSet& points) {
   const auto pts = toIK(points);
   requireVolume(pts, "massProperties");
   std::vector<IK::Point_3> verts;
   std::vector<Triangle> tris;
-  CGAL::convex_hull_3(pts.begin(), pts.end(), verts, tris);
+  hull(pts, verts, tris);
 
   // Tetrahedra from the vertex mean (inside the hull), in coordinates relative to it: no
-  // cancellation against a far origin. Their volumes are taken unsigned: CGAL orients the
-  // hull of four points inwards. With v0 = 0, v1..v3 and s = v1 + v2 + v3 a
-  // tetrahedron of volume V has int x dV = V s / 4 and
-  // int x x^T dV = V / 20 (sum v_i v_i^T + s s^T) (Tonon 2004, eqs. for a, b, c, a', b', c').
+  // cancellation against a far origin. Their volumes are taken unsigned: the orientation
+  // of CGAL's triangles is not relied on (5.5 gave the hull of four points inwards). With v0 = 0, v1..v3 and s = v1 +
+  // v2 + v3 a tetrahedron of volume V has int x dV = V s / 4 and int x x^T dV = V / 20 (sum v_i v_i^T + s s^T) (Tonon
+  // 2004, eqs. for a, b, c, a', b', c').
   Vector3r c = Vector3r::Zero();
   for (const auto& v : verts) c += toVector(v);
   c /= static_cast<Real>(verts.size());

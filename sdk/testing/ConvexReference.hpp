@@ -48,13 +48,24 @@ struct PenetrationResult {
   int facets = 0;  ///< triangles of the hull of the differences
 };
 
-/// Penetration depth and normal of the convex hulls of A and B (each spanning a volume;
+/// How penetration() computes.
+enum class Arithmetic {
+  /// Exact differences and facet planes (lazy exact kernel), the nearest facet chosen
+  /// exactly; depth and normal rounded to double at the end.
+  Exact,
+  /// The differences rounded to double, the hull by exact predicates on them; each facet
+  /// normal (in double) scored by the support value h_A(n) + h_B(-n) of the true A - B,
+  /// which no direction brings below the depth: errors of a few ulps of the coordinates
+  /// (a noisy normal of a sliver facet can only lose the minimum), several times faster.
+  Double
+};
+
+/// Penetration depth and normal of the convex hulls of A and B (A - B spanning a volume;
 /// std::invalid_argument otherwise): the facet of the hull of the differences a - b
-/// (CGAL::convex_hull_3) nearest the origin. The differences are exact (lazy exact
-/// kernel), the nearest facet is chosen in exact arithmetic; depth and normal are rounded
-/// to double at the end. The cost grows with |A| |B| (all differences are hulled), so
-/// sampled curved shapes should use a few hundred points each.
-PenetrationResult penetration(const PointSet& A, const PointSet& B);
+/// (CGAL::convex_hull_3) nearest the origin. The cost grows with |A| |B| (all differences
+/// of hull vertices are hulled), so sampled curved shapes should use at most a few
+/// hundred points each.
+PenetrationResult penetration(const PointSet& A, const PointSet& B, Arithmetic arithmetic = Arithmetic::Exact);
 
 struct MassProperties {
   Real volume = 0;

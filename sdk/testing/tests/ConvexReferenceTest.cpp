@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "sudodem/testing/ConvexReference.hpp"
@@ -36,6 +37,9 @@ Real gapAlong(const Vector3r& d, const PointSet& A, const PointSet& B) {
   for (const auto& b : B) lowB = std::min(lowB, d.dot(b));
   return lowB - hA;
 }
+
+const Arithmetic kBoth[] = {Arithmetic::Exact, Arithmetic::Double};
+const char* name(Arithmetic a) { return a == Arithmetic::Exact ? "exact" : "double"; }
 
 void expectMatrixNear(const Matrix3r& a, const Matrix3r& b, Real tol) {
   for (int i = 0; i < 3; ++i)
@@ -148,68 +152,108 @@ TEST(Distance, OverlappingHullsHaveZeroDistance) {
 }
 
 TEST(Penetration, OverlappingBoxesSmallestOverlapAxis) {
-  const PointSet A = centredBox(Vector3r::Ones());
-  const PointSet B = transformed(centredBox(Vector3r(0.5, 2, 1.5)), Matrix3r::Identity(), Vector3r(1.2, 0.3, -0.2));
-  // B spans x in [0.7, 1.7], y in [-1.7, 2.3], z in [-1.7, 1.3]. Moving B to separate it
-  // costs 1 - 0.7 = 0.3 along +x, 2.7 along -x, 2.7 / 3.3 along +-y, 2.7 / 2.3 along +-z:
-  // the difference of two axis-aligned boxes is a box, its nearest face is at 0.3 (+x).
-  const auto r = penetration(A, B);
-  EXPECT_TRUE(r.overlapping);
-  EXPECT_NEAR(r.depth, 0.3, kExact);
-  EXPECT_LT((r.normal - Vector3r::UnitX()).norm(), kExact);
-  EXPECT_EQ(r.nearestPlanes, 1);
-  const auto s = penetration(B, A);
-  EXPECT_NEAR(s.depth, 0.3, kExact);
-  EXPECT_LT((s.normal + Vector3r::UnitX()).norm(), kExact);
-  // Moving B by depth along the normal leaves it touching A (distance zero, just).
-  const auto moved = transformed(B, Matrix3r::Identity(), r.depth * r.normal);
-  EXPECT_LT(distance(A, moved).distance, kExact);
-  EXPECT_FALSE(penetration(A, transformed(B, Matrix3r::Identity(), 1.01 * r.depth * r.normal)).overlapping);
+  for (const Arithmetic ar : kBoth) {
+    SCOPED_TRACE(name(ar));
+    const PointSet A = centredBox(Vector3r::Ones());
+    const PointSet B = transformed(centredBox(Vector3r(0.5, 2, 1.5)), Matrix3r::Identity(), Vector3r(1.2, 0.3, -0.2));
+    // B spans x in [0.7, 1.7], y in [-1.7, 2.3], z in [-1.7, 1.3]. Moving B to separate it
+    // costs 1 - 0.7 = 0.3 along +x, 2.7 along -x, 2.7 / 3.3 along +-y, 2.7 / 2.3 along +-z:
+    // the difference of two axis-aligned boxes is a box, its nearest face is at 0.3 (+x).
+    const auto r = penetration(A, B, ar);
+    EXPECT_TRUE(r.overlapping);
+    EXPECT_NEAR(r.depth, 0.3, kExact);
+    EXPECT_LT((r.normal - Vector3r::UnitX()).norm(), kExact);
+    EXPECT_EQ(r.nearestPlanes, 1);
+    const auto s = penetration(B, A, ar);
+    EXPECT_NEAR(s.depth, 0.3, kExact);
+    EXPECT_LT((s.normal + Vector3r::UnitX()).norm(), kExact);
+    // Moving B by depth along the normal leaves it touching A (distance zero, just).
+    const auto moved = transformed(B, Matrix3r::Identity(), r.depth * r.normal);
+    EXPECT_LT(distance(A, moved).distance, kExact);
+    EXPECT_FALSE(penetration(A, transformed(B, Matrix3r::Identity(), 1.01 * r.depth * r.normal), ar).overlapping);
+  }
 }
 
 TEST(Penetration, RotatedBoxCornerIntoFace) {
-  const PointSet A = centredBox(Vector3r(2, 2, 1));
-  // A unit cube standing on a corner (its diagonal along z), pushed 0.1 into A's top face:
-  // the deepest point is the lower corner at z = 1 - 0.1; every other direction needs more.
-  const Matrix3r R = rotation(std::acos(1 / std::sqrt(3.0)), Vector3r(1, -1, 0));
-  const Real halfDiagonal = std::sqrt(3.0) / 2;
-  const PointSet B = transformed(centredBox(Vector3r::Constant(0.5)), R, Vector3r(0.1, -0.2, 1 - 0.1 + halfDiagonal));
-  const auto r = penetration(A, B);
-  EXPECT_TRUE(r.overlapping);
-  EXPECT_NEAR(r.depth, 0.1, 1e-13);
-  EXPECT_LT((r.normal - Vector3r::UnitZ()).norm(), 1e-13);
+  for (const Arithmetic ar : kBoth) {
+    SCOPED_TRACE(name(ar));
+    const PointSet A = centredBox(Vector3r(2, 2, 1));
+    // A unit cube standing on a corner (its diagonal along z), pushed 0.1 into A's top face:
+    // the deepest point is the lower corner at z = 1 - 0.1; every other direction needs more.
+    const Matrix3r R = rotation(std::acos(1 / std::sqrt(3.0)), Vector3r(1, -1, 0));
+    const Real halfDiagonal = std::sqrt(3.0) / 2;
+    const PointSet B = transformed(centredBox(Vector3r::Constant(0.5)), R, Vector3r(0.1, -0.2, 1 - 0.1 + halfDiagonal));
+    const auto r = penetration(A, B, ar);
+    EXPECT_TRUE(r.overlapping);
+    EXPECT_NEAR(r.depth, 0.1, 1e-13);
+    EXPECT_LT((r.normal - Vector3r::UnitZ()).norm(), 1e-13);
+  }
 }
 
 TEST(Penetration, PointInsideTetrahedron) {
-  // A - B is then a tetrahedron (the hull of four points, which CGAL orients inwards).
-  const PointSet A{{0.1, 0.2, 0.3}};
-  const PointSet B{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  // Distances to the faces x = 0, y = 0, z = 0, x + y + z = 1: 0.1, 0.2, 0.3, 0.4 / sqrt(3).
-  // B must move by 0.1 along +x for its face x = 0 to pass the point.
-  const auto r = penetration(A, B);
-  EXPECT_TRUE(r.overlapping);
-  EXPECT_NEAR(r.depth, 0.1, kExact);
-  EXPECT_LT((r.normal - Vector3r::UnitX()).norm(), kExact);
-  EXPECT_EQ(r.facets, 4);
+  for (const Arithmetic ar : kBoth) {
+    SCOPED_TRACE(name(ar));
+    // A - B is then a tetrahedron (the hull of four points, which CGAL 5.5 gave inwards).
+    const PointSet A{{0.1, 0.2, 0.3}};
+    const PointSet B{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    // Distances to the faces x = 0, y = 0, z = 0, x + y + z = 1: 0.1, 0.2, 0.3, 0.4 / sqrt(3).
+    // B must move by 0.1 along +x for its face x = 0 to pass the point.
+    const auto r = penetration(A, B, ar);
+    EXPECT_TRUE(r.overlapping);
+    EXPECT_NEAR(r.depth, 0.1, kExact);
+    EXPECT_LT((r.normal - Vector3r::UnitX()).norm(), kExact);
+    EXPECT_EQ(r.facets, 4);
+  }
 }
 
 TEST(Penetration, TiesAndSeparatedHulls) {
-  const PointSet A = centredBox(Vector3r::Ones());
-  // Overlaps of 0.5 in x and y alike: two nearest planes.
-  const auto tie = penetration(A, transformed(A, Matrix3r::Identity(), Vector3r(1.5, 1.5, 0)));
-  EXPECT_TRUE(tie.overlapping);
-  EXPECT_NEAR(tie.depth, 0.5, kExact);
-  EXPECT_EQ(tie.nearestPlanes, 2);
-  // Apart by 0.5 along x: the depth is minus the gap along the facet normal.
-  const auto apart = penetration(A, transformed(A, Matrix3r::Identity(), Vector3r(2.5, 0.3, 0)));
-  EXPECT_FALSE(apart.overlapping);
-  EXPECT_NEAR(apart.depth, -0.5, kExact);
-  EXPECT_LT((apart.normal - Vector3r::UnitX()).norm(), kExact);
-  // Apart diagonally (gaps 2 and 1): the facet bound -2 is no more than the distance sqrt(5).
-  const auto diag = penetration(A, transformed(A, Matrix3r::Identity(), Vector3r(4, 0, 3)));
-  EXPECT_FALSE(diag.overlapping);
-  EXPECT_NEAR(diag.depth, -2.0, kExact);
-  EXPECT_LE(-diag.depth, distance(A, transformed(A, Matrix3r::Identity(), Vector3r(4, 0, 3))).distance);
+  for (const Arithmetic ar : kBoth) {
+    SCOPED_TRACE(name(ar));
+    const PointSet A = centredBox(Vector3r::Ones());
+    // Overlaps of 0.5 in x and y alike: two nearest planes.
+    const auto tie = penetration(A, transformed(A, Matrix3r::Identity(), Vector3r(1.5, 1.5, 0)), ar);
+    EXPECT_TRUE(tie.overlapping);
+    EXPECT_NEAR(tie.depth, 0.5, kExact);
+    EXPECT_EQ(tie.nearestPlanes, 2);
+    // Apart by 0.5 along x: the depth is minus the gap along the facet normal.
+    const auto apart = penetration(A, transformed(A, Matrix3r::Identity(), Vector3r(2.5, 0.3, 0)), ar);
+    EXPECT_FALSE(apart.overlapping);
+    EXPECT_NEAR(apart.depth, -0.5, kExact);
+    EXPECT_LT((apart.normal - Vector3r::UnitX()).norm(), kExact);
+    // Apart diagonally (gaps 2 and 1): the facet bound -2 is no more than the distance sqrt(5).
+    const auto diag = penetration(A, transformed(A, Matrix3r::Identity(), Vector3r(4, 0, 3)), ar);
+    EXPECT_FALSE(diag.overlapping);
+    EXPECT_NEAR(diag.depth, -2.0, kExact);
+    EXPECT_LE(-diag.depth, distance(A, transformed(A, Matrix3r::Identity(), Vector3r(4, 0, 3))).distance);
+  }
+}
+
+TEST(Penetration, DoubleAgreesWithExactOnRandomPolytopes) {
+  // Random 12-vertex polytopes near the unit ball, overlapping by various amounts. The
+  // double variant's only errors are roundings of coordinates of size ~2: 1e-13 holds.
+  std::uint32_t state = 12345;
+  auto uniform = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<Real>(state >> 8) / static_cast<Real>(1u << 24) * 2 - 1;
+  };
+  auto polytope = [&](const Vector3r& c) {
+    PointSet p;
+    for (int i = 0; i < 12; ++i) p.push_back(c + Vector3r(uniform(), uniform(), uniform()));
+    return p;
+  };
+  for (int k = 0; k < 20; ++k) {
+    const PointSet A = polytope(Vector3r::Zero());
+    const PointSet B = polytope(Vector3r(0.1 * k, 0.3 * uniform(), 0.3 * uniform()));
+    const auto e = penetration(A, B, Arithmetic::Exact);
+    const auto d = penetration(A, B, Arithmetic::Double);
+    EXPECT_EQ(e.overlapping, d.overlapping) << k;
+    EXPECT_NEAR(e.depth, d.depth, 1e-13) << k;
+    EXPECT_LT((e.normal - d.normal).norm(), 1e-12) << k;
+    // Where they are apart the facet bound never exceeds the distance.
+    if (!e.overlapping) {
+      EXPECT_LE(-e.depth, distance(A, B).distance + 1e-14) << k;
+    }
+  }
 }
 
 TEST(Sampling, FibonacciDirectionsAreUnitAndSpread) {
