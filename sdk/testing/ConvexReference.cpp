@@ -33,6 +33,7 @@ using PolytopeDistance = CGAL::Polytope_distance_d<DistanceTraits>;
 using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
 using EK = CGAL::Exact_predicates_exact_constructions_kernel;
 using Triangle = std::array<std::size_t, 3>;
+constexpr std::size_t kSmallSet = 12;
 
 // The hull as vertices and triangles. CGAL 5.5's overload for that output passes the bare
 // kernel as traits: with Epick its planes are constructed in double and the predicates on
@@ -255,10 +256,71 @@ PenetrationResult penetrationDouble(const std::vector<IK::Point_3>& ea, const st
   return r;
 }
 
+// Small sets in double precision without a hull: the facets of A - B have the normals of
+// facets of A, of B, or cross products of an edge of A and one of B, all among the
+// normals of point triples of A and of B and the cross products of point pairs, both
+// signs. Scored by support values like the hull's normals: a direction that is no facet
+// normal only scores at least the depth when overlapping (and still at most the distance
+// when apart).
+PenetrationResult penetrationSmall(const PointSet& A, const PointSet& B) {
+  Real scale = 0;
+  for (const auto* set : {&A, &B})
+    for (const auto& p : *set) scale = std::max(scale, p.cwiseAbs().maxCoeff());
+  std::vector<Vector3r> candidates;
+  auto triples = [&candidates](const PointSet& P) {
+    for (std::size_t i = 0; i < P.size(); ++i)
+      for (std::size_t j = i + 1; j < P.size(); ++j)
+        for (std::size_t k = j + 1; k < P.size(); ++k) candidates.push_back((P[j] - P[i]).cross(P[k] - P[i]));
+  };
+  triples(A);
+  triples(B);
+  for (std::size_t i = 0; i < A.size(); ++i)
+    for (std::size_t j = i + 1; j < A.size(); ++j)
+      for (std::size_t k = 0; k < B.size(); ++k)
+        for (std::size_t l = k + 1; l < B.size(); ++l) candidates.push_back((A[j] - A[i]).cross(B[l] - B[k]));
+
+  struct Scored {
+    Vector3r n;
+    Real h;
+  };
+  std::vector<Scored> scored;
+  scored.reserve(2 * candidates.size());
+  std::size_t best = 0;
+  for (const auto& c : candidates) {
+    if (!(c.squaredNorm() > 0)) continue;
+    for (const Real sign : {1.0, -1.0}) {
+      const Vector3r n = sign * c.normalized();
+      Real hA = -std::numeric_limits<Real>::infinity(), lowB = std::numeric_limits<Real>::infinity();
+      for (const auto& a : A) hA = std::max(hA, n.dot(a));
+      for (const auto& b : B) lowB = std::min(lowB, n.dot(b));
+      scored.push_back({n, hA - lowB});
+      if (scored.back().h < scored[best].h) best = scored.size() - 1;
+    }
+  }
+  if (scored.empty()) throw std::invalid_argument("penetration: A - B does not span a volume");
+  PenetrationResult r;
+  r.depth = scored[best].h;
+  r.normal = scored[best].n;
+  r.overlapping = r.depth > 0;
+  const Real tieTolerance = 64 * std::numeric_limits<Real>::epsilon() * 2 * scale;
+  std::vector<Vector3r> planes;
+  for (const auto& f : scored) {
+    if (f.h > r.depth + tieTolerance) continue;
+    bool seen = false;
+    for (const auto& n : planes) seen = seen || (n - f.n).norm() < 1e-9;
+    if (!seen) planes.push_back(f.n);
+  }
+  r.nearestPlanes = static_cast<int>(planes.size());
+  return r;
+}
+
 }  // namespace
 
 PenetrationResult penetration(const PointSet& A, const PointSet& B, Arithmetic arithmetic) {
   if (A.empty() || B.empty()) throw std::invalid_argument("penetration: empty point set");
+  // Up to a dozen points each the candidates cost less than a hull of rotated boxes, whose
+  // nearly coplanar faces send every predicate to exact arithmetic.
+  if (arithmetic == Arithmetic::Double && A.size() <= kSmallSet && B.size() <= kSmallSet) return penetrationSmall(A, B);
   const auto ea = extremePoints(A);
   const auto eb = extremePoints(B);
   return arithmetic == Arithmetic::Exact ? penetrationExact(ea, eb) : penetrationDouble(ea, eb);

@@ -42,10 +42,11 @@ struct PenetrationResult {
   /// Unit outward normal of that facet of A - B: from A towards B, the direction to move
   /// B (by depth) to separate it from A, as the contact normals of SudoDEM point.
   Vector3r normal = Vector3r::UnitX();
-  /// Distinct facet planes that share the smallest distance (exactly): > 1 means the
+  /// Distinct facet planes that share the smallest distance (exactly; Double: within a few
+  /// ulps): > 1 means the
   /// normal is not unique (two boxes overlapping equally along two axes).
   int nearestPlanes = 0;
-  int facets = 0;  ///< triangles of the hull of the differences
+  int facets = 0;  ///< triangles of the hull of the differences (0 for the small Double sets)
 };
 
 /// How penetration() computes.
@@ -56,7 +57,11 @@ enum class Arithmetic {
   /// The differences rounded to double, the hull by exact predicates on them; each facet
   /// normal (in double) scored by the support value h_A(n) + h_B(-n) of the true A - B,
   /// which no direction brings below the depth: errors of a few ulps of the coordinates
-  /// (a noisy normal of a sliver facet can only lose the minimum), several times faster.
+  /// (a noisy normal of a sliver facet can only lose the minimum). Up to 12 points each, no
+  /// hull: the normals of all point triples and the cross products of all point pairs of A
+  /// and B are scored so (a superset of the facet normals of A - B); apart, the depth is
+  /// then minus the largest gap along any of these, still at most the distance. About 20x
+  /// faster than Exact for two boxes.
   Double
 };
 

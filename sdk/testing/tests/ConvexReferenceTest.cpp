@@ -202,7 +202,9 @@ TEST(Penetration, PointInsideTetrahedron) {
     EXPECT_TRUE(r.overlapping);
     EXPECT_NEAR(r.depth, 0.1, kExact);
     EXPECT_LT((r.normal - Vector3r::UnitX()).norm(), kExact);
-    EXPECT_EQ(r.facets, 4);
+    if (ar == Arithmetic::Exact) {
+      EXPECT_EQ(r.facets, 4);
+    }
   }
 }
 
@@ -223,35 +225,46 @@ TEST(Penetration, TiesAndSeparatedHulls) {
     // Apart diagonally (gaps 2 and 1): the facet bound -2 is no more than the distance sqrt(5).
     const auto diag = penetration(A, transformed(A, Matrix3r::Identity(), Vector3r(4, 0, 3)), ar);
     EXPECT_FALSE(diag.overlapping);
-    EXPECT_NEAR(diag.depth, -2.0, kExact);
+    // (The small Double sets score more directions than facet normals: between the two.)
+    if (ar == Arithmetic::Exact) {
+      EXPECT_NEAR(diag.depth, -2.0, kExact);
+    } else {
+      EXPECT_LE(diag.depth, -2.0 + kExact);
+    }
     EXPECT_LE(-diag.depth, distance(A, transformed(A, Matrix3r::Identity(), Vector3r(4, 0, 3))).distance);
   }
 }
 
 TEST(Penetration, DoubleAgreesWithExactOnRandomPolytopes) {
-  // Random 12-vertex polytopes near the unit ball, overlapping by various amounts. The
-  // double variant's only errors are roundings of coordinates of size ~2: 1e-13 holds.
+  // Random polytopes near the unit ball, overlapping by various amounts: 12 points each
+  // (the Double variant's candidate path) and 14 (its hull path). Its only errors are
+  // roundings of coordinates of size ~2: 1e-13 holds.
   std::uint32_t state = 12345;
   auto uniform = [&state] {
     state = state * 1664525u + 1013904223u;
     return static_cast<Real>(state >> 8) / static_cast<Real>(1u << 24) * 2 - 1;
   };
-  auto polytope = [&](const Vector3r& c) {
+  auto polytope = [&](const Vector3r& c, int n) {
     PointSet p;
-    for (int i = 0; i < 12; ++i) p.push_back(c + Vector3r(uniform(), uniform(), uniform()));
+    for (int i = 0; i < n; ++i) p.push_back(c + Vector3r(uniform(), uniform(), uniform()));
     return p;
   };
-  for (int k = 0; k < 20; ++k) {
-    const PointSet A = polytope(Vector3r::Zero());
-    const PointSet B = polytope(Vector3r(0.1 * k, 0.3 * uniform(), 0.3 * uniform()));
+  for (int k = 0; k < 24; ++k) {
+    const int n = k % 2 == 0 ? 12 : 14;
+    const PointSet A = polytope(Vector3r::Zero(), n);
+    const PointSet B = polytope(Vector3r(0.1 * k, 0.3 * uniform(), 0.3 * uniform()), n);
     const auto e = penetration(A, B, Arithmetic::Exact);
     const auto d = penetration(A, B, Arithmetic::Double);
     EXPECT_EQ(e.overlapping, d.overlapping) << k;
-    EXPECT_NEAR(e.depth, d.depth, 1e-13) << k;
-    EXPECT_LT((e.normal - d.normal).norm(), 1e-12) << k;
-    // Where they are apart the facet bound never exceeds the distance.
-    if (!e.overlapping) {
-      EXPECT_LE(-e.depth, distance(A, B).distance + 1e-14) << k;
+    if (e.overlapping) {
+      EXPECT_NEAR(e.depth, d.depth, 1e-13) << k;
+      EXPECT_LT((e.normal - d.normal).norm(), 1e-12) << k;
+    } else {
+      // Apart, both are minus lower bounds of the distance; the candidates' at least as good.
+      const Real dist = distance(A, B).distance;
+      EXPECT_LE(-e.depth, dist + 1e-14) << k;
+      EXPECT_LE(-d.depth, dist + 1e-14) << k;
+      EXPECT_GE(-d.depth, -e.depth - 1e-13) << k;
     }
   }
 }
