@@ -20,9 +20,10 @@ struct DistanceResult {
   Real distance = 0;       ///< Euclidean distance of the hulls, >= 0
   Real squaredDistance = 0;
   Vector3r pointA = Vector3r::Zero();  ///< a point of hull A nearest to hull B
-  Vector3r pointB = Vector3r::Zero();  ///< a point of hull B nearest to hull A; pointB - pointA realises the distance
-  Vector3r direction =
-      Vector3r::Zero();  ///< unit (pointB - pointA) / distance, from A towards B; zero unless separated
+  /// A point of hull B nearest to hull A; pointB - pointA realises the distance.
+  Vector3r pointB = Vector3r::Zero();
+  /// Unit (pointB - pointA) / distance, from A towards B; zero unless separated.
+  Vector3r direction = Vector3r::Zero();
 };
 
 /// Distance of the convex hulls of A and B (each non-empty): CGAL::Polytope_distance_d, a
@@ -42,9 +43,9 @@ struct PenetrationResult {
   /// Unit outward normal of that facet of A - B: from A towards B, the direction to move
   /// B (by depth) to separate it from A, as the contact normals of SudoDEM point.
   Vector3r normal = Vector3r::UnitX();
-  /// Distinct facet planes that share the smallest distance (exactly; Double: within a few
-  /// ulps): > 1 means the
-  /// normal is not unique (two boxes overlapping equally along two axes).
+  /// Distinct facet planes that share the smallest distance (exactly; Double: within a
+  /// few ulps): > 1 means the normal is not unique (two boxes overlapping equally along
+  /// two axes).
   int nearestPlanes = 0;
   int facets = 0;  ///< triangles of the hull of the differences (0 for the small Double sets)
 };
@@ -66,10 +67,9 @@ enum class Arithmetic {
 };
 
 /// Penetration depth and normal of the convex hulls of A and B (A - B spanning a volume;
-/// std::invalid_argument otherwise): the facet of the hull of the differences a - b
-/// (CGAL::convex_hull_3) nearest the origin. The cost grows with |A| |B| (all differences
-/// of hull vertices are hulled), so sampled curved shapes should use at most a few
-/// hundred points each.
+/// std::invalid_argument otherwise, not checked on the hull-free Double path): the facet of the hull of the differences
+/// a - b (CGAL::convex_hull_3) nearest the origin. The cost grows with |A| |B| (all differences of hull vertices are
+/// hulled), so sampled curved shapes should use at most a few hundred points each.
 PenetrationResult penetration(const PointSet& A, const PointSet& B, Arithmetic arithmetic = Arithmetic::Exact);
 
 struct MassProperties {
