@@ -20,9 +20,10 @@ struct DistanceResult {
   Real distance = 0;       ///< Euclidean distance of the hulls, >= 0
   Real squaredDistance = 0;
   Vector3r pointA = Vector3r::Zero();  ///< a point of hull A nearest to hull B
-  Vector3r pointB = Vector3r::Zero();  ///< a point of hull B nearest to hull A; pointB - pointA realises the distance
-  Vector3r direction =
-      Vector3r::Zero();  ///< unit (pointB - pointA) / distance, from A towards B; zero unless separated
+  /// A point of hull B nearest to hull A; pointB - pointA realises the distance.
+  Vector3r pointB = Vector3r::Zero();
+  /// Unit (pointB - pointA) / distance, from A towards B; zero unless separated.
+  Vector3r direction = Vector3r::Zero();
 };
 
 /// Distance of the convex hulls of A and B (each non-empty): CGAL::Polytope_distance_d, a
@@ -42,19 +43,34 @@ struct PenetrationResult {
   /// Unit outward normal of that facet of A - B: from A towards B, the direction to move
   /// B (by depth) to separate it from A, as the contact normals of SudoDEM point.
   Vector3r normal = Vector3r::UnitX();
-  /// Distinct facet planes that share the smallest distance (exactly): > 1 means the
-  /// normal is not unique (two boxes overlapping equally along two axes).
+  /// Distinct facet planes that share the smallest distance (exactly; Double: within a
+  /// few ulps): > 1 means the normal is not unique (two boxes overlapping equally along
+  /// two axes).
   int nearestPlanes = 0;
-  int facets = 0;  ///< triangles of the hull of the differences
+  int facets = 0;  ///< triangles of the hull of the differences (0 for the small Double sets)
 };
 
-/// Penetration depth and normal of the convex hulls of A and B (each spanning a volume;
-/// std::invalid_argument otherwise): the facet of the hull of the differences a - b
-/// (CGAL::convex_hull_3) nearest the origin. The differences are exact (lazy exact
-/// kernel), the nearest facet is chosen in exact arithmetic; depth and normal are rounded
-/// to double at the end. The cost grows with |A| |B| (all differences are hulled), so
-/// sampled curved shapes should use a few hundred points each.
-PenetrationResult penetration(const PointSet& A, const PointSet& B);
+/// How penetration() computes.
+enum class Arithmetic {
+  /// Exact differences and facet planes (lazy exact kernel), the nearest facet chosen
+  /// exactly; depth and normal rounded to double at the end.
+  Exact,
+  /// The differences rounded to double, the hull by exact predicates on them; each facet
+  /// normal (in double) scored by the support value h_A(n) + h_B(-n) of the true A - B,
+  /// which no direction brings below the depth: errors of a few ulps of the coordinates
+  /// (a noisy normal of a sliver facet can only lose the minimum). Up to 12 points each, no
+  /// hull: the normals of all point triples and the cross products of all point pairs of A
+  /// and B are scored so (a superset of the facet normals of A - B); apart, the depth is
+  /// then minus the largest gap along any of these, still at most the distance. About 20x
+  /// faster than Exact for two boxes.
+  Double
+};
+
+/// Penetration depth and normal of the convex hulls of A and B (A - B spanning a volume;
+/// std::invalid_argument otherwise, not checked on the hull-free Double path): the facet of the hull of the differences
+/// a - b (CGAL::convex_hull_3) nearest the origin. The cost grows with |A| |B| (all differences of hull vertices are
+/// hulled), so sampled curved shapes should use at most a few hundred points each.
+PenetrationResult penetration(const PointSet& A, const PointSet& B, Arithmetic arithmetic = Arithmetic::Exact);
 
 struct MassProperties {
   Real volume = 0;
