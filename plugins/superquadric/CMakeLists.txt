@@ -12,7 +12,7 @@ if(SUDODEM_BUILD_TESTS)
   include(GoogleTest)
   enable_testing()
   # The plugin's sources are compiled into the test itself: no module is loaded.
-  add_executable(test_superquadric tests/SuperquadricTest.cpp tests/ContactTest.cpp ${SUPERQUADRIC_SOURCES})
+  add_executable(test_superquadric tests/SuperquadricTest.cpp tests/ContactTest.cpp tests/GjkSafetyTest.cpp ${SUPERQUADRIC_SOURCES})
   target_include_directories(test_superquadric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_superquadric PRIVATE GTest::gtest_main sudodem_core sudodem_warnings)
   gtest_discover_tests(test_superquadric TEST_PREFIX superquadric. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -2,7 +2,6 @@
 #include "CommonNormalSolver.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -19,7 +18,9 @@ struct Eval {
   bool hasH = false;
 };
 
-enum class Outcome { Converged, Separated, Stalled };
+/// Kink: Newton can no longer descend (a tiny step at a nonzero gradient, or no step the
+/// line search accepts): a near-kink of f, at a minimum or a stiff direction.
+enum class Outcome { Converged, Separated, Stalled, Kink };
 
 /// A and B relative to A's centre (better rounding of f = h_A(c) + h_B(-c)).
 struct Pair {
@@ -59,19 +60,15 @@ inline void tangentBasis(const Vector3r& c, Vector3r& t1, Vector3r& t2) {
   t2 = Vector3r(b, sign + c.y() * c.y() * a, -c.y());
 }
 
-/// A tangent basis anchored to the x or y axis, for the pattern search: its 16 directions
-/// keep a fixed relation to the axes (and so to the faces of box-like bodies).
-inline void axisTangentBasis(const Vector3r& c, Vector3r& t1, Vector3r& t2) {
-  const Vector3r a = std::abs(c.x()) < 0.6 ? Vector3r::UnitX() : Vector3r::UnitY();
-  t1 = (a - a.dot(c) * c).normalized();
-  t2 = c.cross(t1);
-}
-
 /// Newton on the sphere from `cur` (evaluated with its Hessian). Returns the outcome; on
 /// Separated, `cur` is the evaluation with f < 0. `following`: the search continues last
 /// step's contact, whose accuracy is angleTol (see the final step below).
-Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterations, bool following = false) {
+Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterations, bool following = false,
+               int maxEvaluations = std::numeric_limits<int>::max()) {
   const Real s = P.scale;
+  const int evalLimit = maxEvaluations > std::numeric_limits<int>::max() - P.evaluations
+                            ? std::numeric_limits<int>::max()
+                            : P.evaluations + maxEvaluations;
   // The last Newton step is taken without a new evaluation when it is this short. A step
   // leaves an error of order its square: following a contact, about angleTol; otherwise
   // 1 % of it, with the support points' own second-order error at rounding level (the
@@ -80,6 +77,7 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
   const Real pointTol = following ? angleTol : 1e-12;
   for (int it = 0; it < maxIter; ++it) {
     ++iterations;
+    if (P.evaluations >= evalLimit) return Outcome::Stalled;
     if (!cur.hasH) P.evaluate(cur.c, cur, true);
     Vector3r t1, t2;
     tangentBasis(cur.c, t1, t2);
@@ -111,7 +109,7 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
       // a stiff direction or a kink (extreme exponents), not a minimum.
       const Real gnorm = std::sqrt(g1 * g1 + g2 * g2);
       const bool stationary = gnorm <= 1e-9 * s + 1e-14 * (std::abs(mean) + dev);
-      return stationary ? Outcome::Converged : Outcome::Stalled;
+      return stationary ? Outcome::Converged : Outcome::Kink;
     }
     if (mu == 0 && len < finalStep) {
       // Within the quadratic-convergence region: take the last Newton step without a new
@@ -144,7 +142,7 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
     Real step = 1;
     bool accepted = false;
     Eval trial;
-    for (int ls = 0; ls < 40; ++ls) {
+    for (int ls = 0; ls < 40 && P.evaluations < evalLimit; ++ls) {
       const Vector3r cn = (cur.c + step * (x1 * t1 + x2 * t2)).normalized();
       P.evaluate(cn, trial, true);
       if (trial.f < 0) {
@@ -158,67 +156,35 @@ Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterat
       }
       step *= 0.5;
     }
-    if (!accepted) return Outcome::Stalled;
+    if (!accepted) return P.evaluations < evalLimit ? Outcome::Kink : Outcome::Stalled;
     cur = trial;
   }
   return Outcome::Stalled;
 }
 
-/// Derivative-free last resort: a shrinking pattern search on the sphere (16 tangent
-/// directions, step 0.05 rad down to 1e-12 rad). Slow but it cannot stall on the nearly
-/// flat faces or sharp edges of extreme exponents.
-Outcome patternSearch(const Pair& P, Eval& cur) {
-  // Compass search with step expansion on success (it follows narrow curved valleys; 16
-  // directions, as valleys along the rounded edges of box-like bodies are narrow).
-  static const std::array<std::pair<Real, Real>, 16> kDir = [] {
-    std::array<std::pair<Real, Real>, 16> d;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-      const Real a = 2 * 3.14159265358979323846 * static_cast<Real>(k) / 16;
-      d[k] = {std::cos(a), std::sin(a)};
-    }
-    return d;
-  }();
+/// Whether `cur` is a minimum of f at the angular resolution delta: f at 8 directions delta
+/// away is not lower (beyond rounding). On the near-kinks of box-like bodies (a flat face
+/// meets its rounded edge in the normal's space: the support point crosses the face for a
+/// turn of the normal below rounding) Newton stops short of a vanishing gradient although
+/// no direction descends; the depth there is exact to about delta times the slope of f.
+bool minimumAtResolution(const Pair& P, const Eval& cur, Real delta) {
+  Vector3r t1, t2;
+  tangentBasis(cur.c, t1, t2);
+  const Real tol = 1e-15 * P.scale;
   Eval e;
-  Real step = 0.05;
-  for (int evals = 0; step > 1e-12 && evals < 40000;) {
-    Vector3r t1, t2;
-    axisTangentBasis(cur.c, t1, t2);
-    bool moved = false;
-    for (const auto& [ca, sa] : kDir) {
-      ++evals;
-      const Vector3r cn = (cur.c + step * (ca * t1 + sa * t2)).normalized();
-      P.evaluate(cn, e, false);
-      if (e.f < 0) {
-        cur = e;
-        return Outcome::Separated;
-      }
-      if (e.f < cur.f) {
-        cur = e;
-        moved = true;
-        break;
-      }
-    }
-    step = moved ? std::min(2 * step, 0.05) : 0.5 * step;
+  constexpr Real kDiag = 0.70710678118654752440;
+  for (const auto& [a, b] : {std::pair<Real, Real>{1, 0},
+                             {-1, 0},
+                             {0, 1},
+                             {0, -1},
+                             {kDiag, kDiag},
+                             {-kDiag, kDiag},
+                             {kDiag, -kDiag},
+                             {-kDiag, -kDiag}}) {
+    P.evaluate((cur.c + delta * (a * t1 + b * t2)).normalized(), e, false);
+    if (e.f < cur.f - tol) return false;
   }
-  return Outcome::Converged;
-}
-
-/// The 26 directions of a cube's faces (the first 6), edges and corners.
-const std::array<Vector3r, 26>& latticeDirections() {
-  static const std::array<Vector3r, 26> dirs = [] {
-    std::array<Vector3r, 26> d;
-    std::size_t n = 0;
-    for (int k = 0; k < 3; ++k) {
-      d[n++] = Vector3r::Unit(k);
-      d[n++] = -Vector3r::Unit(k);
-    }
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k)
-          if (std::abs(i) + std::abs(j) + std::abs(k) > 1) d[n++] = Vector3r(i, j, k).normalized();
-    return d;
-  }();
-  return dirs;
+  return true;
 }
 
 /// Box-like: both exponents below 0.5, so the faces are nearly flat and each pair of faces
@@ -236,55 +202,14 @@ bool isSmooth(const ConvexBody& b) {
   return b.sq == nullptr || b.sq->isSphere || std::min(b.sq->eps1, b.sq->eps2) >= 0.5;
 }
 
-/// For a new contact with a box-like body: f has a local minimum near each face normal
-/// (and near edge directions), and Newton from the centre line reaches the nearest one,
-/// which may be deeper than another. f along the face normals of both bodies (for box-like
-/// ones also their edge and corner directions) shows where a shallower one may be; Newton from
-/// the two lowest such directions (the pattern search where it stalls), and the smallest
-/// minimum wins (the bodies are known to overlap). Returns false
-/// if a direction separates the bodies (then `best` is that evaluation).
-bool keepShallowestMinimum(const Pair& P, Eval& best, Real angleTol, int maxIter, int& iterations) {
-  const Real tol = 1e-12 * P.scale;
-  std::array<Eval, 2> lowest;
-  lowest[0].f = lowest[1].f = std::numeric_limits<Real>::infinity();
-  Eval e;
-  if (!isBlocky(P.A) && !isBlocky(P.B)) return true;
-  for (const ConvexBody* body : {&P.A, &P.B}) {
-    const std::size_t count = isBlocky(*body) ? 26 : 6;
-    if (body->sq == nullptr) continue;  // the face directions of a superquadric (a sphere has none)
-    for (std::size_t k = 0; k < count; ++k) {
-      P.evaluate(body->R * latticeDirections()[k], e, false);
-      if (e.f < 0) {
-        best = e;
-        return false;
-      }
-      if (e.f < lowest[1].f) {
-        lowest[1] = e;
-        if (lowest[1].f < lowest[0].f) std::swap(lowest[0], lowest[1]);
-      }
-    }
-  }
-  for (Eval& start : lowest) {
-    if (!(start.f < best.f - tol)) break;
-    Eval cur = start;
-    P.evaluate(cur.c, cur, true);
-    const Outcome o = newton(P, cur, angleTol, maxIter, iterations);
-    if (o == Outcome::Separated) {
-      best = cur;
-      return false;
-    }
-    if (o != Outcome::Converged) {
-      // Stalled on a kink: the derivative-free search from the better point.
-      if (cur.f > start.f) cur = start;
-      if (patternSearch(P, cur) == Outcome::Separated) {
-        best = cur;
-        return false;
-      }
-    }
-    // The bodies overlap, so every value of f bounds the depth from above: lower is better.
-    if (cur.f < best.f - tol) best = cur;
-  }
-  return true;
+convex::PlacedShape placed(const ConvexBody& b) {
+  convex::PlacedShape p;
+  p.shape = b.shape;
+  p.pos = b.pos;
+  p.R = b.R;
+  p.margin = 0;
+  p.size = b.reach;
+  return p;
 }
 
 }  // namespace
@@ -307,6 +232,7 @@ CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const Convex
     r.evaluations = P.evaluations;
     return r;
   };
+  auto count = [](std::atomic<std::int64_t>& n) { n.fetch_add(1, std::memory_order_relaxed); };
 
   Vector3r centreLine = B.pos;
   const Real dn = centreLine.norm();
@@ -315,10 +241,54 @@ CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const Convex
   const Real gn = c0.norm();
   c0 = gn > 0 && std::isfinite(gn) ? Vector3r(c0 / gn) : centreLine;
 
-  // 1. Newton from the guess; 2. from the centre line.
+  // GJK on the support functions decides, then EPA's normal (the smallest overlap) is
+  // refined by Newton. A lower f is always the better answer: while the bodies overlap
+  // every f(c) bounds the depth from above, and f < 0 proves separation.
+  auto byGjk = [&]() {
+    convex::WarmStart ws;
+    ws.direction = c0;
+    const convex::Result g = convex::contact(placed(A), placed(B), ws, gjkTolerances, &counters.convex);
+    Eval e;
+    P.evaluate(g.normal, e, true);
+    if (e.f < 0) {
+      count(counters.gjkSeparated);
+      return finish(e, false);
+    }
+    if (!g.touching) {
+      // GJK's gap is within its tolerance and its direction does not separate by the exact
+      // support functions: no proof either way; kept, f(normal) >= 0 is the overlap there.
+      count(counters.gjkMarginal);
+      r.stage = 3;
+      return finish(e, true);
+    }
+    Eval cur = e;
+    const Outcome o = newton(P, cur, angleTolerance, refineIterations, r.iterations, false, 2 * refineIterations);
+    if (o == Outcome::Separated) {
+      count(counters.gjkSeparated);
+      return finish(cur, false);
+    }
+    if (o == Outcome::Converged || (o == Outcome::Kink && minimumAtResolution(P, cur, kinkResolution))) {
+      count(counters.epaRefined);
+      r.stage = 2;
+    } else {
+      count(counters.epaUnrefined);
+      r.stage = 3;
+    }
+    // The line search only accepts descent: cur.f <= e.f.
+    return finish(cur.f <= e.f ? cur : e, true);
+  };
+
+  const bool blocky = isBlocky(A) || isBlocky(B);
+  if (blocky && gjkForBlocky) {
+    count(counters.gjkBlocky);
+    r.fallback = true;
+    return byGjk();
+  }
+
+  // 1. Newton from the guess; 2. (smooth bodies) from the centre line.
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (attempt == 1) {
-      if ((c0 - centreLine).squaredNorm() < 1e-24) break;
+      if (blocky || (c0 - centreLine).squaredNorm() < 1e-24) break;
       c0 = centreLine;
       r.fallback = true;
     }
@@ -328,61 +298,16 @@ CommonNormalResult CommonNormalSolver::solve(const ConvexBody& Ain, const Convex
     const Outcome o =
         newton(P, cur, angleTolerance, maxIterations, r.iterations, warm && attempt == 0 && isSmooth(A) && isSmooth(B));
     if (o == Outcome::Separated) return finish(cur, false);
-    if (o == Outcome::Converged && P.certified(cur)) {
+    const bool kinkMinimum = o == Outcome::Kink && blocky && minimumAtResolution(P, cur, kinkResolution);
+    if ((o == Outcome::Converged || kinkMinimum) && P.certified(cur)) {
+      if (kinkMinimum) count(counters.kinkMinima);
       r.stage = attempt;
-      if (!warm && checkOtherMinima && !keepShallowestMinimum(P, cur, angleTolerance, maxIterations, r.iterations))
-        return finish(cur, false);
       return finish(cur, true);
     }
   }
   r.fallback = true;
-
-  // 3. Gilbert's algorithm: the point of A - B nearest the origin. Either some direction
-  // -z/|z| separates the bodies, or z shrinks to the origin (the bodies overlap).
-  Eval e;
-  P.evaluate(centreLine, e, false);
-  if (e.f < 0) return finish(e, false);
-  Vector3r z = e.p1 - e.p2;
-  bool overlap = false;
-  for (int k = 0; k < gilbertIterations; ++k) {
-    const Real zn = z.norm();
-    if (zn < 1e-13 * P.scale) {
-      overlap = true;
-      break;
-    }
-    P.evaluate(-z / zn, e, false);
-    if (e.f < 0) return finish(e, false);
-    const Vector3r s = e.p1 - e.p2;
-    const Vector3r dz = s - z;
-    const Real dd = dz.squaredNorm();
-    if (!(dd > 0)) break;
-    const Real t = std::clamp(-z.dot(dz) / dd, 0.0, 1.0);
-    if (t == 0) break;
-    z += t * dz;
-  }
-  (void)overlap;  // undecided after the cap: treated as overlapping (no separating direction found)
-
-  // 4. The bodies overlap: the smallest overlap over 26 directions, refined by Newton.
-  const auto& dirs = latticeDirections();
-  Eval best;
-  best.f = std::numeric_limits<Real>::infinity();
-  for (const auto& dl : dirs) {
-    P.evaluate(A.R * dl, e, false);
-    if (e.f < 0) return finish(e, false);
-    if (e.f < best.f) best = e;
-  }
-  Eval cur = best;
-  const Outcome o = newton(P, cur, angleTolerance, 4 * maxIterations, r.iterations);
-  if (o == Outcome::Separated) return finish(cur, false);
-  r.stage = 2;
-  if (o != Outcome::Converged) {
-    r.stage = 3;
-    if (cur.f > best.f) cur = best;
-    if (patternSearch(P, cur) == Outcome::Separated) return finish(cur, false);
-  }
-  if (!warm && checkOtherMinima && !keepShallowestMinimum(P, cur, angleTolerance, maxIterations, r.iterations))
-    return finish(cur, false);
-  return finish(cur, true);
+  count(counters.gjkAfterNewton);
+  return byGjk();
 }
 
 }  // namespace sudodem

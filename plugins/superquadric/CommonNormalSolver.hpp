@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
 #include "ConvexBody.hpp"
+#include "sudodem/ConvexContact.hpp"
 #include "sudodem/Declaration.hpp"
 
 namespace sudodem {
@@ -19,9 +25,39 @@ struct CommonNormalResult {
   int iterations = 0;                  ///< Newton iterations (all attempts)
   int evaluations = 0;                 ///< support-pair evaluations
   bool fallback = false;               ///< the robust path was needed
-  /// Which stage found a touching result: 0 Newton from the guess, 1 from the centre line,
-  /// 2 from the best of 26 directions, 3 pattern search.
+  /// Which stage found the result: 0 Newton from the guess, 1 Newton from the centre line,
+  /// 2 GJK/EPA refined by Newton, 3 GJK/EPA's normal as it is (Newton did not improve it).
   int stage = 0;
+};
+
+/// How often the search left its Newton path, summed over all calls of one solver (relaxed
+/// atomics: the parallel interaction loop shares the functor; only the rare paths are
+/// counted, so the common one stays free of shared writes). Read by the functors'
+/// attributes, which `sudodem-run --timing` prints.
+struct CommonNormalCounters {
+  /// Searches of box-like bodies (an exponent below 0.5), decided by GJK/EPA: f has a local
+  /// minimum near every face normal, EPA finds the smallest, and Newton crawls on the
+  /// near-kinks of f at the minima (faces, edges).
+  std::atomic<std::int64_t> gjkBlocky{0};
+  /// Newton failed (stalled, an uncertified minimum, out of evaluations): GJK/EPA decided.
+  std::atomic<std::int64_t> gjkAfterNewton{0};
+  std::atomic<std::int64_t> gjkSeparated{0};  ///< of the GJK calls: separation proved
+  std::atomic<std::int64_t> epaRefined{0};    ///< EPA's normal refined by Newton to a common normal
+  /// EPA's normal kept where Newton stalled from it (a near-kink of f on a flat face); the
+  /// depth is f at the best direction reached, an upper bound within EPA's tolerance.
+  std::atomic<std::int64_t> epaUnrefined{0};
+  /// GJK found the cores apart, but not along a direction that separates them by the exact
+  /// support functions (a gap within GJK's tolerance): the contact is kept with depth f >= 0.
+  std::atomic<std::int64_t> gjkMarginal{0};
+  /// Newton searches of box-like pairs accepted at a near-kink of f, where no direction
+  /// kinkResolution away descends (not a fallback: the usual end on a flat face).
+  std::atomic<std::int64_t> kinkMinima{0};
+  convex::Counters convex;  ///< the GJK/EPA routine's own
+
+  CommonNormalCounters() = default;
+  /// A copied solver starts its own count (the parameters are what a copy means).
+  CommonNormalCounters(const CommonNormalCounters&) {}
+  CommonNormalCounters& operator=(const CommonNormalCounters&) { return *this; }
 };
 
 /// Contact of two convex bodies through their support functions h_A, h_B: minimises
@@ -32,18 +68,30 @@ struct CommonNormalResult {
 /// Newton's method on the sphere with exact Hessians (from the support maps), line search
 /// and Levenberg-Marquardt damping; warm-started from the previous normal. A minimum that
 /// is not certified by a point inside both bodies, or a stalled search, falls back to a
-/// restart from the centre line, Gilbert's distance algorithm on A - B (which either finds a
-/// separating direction or proves overlap) and a restart from the best of 26 directions.
+/// restart from the centre line (smooth bodies), then to GJK/EPA.
+///
+/// Box-like bodies (an exponent below 0.5: nearly flat faces, sharp edges) make f nearly
+/// kinked at its minima and give it one near every face normal, where Newton crawls or
+/// settles on a deeper minimum. Their new contacts, and every search whose Newton attempts
+/// fail, are decided by GJK/EPA on the same support functions (sudodem/ConvexContact.hpp,
+/// margins 0): GJK proves separation or overlap, EPA's normal (the smallest overlap, i.e.
+/// the global minimum of f) starts a short Newton refinement, and the lower f wins. Every
+/// such call is counted (counters).
 class CommonNormalSolver {
  public:
   Real angleTolerance = 1e-10;  ///< stop when the Newton step is below this [rad]
   int maxIterations = 50;       ///< per Newton attempt
-  int gilbertIterations = 200;
-  /// A new contact (no warm start) compares its minimum with f along the bodies' face
-  /// (and, below eps 0.5, edge and corner) directions and restarts from lower ones: f has
-  /// several local minima for elongated or blocky bodies and the penetration depth is the
-  /// smallest. A warm-started contact follows its own minimum continuously.
-  bool checkOtherMinima = true;
+  /// The angular resolution [rad] at which a Newton search of box-like bodies stopped at a
+  /// near-kink of f is accepted as a minimum (no direction that far descends).
+  Real kinkResolution = 1e-8;
+  /// Newton iterations refining EPA's normal.
+  int refineIterations = 4;
+  /// Contacts of box-like bodies are decided by GJK/EPA (the smallest of the several local
+  /// minima of f, every step); false: Newton from the guess (then GJK/EPA where it fails),
+  /// which follows one local minimum.
+  bool gjkForBlocky = true;
+  convex::Tolerances gjkTolerances;
+  mutable CommonNormalCounters counters;
 
   /// Whether the unit direction c (from A towards B) separates the bodies, proved with the
   /// pow-free upper bounds of both support functions (no false positives; misses
@@ -74,6 +122,34 @@ void declareSolverParams(Declaration<T>& d) {
        "maxIterations", [](T& t) -> int& { return t.solver.maxIterations; }, 50,
        "Newton iterations per attempt before the robust fallback")
       .range(1, 1000);
+  d.attribute(
+      "gjkBlocky", [](const T& t) { return t.solver.counters.gjkBlocky.load(std::memory_order_relaxed); },
+      "searches of box-like bodies (both exponents below 0.5) decided by GJK/EPA");
+  d.attribute(
+      "gjkAfterNewton", [](const T& t) { return t.solver.counters.gjkAfterNewton.load(std::memory_order_relaxed); },
+      "searches whose Newton attempts failed, decided by GJK/EPA");
+  d.attribute(
+      "gjkSeparated", [](const T& t) { return t.solver.counters.gjkSeparated.load(std::memory_order_relaxed); },
+      "GJK calls that proved separation");
+  d.attribute(
+      "epaRefined", [](const T& t) { return t.solver.counters.epaRefined.load(std::memory_order_relaxed); },
+      "EPA normals refined by Newton to a common normal");
+  d.attribute(
+      "epaUnrefined", [](const T& t) { return t.solver.counters.epaUnrefined.load(std::memory_order_relaxed); },
+      "EPA normals kept where Newton stalled from them (depth within EPA's tolerance)");
+  d.attribute(
+      "gjkMarginal", [](const T& t) { return t.solver.counters.gjkMarginal.load(std::memory_order_relaxed); },
+      "GJK found a gap within its tolerance that no direction proved: kept as a contact of depth >= 0");
+  d.attribute(
+      "kinkMinima", [](const T& t) { return t.solver.counters.kinkMinima.load(std::memory_order_relaxed); },
+      "Newton searches of box-like pairs accepted at a near-kink of f (no direction kinkResolution away descends)");
+  d.attribute(
+      "epaFallback", [](const T& t) { return t.solver.counters.convex.epaFallback.load(std::memory_order_relaxed); },
+      "EPA could not expand its polytope (degenerate): the GJK/EPA routine's fallback answer used");
+  d.attribute(
+      "gjkIterationLimit",
+      [](const T& t) { return t.solver.counters.convex.gjkIterationLimit.load(std::memory_order_relaxed); },
+      "GJK stopped at its iteration limit (best bound used)");
 }
 
 }  // namespace sudodem
