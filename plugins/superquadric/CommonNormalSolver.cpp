@@ -62,7 +62,9 @@ inline void tangentBasis(const Vector3r& c, Vector3r& t1, Vector3r& t2) {
 
 /// Newton on the sphere from `cur` (evaluated with its Hessian). Returns the outcome; on
 /// Separated, `cur` is the evaluation with f < 0. `following`: the search continues last
-/// step's contact, whose accuracy is angleTol (see the final step below).
+/// step's contact, whose accuracy is angleTol (see the final step below). maxEvaluations:
+/// support-pair evaluations this call may spend (a refinement of EPA's normal is short);
+/// `cur` is then the best point reached.
 Outcome newton(const Pair& P, Eval& cur, Real angleTol, int maxIter, int& iterations, bool following = false,
                int maxEvaluations = std::numeric_limits<int>::max()) {
   const Real s = P.scale;

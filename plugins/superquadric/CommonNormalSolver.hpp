@@ -31,15 +31,16 @@ struct CommonNormalResult {
 };
 
 /// How often the search left its Newton path, summed over all calls of one solver (relaxed
-/// atomics: the parallel interaction loop shares the functor; only the rare paths are
-/// counted, so the common one stays free of shared writes). Read by the functors'
-/// attributes, which `sudodem-run --timing` prints.
+/// atomics: the parallel interaction loop shares the functor; only the GJK paths are
+/// counted, so the Newton path of smooth bodies stays free of shared writes, and a GJK call
+/// costs far more than its count). Read by the functors' attributes, which
+/// `sudodem-run --timing` prints.
 struct CommonNormalCounters {
-  /// Searches of box-like bodies (an exponent below 0.5), decided by GJK/EPA: f has a local
+  /// Searches of box-like bodies (both exponents below 0.5), decided by GJK/EPA: f has a local
   /// minimum near every face normal, EPA finds the smallest, and Newton crawls on the
   /// near-kinks of f at the minima (faces, edges).
   std::atomic<std::int64_t> gjkBlocky{0};
-  /// Newton failed (stalled, an uncertified minimum, out of evaluations): GJK/EPA decided.
+  /// Newton failed (stalled, or an uncertified minimum): GJK/EPA decided.
   std::atomic<std::int64_t> gjkAfterNewton{0};
   std::atomic<std::int64_t> gjkSeparated{0};  ///< of the GJK calls: separation proved
   std::atomic<std::int64_t> epaRefined{0};    ///< EPA's normal refined by Newton to a common normal
@@ -49,8 +50,8 @@ struct CommonNormalCounters {
   /// GJK found the cores apart, but not along a direction that separates them by the exact
   /// support functions (a gap within GJK's tolerance): the contact is kept with depth f >= 0.
   std::atomic<std::int64_t> gjkMarginal{0};
-  /// Newton searches of box-like pairs accepted at a near-kink of f, where no direction
-  /// kinkResolution away descends (not a fallback: the usual end on a flat face).
+  /// Newton searches of box-like pairs (with gjkForBlocky false) accepted at a near-kink of
+  /// f, where no direction kinkResolution away descends.
   std::atomic<std::int64_t> kinkMinima{0};
   convex::Counters convex;  ///< the GJK/EPA routine's own
 
@@ -70,10 +71,10 @@ struct CommonNormalCounters {
 /// is not certified by a point inside both bodies, or a stalled search, falls back to a
 /// restart from the centre line (smooth bodies), then to GJK/EPA.
 ///
-/// Box-like bodies (an exponent below 0.5: nearly flat faces, sharp edges) make f nearly
+/// Box-like bodies (both exponents below 0.5: nearly flat faces, sharp edges) make f nearly
 /// kinked at its minima and give it one near every face normal, where Newton crawls or
-/// settles on a deeper minimum. Their new contacts, and every search whose Newton attempts
-/// fail, are decided by GJK/EPA on the same support functions (sudodem/ConvexContact.hpp,
+/// settles on a deeper minimum. Their searches (new or warm-started), and every search whose
+/// Newton attempts fail, are decided by GJK/EPA on the same support functions (sudodem/ConvexContact.hpp,
 /// margins 0): GJK proves separation or overlap, EPA's normal (the smallest overlap, i.e.
 /// the global minimum of f) starts a short Newton refinement, and the lower f wins. Every
 /// such call is counted (counters).
@@ -81,8 +82,9 @@ class CommonNormalSolver {
  public:
   Real angleTolerance = 1e-10;  ///< stop when the Newton step is below this [rad]
   int maxIterations = 50;       ///< per Newton attempt
-  /// The angular resolution [rad] at which a Newton search of box-like bodies stopped at a
-  /// near-kink of f is accepted as a minimum (no direction that far descends).
+  /// The angular resolution [rad] at which a Newton search of box-like bodies (EPA's
+  /// refinement, or gjkForBlocky false) stopped at a near-kink of f is accepted as a
+  /// minimum (no direction that far descends).
   Real kinkResolution = 1e-8;
   /// Newton iterations refining EPA's normal.
   int refineIterations = 4;
