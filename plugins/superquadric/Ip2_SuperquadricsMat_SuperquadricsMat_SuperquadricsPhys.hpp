@@ -7,7 +7,8 @@
 
 namespace sudodem {
 
-/// Particle-particle: harmonic-mean stiffnesses, the smaller friction angle. A contact with
+/// SudoDEM's rule, the SDK's linearContactRule (sudodem/LinearContactRule.hpp):
+/// particle-particle: harmonic-mean stiffnesses, the smaller friction angle. A contact with
 /// a wall (a PlaneShape, recognised by its shape, not by its body id) takes the wall's
 /// material alone. Damping ratios: the larger of the two.
 class Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys final
