@@ -1,0 +1,20 @@
+# GJK particles: rounded convex cores, material, bounds, contact geometry (the SDK's GJK/EPA), law.
+set(GJK_CONTACT_SOURCES
+  GJKParticleLaw.cpp GJKSearch.cpp Ig2_GJKParticle_ConvexShape_GJKParticleGeom.cpp
+  Ig2_GJKParticle_GJKParticle_GJKParticleGeom.cpp Ig2_Wall_GJKParticle_GJKParticleGeom.cpp
+  Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys.cpp)
+set(GJK_SOURCES ${GJK_CONTACT_SOURCES})
+sudodem_add_plugin(gjk VERSION 1.0.0 SOURCES ${GJK_SOURCES} Plugin.cpp)
+
+if(SUDODEM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  # The plugin's sources are compiled into the test itself: no module is loaded. The
+  # contact test also compiles the superquadric plugin's shape, for the cross-family checks.
+  add_executable(test_gjk tests/ContactTest.cpp ${GJK_SOURCES}
+    ${PROJECT_SOURCE_DIR}/plugins/superquadric/Superquadrics.cpp)
+  target_include_directories(test_gjk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins/superquadric)
+  target_link_libraries(test_gjk PRIVATE GTest::gtest_main sudodem_core sudodem_warnings)
+  gtest_discover_tests(test_gjk TEST_PREFIX gjk. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()

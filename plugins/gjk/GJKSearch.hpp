@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "GJKParticleGeom.hpp"
+#include "sudodem/Contact.hpp"
+#include "sudodem/ConvexContact.hpp"
+
+namespace sudodem::gjk_search {
+
+/// The GJK/EPA contact of two placed rounded cores for a contact functor: warm-started from
+/// the running geometry's WarmStart, or, for a pair that does not touch yet, from the
+/// direction kept in Contact::narrowPhaseHint (which, if it still separates the bodies by
+/// their support values, ends the test without a search). A pair found apart keeps its
+/// separating direction in the hint. True: the rounded bodies overlap (r.depth > 0), and
+/// `warm` is what the geometry keeps for the next step.
+bool touch(Contact& c, const GJKParticleGeom* geom, const convex::PlacedShape& a, const convex::PlacedShape& b,
+           convex::Counters& counters, convex::Result& r, convex::WarmStart& warm);
+
+}  // namespace sudodem::gjk_search
