@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_GJKParticle_GJKParticle_GJKParticleGeom.hpp"
 
+#include <typeinfo>
+
 #include "CounterAttributes.hpp"
 #include "GJKSearch.hpp"
+#include "GJKSphere.hpp"
 
 namespace sudodem {
 
@@ -17,12 +20,24 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   const Vector3r d = b.pos[i2] - b.pos[i1];
   const Real reach1 = s1.boundingRadius(), reach2 = s2.boundingRadius();
   if (d.squaredNorm() > (reach1 + reach2) * (reach1 + reach2)) return false;
+  const bool isNew = geom == nullptr;
+  // GJKSphere is final: the type test is a comparison of type_info, cheaper than a cast.
+  if (typeid(s1) == typeid(GJKSphere) && typeid(s2) == typeid(GJKSphere)) {
+    // The rounded spheres have radius + margin (within reach1 + reach2 of each other here).
+    const Real dist = d.norm();
+    const Real depth = reach1 + reach2 - dist;
+    if (!(depth > 0)) return false;
+    const Vector3r n = dist > 0 ? Vector3r(d / dist) : Vector3r::UnitX();
+    GJKParticleGeom& g = isNew ? create(c) : *geom;
+    g.warm.direction = n;
+    g.update(scene, c.id1, c.id2, n, b.pos[i1] + reach1 * n, b.pos[i2] - reach2 * n, depth, 0, isNew, false);
+    return true;
+  }
   const convex::PlacedShape A{&s1, b.pos[i1], b.ori[i1].toRotationMatrix(), s1.margin, reach1};
   const convex::PlacedShape B{&s2, b.pos[i2], b.ori[i2].toRotationMatrix(), s2.margin, reach2};
   convex::Result r;
   convex::WarmStart warm;
   if (!gjk_search::touch(c, geom, A, B, counters, r, warm)) return false;
-  const bool isNew = geom == nullptr;
   GJKParticleGeom& g = isNew ? create(c) : *geom;
   g.warm = warm;
   g.update(scene, c.id1, c.id2, r.normal, r.point1, r.point2, r.depth, r.iterations, isNew, false);

@@ -11,7 +11,7 @@
 // - a cuboid against a superellipsoid (the cross-family functor) agrees with the
 //   brute-force minimum overlap of the two support functions; against a sphere it is exact;
 // - the geometry survives a checkpoint round trip; the counters are readable attributes;
-// - the CPU cost of a warm-started contact (printed).
+// - the CPU cost of a warm-started and a cold contact, with and without EPA (printed).
 
 #include <gtest/gtest.h>
 
@@ -22,8 +22,11 @@
 #include <numbers>
 #include <random>
 
+#include "GJKCuboid.hpp"
 #include "GJKParticleLaw.hpp"
 #include "GJKParticleMat.hpp"
+#include "GJKPolyhedron.hpp"
+#include "GJKSphere.hpp"
 #include "Ig2_GJKParticle_ConvexShape_GJKParticleGeom.hpp"
 #include "Ig2_GJKParticle_GJKParticle_GJKParticleGeom.hpp"
 #include "Ig2_Wall_GJKParticle_GJKParticleGeom.hpp"
@@ -346,7 +349,7 @@ constexpr int kCrossPairs = 40;
 #endif
 
 TEST(GJKCrossFamily, CuboidAgainstSuperellipsoidMatchesBruteForce) {
-  // A rounded cuboid core against a blocky superellipsoid (eps 0.3, almost a cube) in random
+  // A GJKCuboid (rounded) against a blocky superellipsoid (eps 0.3, almost a cube) in random
   // orientations, placed so that the rounded bodies overlap by 0 to 10 % of their size (some
   // cores overlap: EPA). Depth and normal against the brute-force minimum overlap of the
   // support functions. Depth to 1e-8 m (1e-7 of the size): the superellipsoid is curved, so
@@ -358,7 +361,7 @@ TEST(GJKCrossFamily, CuboidAgainstSuperellipsoidMatchesBruteForce) {
   Scene scene;
   scene.dt = 1e-4;
   scene.materials = {gjkMat(1e6, 4e5, 0.4, 0, 0)};
-  const auto box = std::make_shared<TestBox>(Vector3r(0.1, 0.07, 0.05), 0.01);
+  const auto box = sudodem::make<GJKCuboid>(nlohmann::json{{"extent", {0.1, 0.07, 0.05}}, {"margin", 0.01}});
   const auto sq = std::make_shared<Superquadrics>(*sudodem::make<Superquadrics>(
       nlohmann::json{{"rx", 0.08}, {"ry", 0.08}, {"rz", 0.08}, {"eps1", 0.3}, {"eps2", 0.3}, {"isSphere", false}}));
   addBody(scene, box, 0, Vector3r::Zero());
@@ -432,6 +435,71 @@ TEST(GJKCrossFamily, SphereIsAPointCoreWithItsRadius) {
   EXPECT_NEAR((g.normal - dir).norm(), 0, 1e-9);
 }
 
+TEST(GJKContact, SpheresUseTheClosedFormWithTheirMargins) {
+  // Two GJKSpheres (radius 0.05 + margin 0.01, radius 0.04 + margin 0.005) 0.1 apart:
+  // depth 0.005, contact point midway between the rounded surfaces (rounding, 1e-15 m), no
+  // search. A GJKSphere against a GJKCuboid goes through the routine: its distance to the
+  // face, exact to the routine's tolerance (1e-9 of the size).
+  Scene scene;
+  scene.dt = 1e-4;
+  scene.materials = {gjkMat(1e6, 4e5, 0.4, 0, 0)};
+  auto ball = [](double r, double m) { return sudodem::make<GJKSphere>(nlohmann::json{{"radius", r}, {"margin", m}}); };
+  addBody(scene, ball(0.05, 0.01), 0, Vector3r(0, 0, 0));
+  addBody(scene, ball(0.04, 0.005), 0, Vector3r(0, 0.06, 0.08));
+  addBody(scene, sudodem::make<GJKCuboid>(nlohmann::json{{"extent", {0.1, 0.1, 0.1}}, {"margin", 0.002}}), 0,
+          Vector3r(0.2, 0, 0));
+  const auto ig2 = sudodem::make<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>();
+  Contact c = contactOf(0, 1);
+  ASSERT_TRUE(ig2->invoke(scene, c));
+  const auto& g = static_cast<const GJKParticleGeom&>(*c.geom);
+  EXPECT_NEAR(g.penetrationDepth, 0.005, 1e-15);
+  EXPECT_NEAR((g.normal - Vector3r(0, 0.6, 0.8)).norm(), 0, 1e-15);
+  EXPECT_NEAR((g.contactPoint - Vector3r(0, 0.6, 0.8) * (0.06 - 0.0025)).norm(), 0, 1e-15);
+  EXPECT_EQ(ig2->counters.calls.load(), 0);
+  Contact d = contactOf(0, 2);
+  scene.bodies.pos[2].x() = 0.05 + 0.01 + 0.1 + 0.002 - 0.003;
+  ASSERT_TRUE(ig2->invoke(scene, d));
+  EXPECT_NEAR(d.geom->penetrationDepth, 0.003, 1e-9 * 0.2);
+  EXPECT_NEAR((d.geom->normal - Vector3r::UnitX()).norm(), 0, 1e-9);
+  EXPECT_EQ(ig2->counters.calls.load(), 1);
+}
+
+TEST(GJKContact, PolyhedronAgainstWallAndCuboidKeepsItsVertexHints) {
+  // A GJKPolyhedron (an octahedron of half-diagonal 0.1, margin 0.005) resting with a vertex
+  // on a wall: depth = 0.1 + 0.005 - height, exact (1e-15 m); the geometry keeps the support
+  // vertex the climb ended at. Against a cuboid face the same vertex: depth exact to the
+  // routine's tolerance.
+  Scene scene;
+  scene.dt = 1e-4;
+  scene.materials = {gjkMat(1e6, 4e5, 0.4, 0, 0)};
+  auto wall = std::make_shared<PlaneShape>();
+  wall->axis = 2;
+  wall->sense = 1;
+  addBody(scene, wall, 0, Vector3r::Zero());
+  scene.bodies.blockedDOFs[0] = DOF_ALL;
+  const auto octa = sudodem::make<GJKPolyhedron>(
+      nlohmann::json{{"vertices", {{0.1, 0, 0}, {-0.1, 0, 0}, {0, 0.1, 0}, {0, -0.1, 0}, {0, 0, 0.1}, {0, 0, -0.1}}},
+                     {"margin", 0.005}});
+  addBody(scene, octa, 0, Vector3r(0, 0, 0.102), octa->massProperties(1000).principalFrame);
+  const auto wallIg2 = sudodem::make<Ig2_Wall_GJKParticle_GJKParticleGeom>();
+  Contact c = contactOf(0, 1);
+  ASSERT_TRUE(wallIg2->invoke(scene, c));
+  const auto& g = static_cast<const GJKParticleGeom&>(*c.geom);
+  EXPECT_NEAR(g.penetrationDepth, 0.003, 1e-15);
+  EXPECT_GE(g.warm.hint2, 0);
+  const int hint = g.warm.hint2;
+  ASSERT_TRUE(wallIg2->invoke(scene, c));
+  EXPECT_EQ(g.warm.hint2, hint);
+  addBody(scene, sudodem::make<GJKCuboid>(nlohmann::json{{"extent", {0.1, 0.1, 0.1}}, {"margin", 0.002}}), 0,
+          Vector3r(0.2 + 0.005 + 0.002 - 0.001, 0.0, 0.102));
+  const auto ig2 = sudodem::make<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>();
+  Contact d = contactOf(1, 2);
+  ASSERT_TRUE(ig2->invoke(scene, d));
+  EXPECT_NEAR(d.geom->penetrationDepth, 0.001, 1e-9 * 0.2);
+  EXPECT_NEAR((d.geom->normal - Vector3r::UnitX()).norm(), 0, 1e-9);
+  EXPECT_GE(static_cast<const GJKParticleGeom&>(*d.geom).warm.hint1, 0);
+}
+
 TEST(GJKContact, GeometryRoundTripsThroughAState) {
   GJKParticleGeom g;
   g.normal = Vector3r(0.6, 0.8, 0);
@@ -483,21 +551,39 @@ TEST(GJKContact, CountersAreAttributes) {
   EXPECT_EQ(fallback, 0);
 }
 
-TEST(GJKContact, WarmStartedContactCost) {
-  // A cuboid pair rolling over each other in small steps (the warm-started case of a dense
-  // packing) and the same pair cold: microseconds per contact, printed, not asserted.
+/// Microseconds per call of the GJK-GJK functor for two cuboid cores whose distance is
+/// `coreGap` along the centre line direction u (negative: they overlap), turning one of them
+/// by 1e-4 rad per call (warm-started, as in a dense packing) and cold (a new contact each
+/// call); `touching` counts the calls that found a contact.
+void contactCost(Real coreGap, double& warmUs, double& coldUs, int& touching, double& warmIterations,
+                 double& coldIterations) {
   Scene scene;
   scene.dt = 1e-4;
   scene.materials = {gjkMat(1e6, 4e5, 0.4, 0, 0)};
-  addBody(scene, std::make_shared<TestBox>(Vector3r(0.1, 0.07, 0.05), 0.005), 0, Vector3r::Zero(),
-          Quaternionr(0.9, 0.2, -0.3, 0.1).normalized());
-  addBody(scene, std::make_shared<TestBox>(Vector3r(0.08, 0.05, 0.07), 0.005), 0, Vector3r(0.15, 0.04, 0.02),
-          Quaternionr(0.3, -0.6, 0.2, 0.7).normalized());
+  auto cuboid = [](double x, double y, double z) {
+    return sudodem::make<GJKCuboid>(nlohmann::json{{"extent", {x, y, z}}, {"margin", 0.005}});
+  };
+  addBody(scene, cuboid(0.1, 0.07, 0.05), 0, Vector3r::Zero(), Quaternionr(0.9, 0.2, -0.3, 0.1).normalized());
+  addBody(scene, cuboid(0.08, 0.05, 0.07), 0, Vector3r::Zero(), Quaternionr(0.3, -0.6, 0.2, 0.7).normalized());
+  // Place body 2 along u where the cores are coreGap apart (bisection on the routine).
+  const Vector3r u = Vector3r(0.8, 0.5, 0.3).normalized();
+  auto coreDistance = [&](Real x) {
+    const auto& sh = scene.bodies.shape;
+    const convex::PlacedShape A{static_cast<const ConvexShape*>(sh[0].get()), Vector3r::Zero(),
+                                scene.bodies.ori[0].toRotationMatrix(), 1, 1};
+    const convex::PlacedShape B{static_cast<const ConvexShape*>(sh[1].get()), x * u,
+                                scene.bodies.ori[1].toRotationMatrix(), 1, 1};
+    convex::WarmStart w;
+    return convex::contact(A, B, w).coreDistance;  // margins of 1: exact distances when apart
+  };
+  Real lo = 0, hi = 1;
+  for (int k = 0; k < 60; ++k) (coreDistance(0.5 * (lo + hi)) < coreGap ? lo : hi) = 0.5 * (lo + hi);
+  scene.bodies.pos[1] = lo * u;
   const auto ig2 = sudodem::make<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>();
   Contact c = contactOf(0, 1);
   constexpr int N = 20000;
   const Quaternionr spin(Eigen::AngleAxis<Real>(1e-4, Vector3r(0.3, 0.5, 0.8).normalized()));
-  int touching = 0;
+  touching = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < N; ++k) {
     scene.bodies.ori[1] = (spin * scene.bodies.ori[1]).normalized();
@@ -510,13 +596,39 @@ TEST(GJKContact, WarmStartedContactCost) {
     touching += ig2->invoke(scene, c) ? 1 : 0;
   }
   const auto t2 = std::chrono::steady_clock::now();
-  const double warmUs = std::chrono::duration<double, std::micro>(t1 - t0).count() / N;
-  const double coldUs = std::chrono::duration<double, std::micro>(t2 - t1).count() / N;
-  std::printf("GJK cuboid pair: %.3f us per warm-started contact, %.3f us cold (%d of %d touching)\n", warmUs, coldUs,
-              touching, 2 * N);
+  // The iterations, machine-independent, from a second pass (not timed).
+  long long itWarm = 0, itCold = 0;
+  for (int k = 0; k < 1000; ++k) {
+    scene.bodies.ori[1] = (spin * scene.bodies.ori[1]).normalized();
+    if (ig2->invoke(scene, c)) itWarm += static_cast<const GJKParticleGeom&>(*c.geom).solverIterations;
+  }
+  for (int k = 0; k < 1000; ++k) {
+    Contact fresh = contactOf(0, 1);
+    if (ig2->invoke(scene, fresh)) itCold += static_cast<const GJKParticleGeom&>(*fresh.geom).solverIterations;
+  }
+  warmIterations = static_cast<double>(itWarm) / 1000;
+  coldIterations = static_cast<double>(itCold) / 1000;
+  warmUs = std::chrono::duration<double, std::micro>(t1 - t0).count() / N;
+  coldUs = std::chrono::duration<double, std::micro>(t2 - t1).count() / N;
+}
+
+TEST(GJKContact, ContactCost) {
+  // Printed, not asserted (a loaded machine would fail any bound): cores apart within the
+  // margins (GJK only: the usual contact of rounded particles), and cores overlapping by 2 mm
+  // (EPA).
+  double warmUs = 0, coldUs = 0, warmEpaUs = 0, coldEpaUs = 0, itW = 0, itC = 0, itWE = 0, itCE = 0;
+  int touching = 0, touchingEpa = 0;
+  contactCost(0.005, warmUs, coldUs, touching, itW, itC);
+  contactCost(-0.002, warmEpaUs, coldEpaUs, touchingEpa, itWE, itCE);
+  std::printf("GJK cuboid pair, cores apart: %.3f us (%.1f iterations) per warm-started contact, %.3f us (%.1f) cold\n",
+              warmUs, itW, coldUs, itC);
+  std::printf("GJK cuboid pair, cores overlapping (EPA): %.3f us (%.1f iterations) warm, %.3f us (%.1f) cold\n",
+              warmEpaUs, itWE, coldEpaUs, itCE);
   RecordProperty("microseconds_per_contact", std::to_string(warmUs));
   RecordProperty("microseconds_per_cold_contact", std::to_string(coldUs));
-  EXPECT_GT(touching, 0);
+  RecordProperty("microseconds_per_epa_contact", std::to_string(warmEpaUs));
+  EXPECT_EQ(touching, 40000);
+  EXPECT_EQ(touchingEpa, 40000);
 }
 
 }  // namespace
