@@ -22,3 +22,24 @@ add_test(NAME dispatch_third_party_chain_picked_for_its_material
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
 set_tests_properties(dispatch_third_party_plugin_keeps_frictmat_scenes dispatch_third_party_plugin_example0_runs
   dispatch_third_party_chain_picked_for_its_material PROPERTIES LABELS dispatch TIMEOUT 60)
+
+# The gjk plugin's Ip2 functor is typed on the SDK's LinearContactMat and its cross-family Ig2
+# on ConvexShape: with every functor left to the dispatcher, superellipsoid scenes keep the
+# superquadric plugin's chains (nearer), two GJK particles get the GJK-GJK functor (nearer than
+# the cross-family one), and mixed pairs the cross-family functor and the gjk Ip2.
+add_test(NAME dispatch_gjk_plugin_keeps_superquadric_chains
+  COMMAND ${CMAKE_COMMAND} -DRUN=${_run} -DEXPECT_RC=0
+    "-DEXPECT=Ig2  \\(Superquadrics, Superquadrics\\) -> Ig2_Superquadrics_Superquadrics_SuperquadricsGeom;Ig2  \\(Superquadrics, Wall\\) -> Ig2_Wall_Superquadrics_SuperquadricsGeom;Ig2  \\(Sphere, Superquadrics\\) -> Ig2_Sphere_Superquadrics_SuperquadricsGeom;Ip2  \\(SuperquadricsMat 's', SuperquadricsMat 's'\\) -> Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys;Ip2  \\(SuperquadricsMat 's', SuperquadricsMat 'w'\\) -> Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys;Law  \\(SuperquadricsGeom, SuperquadricsPhys\\) -> SuperquadricsLaw;Law  \\(ScGeom, SuperquadricsPhys\\) -> Law2_ScGeom_SuperquadricsPhys_SuperquadricsLaw"
+    "-DARGS=--dispatch;${CMAKE_CURRENT_SOURCE_DIR}/superellipsoids-gjk-auto.json"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+add_test(NAME dispatch_gjk_pairs_and_mixed_pairs
+  COMMAND ${CMAKE_COMMAND} -DRUN=${_run} -DEXPECT_RC=0
+    "-DEXPECT=Ig2  \\(GJKCuboid, GJKCuboid\\) -> Ig2_GJKParticle_GJKParticle_GJKParticleGeom;Ig2  \\(GJKCuboid, GJKSphere\\) -> Ig2_GJKParticle_GJKParticle_GJKParticleGeom;Ig2  \\(GJKCuboid, Superquadrics\\) -> Ig2_GJKParticle_ConvexShape_GJKParticleGeom;Ig2  \\(GJKCuboid, Sphere\\) -> Ig2_GJKParticle_ConvexShape_GJKParticleGeom;Ig2  \\(GJKCuboid, Wall\\) -> Ig2_Wall_GJKParticle_GJKParticleGeom;Ip2  \\(SuperquadricsMat 's', GJKParticleMat 'g'\\) -> Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys;Ip2  \\(GJKParticleMat 'g', GJKParticleMat 'g'\\) -> Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys;Law  \\(GJKParticleGeom, GJKParticlePhys\\) -> GJKParticleLaw"
+    "-DARGS=--dispatch;${CMAKE_CURRENT_SOURCE_DIR}/superellipsoids-gjk-auto.json"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+add_test(NAME dispatch_gjk_mixed_scene_runs
+  COMMAND ${CMAKE_COMMAND} -DRUN=${_run} -DEXPECT_RC=0 "-DEXPECT=10 steps, 6 particles"
+    "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/superellipsoids-gjk-auto.json;--out;${CMAKE_CURRENT_BINARY_DIR}/out-gjk-auto"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+set_tests_properties(dispatch_gjk_plugin_keeps_superquadric_chains dispatch_gjk_pairs_and_mixed_pairs
+  dispatch_gjk_mixed_scene_runs PROPERTIES LABELS dispatch TIMEOUT 60 ENVIRONMENT SUDODEM_PLUGIN_PATH=)
