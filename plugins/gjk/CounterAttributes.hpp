@@ -26,7 +26,10 @@ void declareCounterAttributes(Declaration<T>& d) {
       "GJK searches stopped at the iteration limit (the best bound was used)");
   d.attribute(
       "epaFallback", [read](const T& t) { return read(t.counters.epaFallback); },
-      "EPA searches that could not expand the polytope (degenerate) and used the fallback answer");
+      "EPA searches that could not build or expand the polytope (degenerate) and used the fallback answer");
+  d.attribute(
+      "epaIterationLimit", [read](const T& t) { return read(t.counters.epaIterationLimit); },
+      "EPA searches stopped at the iteration limit (round cores), answered by the least support overlap seen");
 }
 
 }  // namespace sudodem

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 
 #include "sudodem/ConvexContact.hpp"
 #include "sudodem/ScGeom.hpp"
@@ -44,6 +45,9 @@ class GJKParticleGeom : public ScGeom {
     precompute(scene, id1, id2, n, isNew);
   }
 
+  static constexpr const char* kSimplexKeys1[3] = {"warmSimplex1a", "warmSimplex1b", "warmSimplex1c"};
+  static constexpr const char* kSimplexKeys2[3] = {"warmSimplex2a", "warmSimplex2b", "warmSimplex2c"};
+
   void saveState(nlohmann::json& out) const override {
     ScGeom::saveState(out);
     state::put(out, "point1", point1);
@@ -51,6 +55,11 @@ class GJKParticleGeom : public ScGeom {
     state::put(out, "warmDirection", warm.direction);
     state::put(out, "warmHint1", warm.hint1);
     state::put(out, "warmHint2", warm.hint2);
+    state::put(out, "warmSimplexSize", warm.simplexSize);
+    for (int k = 0; k < warm.simplexSize; ++k) {
+      state::put(out, kSimplexKeys1[k], warm.local1[k]);
+      state::put(out, kSimplexKeys2[k], warm.local2[k]);
+    }
     state::put(out, "solverIterations", solverIterations);
   }
   void loadState(const nlohmann::json& in) override {
@@ -60,6 +69,12 @@ class GJKParticleGeom : public ScGeom {
     state::get(in, "warmDirection", warm.direction);
     state::get(in, "warmHint1", warm.hint1);
     state::get(in, "warmHint2", warm.hint2);
+    state::get(in, "warmSimplexSize", warm.simplexSize);
+    if (warm.simplexSize < 0 || warm.simplexSize > 3) throw std::runtime_error("state 'warmSimplexSize' out of range");
+    for (int k = 0; k < warm.simplexSize; ++k) {
+      state::get(in, kSimplexKeys1[k], warm.local1[k]);
+      state::get(in, kSimplexKeys2[k], warm.local2[k]);
+    }
     state::get(in, "solverIterations", solverIterations);
   }
 };

@@ -508,6 +508,9 @@ TEST(GJKContact, GeometryRoundTripsThroughAState) {
   g.warm.direction = Vector3r(0.1, -0.2, 0.3);
   g.warm.hint1 = 7;
   g.warm.hint2 = -1;
+  g.warm.simplexSize = 2;
+  g.warm.local1[1] = Vector3r(0.5, 0.25, -1);
+  g.warm.local2[0] = Vector3r(-2, 3, 0.125);
   g.solverIterations = 11;
   g.isShearNew = false;
   nlohmann::json j;
@@ -519,6 +522,9 @@ TEST(GJKContact, GeometryRoundTripsThroughAState) {
   EXPECT_EQ(h.warm.direction, g.warm.direction);
   EXPECT_EQ(h.warm.hint1, 7);
   EXPECT_EQ(h.warm.hint2, -1);
+  EXPECT_EQ(h.warm.simplexSize, 2);
+  EXPECT_EQ(h.warm.local1[1], g.warm.local1[1]);
+  EXPECT_EQ(h.warm.local2[0], g.warm.local2[0]);
   EXPECT_EQ(h.solverIterations, 11);
   EXPECT_FALSE(h.isShearNew);
   GJKParticlePhys p;
@@ -540,7 +546,9 @@ TEST(GJKContact, CountersAreAttributes) {
   const auto ig2 = sudodem::make<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>();
   Contact c = contactOf(0, 1);
   ASSERT_TRUE(ig2->invoke(scene, c));
-  double calls = -1, epa = -1, limit = -1, fallback = -1;
+  double calls = -1, epa = -1, limit = -1, fallback = -1, epaLimit = -1;
+  ASSERT_TRUE(ig2->attribute("epaIterationLimit", epaLimit));
+  EXPECT_EQ(epaLimit, 0);
   ASSERT_TRUE(ig2->attribute("calls", calls));
   ASSERT_TRUE(ig2->attribute("epa", epa));
   ASSERT_TRUE(ig2->attribute("gjkIterationLimit", limit));
