@@ -1,5 +1,5 @@
-# Checkpoints: a resumed run is bit-identical to an uninterrupted one (spheres and
-# superellipsoids, 1 and 2 threads), a checkpoint survives a round trip byte for byte,
+# Checkpoints: a resumed run is bit-identical to an uninterrupted one (spheres,
+# superellipsoids and GJK cuboids, 1 and 2 threads), a checkpoint survives a round trip byte for byte,
 # damaged files are refused with exit status 2.
 set(CK_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(CK_WORK ${CMAKE_CURRENT_BINARY_DIR})
@@ -22,6 +22,11 @@ sudodem_resume_test(checkpoint_resume_superellipsoids_1thread ${CK_DIR}/superell
   300 100 1 -DRECORD=energy.dat -DMIN_CONTACTS=50)
 sudodem_resume_test(checkpoint_resume_superellipsoids_2threads ${CK_DIR}/superellipsoids-column.json
   300 100 2 -DRECORD=energy.dat -DMIN_CONTACTS=50)
+# GJK cuboids: shear springs, the warm start's direction and simplex, the hints of pairs apart.
+sudodem_resume_test(checkpoint_resume_gjk_cuboids_1thread ${CK_DIR}/gjk-cuboids-column.json 300 100 1
+  -DRECORD=energy.dat -DMIN_CONTACTS=15)
+sudodem_resume_test(checkpoint_resume_gjk_cuboids_2threads ${CK_DIR}/gjk-cuboids-column.json 300 100 2
+  -DRECORD=energy.dat -DMIN_CONTACTS=15)
 
 add_test(NAME checkpoint_roundtrip_and_refusals
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${CK_DIR}/spheres-pile.json -DAT=600
