@@ -19,6 +19,10 @@ void GJKCuboid::configure() {
     }
   }
   checkMargin();
+  corners_.clear();
+  for (int i = 0; i < 8; ++i)
+    corners_.emplace_back((i & 1) ? extent[0] : -extent[0], (i & 2) ? extent[1] : -extent[1],
+                          (i & 4) ? extent[2] : -extent[2]);
 }
 
 Real GJKCuboid::volume() const { return 8 * extent[0] * extent[1] * extent[2]; }

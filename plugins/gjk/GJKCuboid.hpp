@@ -34,7 +34,10 @@ class GJKCuboid final : public GJKParticle {
   /// max_i |x_i| / e_i.
   Real insideFunction(const Vector3r& x) const override;
 
+  const std::vector<Vector3r>& coreVertices() const override { return corners_; }
+
  private:
+  std::vector<Vector3r> corners_;
   Vector3r support(const Vector3r& d) const;
 };
 

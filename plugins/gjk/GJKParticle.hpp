@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "sudodem/ConvexShape.hpp"
 #include "sudodem/Declaration.hpp"
@@ -31,6 +32,13 @@ class GJKParticle : public ConvexShape {
   /// Bounding radius of the rounded particle.
   Real boundingRadius() const override { return coreBoundingRadius() + margin; }
   bool aspherical() const override { return true; }
+  /// The core's vertices (body frame) when the core is a polytope, else empty: a wall
+  /// contact spreads its point over the vertices that touch (a face resting on the wall
+  /// pushes at its centre, not at one corner).
+  virtual const std::vector<Vector3r>& coreVertices() const {
+    static const std::vector<Vector3r> none;
+    return none;
+  }
 
   /// The margin parameter, declared by every concrete shape (declarationOf<T> reads T::declare
   /// only, not the bases').

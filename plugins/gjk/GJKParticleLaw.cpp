@@ -10,7 +10,7 @@ void GJKParticleLaw::declare(Declaration<GJKParticleLaw>& d) {
             "accepted for SudoDEM compatibility; no energy is traced (as in SudoDEM)");
 }
 
-bool GJKParticleLaw::go(const Scene& scene, GJKParticleGeom& g, GJKParticlePhys& p, Contact& c) const {
+bool GJKParticleLaw::go(const Scene& scene, ScGeom& g, GJKParticlePhys& p, Contact& c) const {
   if (!(g.penetrationDepth > 0)) return false;
   linearSpringDashpotCoulomb(scene, c, g, p, p.betan, p.betas);
   return true;

@@ -56,6 +56,7 @@ class GJKPolyhedron final : public GJKParticle {
   int supportVertex(const Vector3r& d, int start) const;
 
   const std::vector<Vector3r>& hullVertices() const { return verts_; }  ///< principal frame
+  const std::vector<Vector3r>& coreVertices() const override { return verts_; }
   /// Neighbours of vertex i along the hull's edges.
   std::vector<int> neighboursOf(int i) const;
   struct Facet {
