@@ -234,6 +234,8 @@ void finish(const PlacedShape& a, const PlacedShape& b, Real coreDistance, const
 constexpr int kMaxVerts = 160;
 constexpr int kMaxFaces = 2 * kMaxVerts;  // a closed triangulated polytope has 2V - 4 faces
 constexpr int kMaxEdges = 3 * kMaxFaces;
+/// Faces within this fraction of the tolerance below a new EPA vertex count as seen by it.
+constexpr Real kCoplanar = 1e-2;
 
 struct Face {
   int v[3];
@@ -500,7 +502,13 @@ class Epa {
     int ne = 0, nVisible = 0;
     for (int f = 0; f < nf_; ++f) {
       const Face& F = faces_[f];
-      visible[f] = f == best_ || F.m.dot(s.w - w_[F.v[0]]) > 0;
+      // A face the new point lies on to within a hundredth of the tolerance counts as seen:
+      // round cores give nearly coplanar faces, and keeping one of them whose plane the point
+      // is a rounding error below leaves a slightly reflex edge; such edges made the seen
+      // region pinch or split (the horizon not one loop: Stuck) in 8 % of the overlapping
+      // cylinder/cone pairs of gjk's GjkCgalTest. Replacing the face instead moves the
+      // surface by less than that hundredth.
+      visible[f] = f == best_ || F.m.dot(s.w - w_[F.v[0]]) > -kCoplanar * tolAbs_;
       if (!visible[f]) continue;
       ++nVisible;
       for (int e = 0; e < 3; ++e) {

@@ -311,7 +311,8 @@ TEST(GjkCgal, RandomPosePairsAgainstCgal) {
     }
     if (r.fallback) {
       // EPA could not expand its polytope (counted in Counters::epaFallback): its answer is
-      // the nearest face so far, a lower bound of the depth. Reported, checked below by count.
+      // the nearest face so far, a lower bound of the depth. Reported; their number is
+      // asserted (zero) below.
       cat.fallbackSigned.add(sErr, size);
       cat.fallbackWitness.add(std::max<Real>({std::abs(h(A, pa, n) - n.dot(c1)), std::abs(h(B, pb, -n) + n.dot(c2))}),
                               size);
@@ -354,6 +355,9 @@ TEST(GjkCgal, RandomPosePairsAgainstCgal) {
       static_cast<long long>(counters.gjkIterationLimit.load()));
   for (const auto& c : cats) c.print();
   EXPECT_EQ(counters.gjkIterationLimit.load(), 0);
+  // EPA expanded every polytope (before its near-coplanar faces counted as seen, 46 of the
+  // 566 curved overlapping pairs ended Stuck, with depth errors up to 0.45 % of the size).
+  EXPECT_EQ(counters.epaFallback.load(), 0);
   // Both regimes occur in comparable numbers, in both families.
   for (int k = 0; k < 4; k += 2) {
     EXPECT_GT(cats[k].pairs, cats[k + 1].pairs / 2) << cats[k].name;
