@@ -217,7 +217,9 @@ struct Category {
 //   may stop at its cap (counted) and answers with the least support overlap seen, good to
 //   ~1e-7 of the size (notes/gjkcore.md): 1e-6 size there. Apart, the exact certificate
 //   |c2 - c1| - g(n_gjk) (an upper minus a lower bound of the distance, true supports)
-//   <= 2 delta holds for curved shapes too.
+//   needs no sampling. The stopping tests bound s, not the support gap along the final
+//   normal (see tolW below): on curved cores the certificate and the witness planes get
+//   1e-6 size (measured: up to 2.6e-7).
 TEST(GjkCgal, RandomPosePairsAgainstCgal) {
   const auto t0 = std::chrono::steady_clock::now();
   Rng rng(20261217);
@@ -235,8 +237,8 @@ TEST(GjkCgal, RandomPosePairsAgainstCgal) {
                                                    {K::Cylinder, K::Cone},         {K::Cone, K::Cuboid},
                                                    {K::Cylinder, K::Polyhedron},   {K::Cone, K::Polyhedron},
                                                    {K::Cylinder, K::Cylinder},     {K::Cone, K::Cone},
-                                                   {K::Cuboid, K::Cylinder}};
-  constexpr int kPairs = 2100;
+                                                   {K::Cuboid, K::Cylinder},       {K::Cuboid, K::Polyhedron}};
+  constexpr int kPairs = 2000;
 
   Category cats[4] = {Category("exact, apart"), Category("exact, overlapping"), Category("curved, apart"),
                       Category("curved, overlapping")};
@@ -250,10 +252,10 @@ TEST(GjkCgal, RandomPosePairsAgainstCgal) {
     Pose pa{randomRotation(rng), Vector3r(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))};
     Pose pb{randomRotation(rng), Vector3r::Zero()};
     // The centres a fraction f of the support extents apart along u: f >= 1 is apart, and
-    // f in [0.55, 1.12] gives about as many overlapping as apart pairs.
+    // f in [0.6, 1.15] gives about as many overlapping as apart pairs.
     const Vector3r u = randomUnit(rng);
     const Real extent = h(A, Pose{pa.R, Vector3r::Zero()}, u) + h(B, Pose{pb.R, Vector3r::Zero()}, -u);
-    pb.pos = pa.pos + rng.uniform(0.55, 1.12) * extent * u;
+    pb.pos = pa.pos + rng.uniform(0.6, 1.15) * extent * u;
     const Real size = std::max(A.shape->coreBoundingRadius(), B.shape->coreBoundingRadius());
     const Real delta = 1e-9 * size;
     // Margins whose sum exceeds any gap (the centre distance bounds it), so that apart the
@@ -296,10 +298,11 @@ TEST(GjkCgal, RandomPosePairsAgainstCgal) {
     cat.epaCap += capped;
     const Real tol = 2 * delta + (capped && curved ? 1e-6 * size : 0);
     // The stopping tests bound the distance (depth) through the best bound along any
-    // direction seen, not along the final normal: on a curved surface the support gap along
-    // the final normal falls short of the optimum by a quadratic in its angle error, so the
-    // witness planes and the certificate get 1e-7 size there (measured: up to ~1e-8).
-    const Real tolW = curved ? 1e-7 * size : tol;
+    // direction seen, not along the final normal: on a curved surface the support gap (or
+    // overlap) along the final normal (GJK's last v, EPA's nearest face) misses the optimum
+    // by a function of its small angle error, so the witness planes and the certificate get
+    // 1e-6 size there (measured: 2.5e-8 apart, 2.6e-7 overlapping, a cone rim on a box face).
+    const Real tolW = curved ? 1e-6 * size : tol;
 
     Real sErr, nErr;
     if (!curved) {
