@@ -172,20 +172,27 @@ struct Category {
   Worst gapVector;       ///< separated, exact: |(c2 - c1) - (pointB - pointA)_ref|
   Real angle = 0;        ///< overlapping, exact, unique nearest facet: angle(n_gjk, n_ref)
   Real bracketUse = 0;   ///< curved: (s_ref - s_gjk) / eps, where in the sampling bracket GJK lies (0..1)
-  Worst fallbackSigned, fallbackWitness;  ///< the same errors of the answers EPA gave by a counted fallback
+  Worst fallbackSigned, fallbackWitness;
+  Worst capTangential;  ///< at EPA's cap: |(c2 - c1) - s n|, the points' offset across the normal  ///< the same errors
+                        ///< of the answers EPA gave by a counted fallback
   void print() const {
     std::printf(
         "  %-22s pairs %4d (EPA %4d, EPA cap %3d, fallback %d; CGAL %.2f s)\n"
-        "    signed distance err  %.3g abs  %.3g rel\n"
-        "    normal (support gap) %.3g abs  %.3g rel\n"
-        "    witness points       %.3g abs  %.3g rel\n",
-        name, pairs, epa, epaCap, fallback, seconds, signedDistance.abs, signedDistance.rel, normal.abs, normal.rel,
-        witness.abs, witness.rel);
+        "    %s %.3g abs  %.3g rel\n"
+        "    normal (support gap)         %.3g abs  %.3g rel\n"
+        "    witness points               %.3g abs  %.3g rel\n",
+        name, pairs, epa, epaCap, fallback, seconds,
+        std::string(name).starts_with("curved") ? "signed dist. off the bracket" : "signed distance err         ",
+        signedDistance.abs, signedDistance.rel, normal.abs, normal.rel, witness.abs, witness.rel);
     if (certificate.abs > 0)
-      std::printf("    duality gap (exact)  %.3g abs  %.3g rel\n", certificate.abs, certificate.rel);
-    if (gapVector.abs > 0) std::printf("    gap vector vs CGAL   %.3g abs  %.3g rel\n", gapVector.abs, gapVector.rel);
-    if (angle > 0) std::printf("    normal angle vs CGAL %.3g rad (unique nearest facet)\n", angle);
+      std::printf("    duality gap (exact)          %.3g abs  %.3g rel\n", certificate.abs, certificate.rel);
+    if (gapVector.abs > 0)
+      std::printf("    gap vector vs CGAL           %.3g abs  %.3g rel\n", gapVector.abs, gapVector.rel);
+    if (angle > 0) std::printf("    normal angle vs CGAL         %.3g rad (unique nearest facet)\n", angle);
     if (bracketUse > 0) std::printf("    GJK within bracket   up to %.3g of the sampling tolerance\n", bracketUse);
+    if (epaCap > 0)
+      std::printf("    EPA cap: points offset across the normal up to %.3g abs  %.3g rel\n", capTangential.abs,
+                  capTangential.rel);
     if (fallback > 0)
       std::printf("    fallback answers: signed distance err %.3g rel, witness %.3g rel\n", fallbackSigned.rel,
                   fallbackWitness.rel);
@@ -324,8 +331,13 @@ TEST(GjkCgal, RandomPosePairsAgainstCgal) {
     if (curved) cat.bracketUse = std::max(cat.bracketUse, (sRef - s) / eps);
     cat.signedDistance.add(sErr, size);
     cat.normal.add(std::abs(nErr), size);
-    const Real wErr = std::max<Real>({std::abs(h(A, pa, n) - n.dot(c1)), std::abs(h(B, pb, -n) + n.dot(c2)),
-                                      outside(A, pa, c1), outside(B, pb, c2), (c2 - c1 - s * n).norm()});
+    const Real wErr =
+        std::max<Real>({std::abs(h(A, pa, n) - n.dot(c1)), std::abs(h(B, pb, -n) + n.dot(c2)), outside(A, pa, c1),
+                        outside(B, pb, c2), capped ? std::abs(n.dot(c2 - c1) - s) : (c2 - c1 - s * n).norm()});
+    // At EPA's cap the answer is the least support overlap seen and its support pair: each
+    // point on its support plane, their difference along n the depth, but not parallel to
+    // n (flat faces: any pair of points of the two faces). Reported, not asserted.
+    if (capped) cat.capTangential.add((c2 - c1 - s * n).norm(), size);
     cat.witness.add(wErr, size);
     bool ok = sErr <= tol && nErr <= tolW && nErr >= -1e-12 * size && wErr <= tolW;
     if (s > 0) {
@@ -425,22 +437,35 @@ TEST(GjkCgal, PolyhedronMassPropertiesMatchCgal) {
 // its centroid (a pyramid's or prism's centroid is where the cone's or cylinder's is, by
 // the same 1/4 and 1/2 heights) grow with the set, so the closed forms must lie between
 // the two hulls' values (slack 1e-12 relative for rounding), which differ by about
-// 2 (pi/N)^2 relative (N = 200: 5e-4).
+// 2 (pi/N)^2 relative (N = 200: 5e-4). Each point is jittered by 1e-7 relative, inwards
+// for the inscribed set and outwards for the circumscribed one (radius by 1e-7 (1 + u),
+// height by 1e-7 u, u in [0, 1): a cone's slant moves by a quarter of the height's share,
+// so the inclusions hold): no exactly coplanar rims, which the checker's first hull
+// (CGAL 5.5's vertices/triangles overload on rounded coplanar points) got wrong. The
+// checker's inertia is about its hull's centroid (1e-8 off the axis then): the parallel
+// axes term (1e-16 relative) is within the slack.
 TEST(GjkCgal, ConeAndCylinderClosedFormsBetweenSampledHulls) {
   constexpr int kN = 200;
   const Real grow = 1 / std::cos(kPi / kN);
+  Rng rng(99);
+  auto jitter = [&](ref::PointSet p, Real sense) {
+    for (auto& x : p) {
+      const Real fr = 1 + sense * 1e-7 * (1 + rng.uniform01()), fz = 1 + sense * 1e-7 * rng.uniform01();
+      x = Vector3r(fr * x[0], fr * x[1], fz * x[2]);
+    }
+    return p;
+  };
   Real worstGap = 0;
   auto check = [&](const GJKParticle& s, const ref::PointSet& in, const ref::PointSet& out, const char* what) {
     const MassProperties own = s.massProperties(1);
-    const ref::MassProperties a = ref::massProperties(in), b = ref::massProperties(out);
+    const ref::MassProperties a = ref::massProperties(jitter(in, -1)), b = ref::massProperties(jitter(out, 1));
     const Real slack = 1e-12;
     EXPECT_GE(own.mass, a.volume * (1 - slack)) << what;
     EXPECT_LE(own.mass, b.volume * (1 + slack)) << what;
+    EXPECT_LE(a.centroid.norm(), 1e-6) << what;
+    EXPECT_LE(b.centroid.norm(), 1e-6) << what;
     worstGap = std::max(worstGap, (b.volume - a.volume) / own.mass);
     for (int k = 0; k < 3; ++k) {
-      // About the true centroid (the origin): the checker's inertia is about the hull's
-      // centroid, which is the origin to rounding (symmetric N-gons, same heights).
-      EXPECT_LE(a.centroid.norm(), 1e-12) << what;
       EXPECT_GE(own.inertia[k], a.inertia(k, k) * (1 - slack)) << what << " axis " << k;
       EXPECT_LE(own.inertia[k], b.inertia(k, k) * (1 + slack)) << what << " axis " << k;
       worstGap = std::max(worstGap, (b.inertia(k, k) - a.inertia(k, k)) / own.inertia[k]);
