@@ -20,9 +20,10 @@ if(SUDODEM_BUILD_TESTS)
   # The plugin's sources are compiled into the test itself: no module is loaded. The
   # contact test also compiles the superquadric plugin's shape, for the cross-family checks
   # (never the plugin itself, which sees other families only through the SDK's ConvexShape).
-  add_executable(test_gjk tests/ShapeTest.cpp tests/ContactTest.cpp ${GJK_SOURCES}
+  add_executable(test_gjk tests/ShapeTest.cpp tests/ContactTest.cpp tests/GjkCgalTest.cpp ${GJK_SOURCES}
     ${PROJECT_SOURCE_DIR}/plugins/superquadric/Superquadrics.cpp)
   target_include_directories(test_gjk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/plugins/superquadric)
   target_link_libraries(test_gjk PRIVATE GTest::gtest_main sudodem_core sudodem_warnings CGAL::CGAL)
+  target_link_libraries(test_gjk PRIVATE SudoDEM::convex-reference)
   gtest_discover_tests(test_gjk TEST_PREFIX gjk. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endif()
