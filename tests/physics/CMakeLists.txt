@@ -1,6 +1,6 @@
 add_executable(physics_tests
   FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp SuperquadricsTest.cpp StagesTest.cpp TriaxialTest.cpp
-  BlowUpTest.cpp)
+  BlowUpTest.cpp GjkTest.cpp)
 target_link_libraries(physics_tests PRIVATE sudodem_test_support GTest::gtest_main sudodem_warnings)
 if(SUDODEM_ALL_PLUGIN_TARGETS)
   add_dependencies(physics_tests ${SUDODEM_ALL_PLUGIN_TARGETS})
@@ -23,3 +23,11 @@ set_tests_properties(example1_superellipsoids_to_rest PROPERTIES LABELS "slow;ph
 add_test(NAME triaxial_small_shear_10pct
   COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=TriaxialSmallSlow.DISABLED_ShearTo10Percent)
 set_tests_properties(triaxial_small_shear_10pct PROPERTIES LABELS "slow;physics" TIMEOUT 3600)
+
+# The seed's example 3 (500 GJK particles of each kind) run to rest: a minute or more each, so label slow.
+foreach(shape polyhedra cones cylinders cuboids)
+  add_test(NAME example3_${shape}_to_rest
+    COMMAND physics_tests --gtest_also_run_disabled_tests
+      --gtest_filter=Shapes/GjkExample3Slow.DISABLED_EndsAtRestInsideTheBox/*${shape}*)
+  set_tests_properties(example3_${shape}_to_rest PROPERTIES LABELS "slow;physics" TIMEOUT 3600)
+endforeach()

@@ -14,3 +14,16 @@ add_test(NAME threads_example1_superellipsoids_identical_full
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example1-superellipsoids.json
           -DSTEPS=120000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example1-full -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
 set_tests_properties(threads_example1_superellipsoids_identical_full PROPERTIES LABELS "slow;threads" TIMEOUT 7200)
+
+# GJK particles (seed example 3) and the mixed scene: identical final states with 1 and 2
+# threads over a short run; the cuboids' whole settling run under label slow.
+foreach(name example3-polyhedra example3-cones example3-cylinders example3-cuboids mixed-cuboids-superellipsoids)
+  add_test(NAME threads_${name}_identical
+    COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/${name}.json
+            -DSTEPS=600 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+  set_tests_properties(threads_${name}_identical PROPERTIES LABELS threads)
+endforeach()
+add_test(NAME threads_example3_cuboids_identical_full
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example3-cuboids.json
+          -DSTEPS=100000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example3-cuboids-full -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_example3_cuboids_identical_full PROPERTIES LABELS "slow;threads" TIMEOUT 7200)
