@@ -142,7 +142,10 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
   const MassProperties mp = shape->massProperties(mat.density);
   b.mass[i] = mp.mass;
   b.inertia[i] = mp.inertia;
-  b.ori[i] = (ori * mp.principalFrame).normalized();
+  // Most shapes are given in their principal frame: their orientation stays bit for bit the
+  // scene's (a product with the identity and a renormalisation would round it).
+  const bool turned = mp.principalFrame.coeffs() != Quaternionr::Identity().coeffs();
+  b.ori[i] = turned ? Quaternionr((ori * mp.principalFrame).normalized()) : ori;
   b.vel[i] = vel;
   b.angVel[i] = angVel;
   b.color[i] = color;

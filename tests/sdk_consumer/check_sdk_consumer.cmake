@@ -94,7 +94,10 @@ file(GLOB_RECURSE installed_so RELATIVE ${prefix} ${prefix}/*.so ${prefix}/*.so.
 foreach(f IN LISTS installed_so)
   if(f MATCHES "fixture|notaplugin|nomanifest|nodoc")
     fail("${f} is installed, but test fixtures must not be")
-  elseif(NOT f MATCHES "^lib/libsudodem_core\\.so" AND NOT f MATCHES "^lib/sudodem/plugins/libsudodem_[^/]+\\.so$")
+  # The core, the plugins, and the CGAL reference checker that shape plugins' tests link
+  # (SudoDEM::convex-reference).
+  elseif(NOT f MATCHES "^lib/libsudodem_core\\.so" AND NOT f MATCHES "^lib/libsudodem_convex_reference\\.so"
+         AND NOT f MATCHES "^lib/sudodem/plugins/libsudodem_[^/]+\\.so$")
     fail("unexpected installed library ${f}")
   endif()
 endforeach()
