@@ -611,7 +611,6 @@ bool separatedAlong(const PlacedShape& a, const PlacedShape& b, const Vector3r& 
 }
 
 Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, const Tolerances& tol, Counters* counters) {
-  countIf(counters, &Counters::calls);
   Result res;
   const Real size = a.size > b.size ? a.size : b.size;
   const Real tolAbs = tol.relative * size;

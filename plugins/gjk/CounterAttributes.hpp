@@ -9,15 +9,12 @@
 namespace sudodem {
 
 /// The GJK/EPA counters of a contact functor T (a member `counters`) as read-only
-/// attributes, which recorders read as "<label>.calls" and `sudodem-run --timing` prints.
+/// attributes, which recorders read as "<label>.epa" and `sudodem-run --timing` prints.
 template <class T>
 void declareCounterAttributes(Declaration<T>& d) {
   const auto read = [](const std::atomic<std::int64_t>& a) {
     return static_cast<double>(a.load(std::memory_order_relaxed));
   };
-  d.attribute(
-      "calls", [read](const T& t) { return read(t.counters.calls); },
-      "searches by the GJK/EPA routine so far (pairs a cheaper test settled are not counted)");
   d.attribute(
       "epa", [read](const T& t) { return read(t.counters.epa); },
       "searches in which the cores overlapped, so that EPA measured the penetration");

@@ -166,7 +166,6 @@ TEST(ConvexContact, ConcentricSpheresFallBack) {
   EXPECT_NEAR(r.depth, 0.6, 1e-15);
   EXPECT_NEAR(r.normal.norm(), 1, 1e-15);
   EXPECT_TRUE(r.point1.allFinite() && r.point2.allFinite());
-  EXPECT_EQ(c.calls.load(), 1);
   EXPECT_EQ(c.epa.load(), 1);
   EXPECT_EQ(c.epaFallback.load(), 1);
 }
@@ -660,7 +659,6 @@ TEST(ConvexContact, RandomHullsAgainstBruteForce) {
               fallbacks, static_cast<long long>(c.epa.load()));
   EXPECT_GT(apart, 10);
   EXPECT_GT(overlapping, 10);
-  EXPECT_EQ(c.calls.load(), 60);
   EXPECT_EQ(c.epa.load(), overlapping);
 }
 

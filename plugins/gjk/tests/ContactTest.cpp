@@ -455,13 +455,11 @@ TEST(GJKContact, SpheresUseTheClosedFormWithTheirMargins) {
   EXPECT_NEAR(g.penetrationDepth, 0.005, 1e-15);
   EXPECT_NEAR((g.normal - Vector3r(0, 0.6, 0.8)).norm(), 0, 1e-15);
   EXPECT_NEAR((g.contactPoint - Vector3r(0, 0.6, 0.8) * (0.06 - 0.0025)).norm(), 0, 1e-15);
-  EXPECT_EQ(ig2->counters.calls.load(), 0);
   Contact d = contactOf(0, 2);
   scene.bodies.pos[2].x() = 0.05 + 0.01 + 0.1 + 0.002 - 0.003;
   ASSERT_TRUE(ig2->invoke(scene, d));
   EXPECT_NEAR(d.geom->penetrationDepth, 0.003, 1e-9 * 0.2);
   EXPECT_NEAR((d.geom->normal - Vector3r::UnitX()).norm(), 0, 1e-9);
-  EXPECT_EQ(ig2->counters.calls.load(), 1);
 }
 
 TEST(GJKContact, PolyhedronAgainstWallAndCuboidKeepsItsVertexHints) {
@@ -546,14 +544,12 @@ TEST(GJKContact, CountersAreAttributes) {
   const auto ig2 = sudodem::make<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>();
   Contact c = contactOf(0, 1);
   ASSERT_TRUE(ig2->invoke(scene, c));
-  double calls = -1, epa = -1, limit = -1, fallback = -1, epaLimit = -1;
+  double epa = -1, limit = -1, fallback = -1, epaLimit = -1;
   ASSERT_TRUE(ig2->attribute("epaIterationLimit", epaLimit));
   EXPECT_EQ(epaLimit, 0);
-  ASSERT_TRUE(ig2->attribute("calls", calls));
   ASSERT_TRUE(ig2->attribute("epa", epa));
   ASSERT_TRUE(ig2->attribute("gjkIterationLimit", limit));
   ASSERT_TRUE(ig2->attribute("epaFallback", fallback));
-  EXPECT_EQ(calls, 1);
   EXPECT_EQ(epa, 1);  // the cores overlap by 0.05
   EXPECT_EQ(limit, 0);
   EXPECT_EQ(fallback, 0);

@@ -55,10 +55,10 @@ struct Tolerances {
 };
 
 /// Counters of the routine, summed over all calls of one functor; relaxed atomics, so that
-/// the parallel interaction loop may share them (only rare events are counted, plus the
-/// calls). Reported by `sudodem-run --timing`.
+/// the parallel interaction loop may share them. Only rare events are counted: a counter
+/// touched by every call would bounce its cache line between the threads (a count of all
+/// calls halved the two-thread speed of a dense packing). Reported by `sudodem-run --timing`.
 struct Counters {
-  std::atomic<std::int64_t> calls{0};
   std::atomic<std::int64_t> epa{0};                ///< cores overlapped: penetration by EPA
   std::atomic<std::int64_t> gjkIterationLimit{0};  ///< GJK stopped at maxGjkIterations (best bound used)
   /// EPA could not build or expand its polytope (degenerate): a fallback answer was used
