@@ -35,7 +35,6 @@ class GJKCuboid final : public GJKParticle {
   Real insideFunction(const Vector3r& x) const override;
 
   const std::vector<Vector3r>& coreVertices() const override { return corners_; }
-  Real facetDistance(const Vector3r& x) const override { return (x.cwiseAbs() - extent).maxCoeff(); }
 
  private:
   std::vector<Vector3r> corners_;

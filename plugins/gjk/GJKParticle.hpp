@@ -39,13 +39,6 @@ class GJKParticle : public ConvexShape {
     static const std::vector<Vector3r> none;
     return none;
   }
-  /// For a polytope core: max over its facet planes of (n_f . x - d_f) for a body-frame
-  /// point x, a lower bound of the point's distance from the core (exact in front of a
-  /// facet), negative inside. Only called when coreVertices() is not empty.
-  virtual Real facetDistance(const Vector3r& x) const {
-    (void)x;
-    return 0;
-  }
 
   /// The margin parameter, declared by every concrete shape (declarationOf<T> reads T::declare
   /// only, not the bases').

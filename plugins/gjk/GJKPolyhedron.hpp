@@ -59,11 +59,6 @@ class GJKPolyhedron final : public GJKParticle {
 
   const std::vector<Vector3r>& hullVertices() const { return verts_; }  ///< principal frame
   const std::vector<Vector3r>& coreVertices() const override { return verts_; }
-  Real facetDistance(const Vector3r& x) const override {
-    Real d = -1e300;
-    for (const auto& f : facets_) d = std::max(d, f.normal.dot(x) - f.offset);
-    return d;
-  }
   /// Neighbours of vertex i along the hull's edges.
   std::vector<int> neighboursOf(int i) const;
   struct Facet {
