@@ -56,7 +56,6 @@ void checkSpansSpace(const std::vector<Vector3r>& p, Real relativeFlatness) {
   if (!(best > relativeFlatness * size)) throw std::invalid_argument("the points of a polyhedron lie in one plane");
 }
 
-
 /// The hull's triangles in an order and triangulation that depend on the vertices alone.
 /// CGAL's face order, and its choice of diagonals in a facet of more than three coplanar
 /// vertices, follow its internal (address-ordered) containers, so they can change with the
@@ -108,7 +107,8 @@ std::vector<std::array<int, 3>> canonicalTriangles(const std::vector<Vector3r>& 
     std::sort(ring.begin(), ring.end());
     const auto first = std::find_if(ring.begin(), ring.end(), [&](const auto& r) { return r.second == verts.front(); });
     std::rotate(ring.begin(), first, ring.end());
-    for (std::size_t k = 1; k + 1 < ring.size(); ++k) out.push_back({ring[0].second, ring[k].second, ring[k + 1].second});
+    for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+      out.push_back({ring[0].second, ring[k].second, ring[k + 1].second});
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "sudodem/ScGeom.hpp"
 #include "GJKParticlePhys.hpp"
 #include "sudodem/Functors.hpp"
+#include "sudodem/ScGeom.hpp"
 
 namespace sudodem {
 
@@ -19,7 +19,9 @@ namespace sudodem {
 class GJKParticleLaw final : public LawFor<ScGeom, GJKParticlePhys> {
  public:
   static constexpr const char* kTypeName = "GJKParticleLaw";
-  static constexpr const char* kTypeDoc = "Linear spring-dashpot-Coulomb law of SudoDEM for GJK particles (GJKParticlePhys), on any contact-frame geometry (ScGeom and derived).";
+  static constexpr const char* kTypeDoc =
+      "Linear spring-dashpot-Coulomb law of SudoDEM for GJK particles (GJKParticlePhys), on any contact-frame geometry "
+      "(ScGeom and derived).";
   static void declare(Declaration<GJKParticleLaw>& d);
   bool go(const Scene& scene, ScGeom& g, GJKParticlePhys& p, Contact& c) const override;
 };
