@@ -6,6 +6,10 @@ add_library(sudodem_core SHARED
   src/VariableResolver.cpp src/BodyBuilder.cpp src/StageParser.cpp src/Sha256.cpp src/Simulation.cpp
   src/CriticalTimeStep.cpp src/ConvexContact.cpp)
 add_library(SudoDEM::core ALIAS sudodem_core)
+# Every plugin file is hashed when it is loaded (its identity in checkpoints and comparisons).
+# Unoptimised, as in the Debug sanitizer build, hashing the ~250 MB of plugins with debug
+# information took 24 s of each test process that loads them: the hash is always optimised.
+set_source_files_properties(src/Sha256.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 # The soname follows the plugin ABI major (read from sdk/include/sudodem/Abi.hpp); installed
 # as SudoDEM::core (lib/cmake/SudoDEM/SudoDEMTargets.cmake).
 set_target_properties(sudodem_core PROPERTIES

@@ -561,8 +561,8 @@ TEST(GJKContact, CountersAreAttributes) {
 /// `coreGap` along the centre line direction u (negative: they overlap), turning one of them
 /// by 1e-4 rad per call (warm-started, as in a dense packing) and cold (a new contact each
 /// call); `touching` counts the calls that found a contact.
-void contactCost(Real coreGap, double& warmUs, double& coldUs, int& touching, double& warmIterations,
-                 double& coldIterations) {
+int contactCost(Real coreGap, double& warmUs, double& coldUs, int& touching, double& warmIterations,
+                double& coldIterations) {
   Scene scene;
   scene.dt = 1e-4;
   scene.materials = {gjkMat(1e6, 4e5, 0.4, 0, 0)};
@@ -587,7 +587,12 @@ void contactCost(Real coreGap, double& warmUs, double& coldUs, int& touching, do
   scene.bodies.pos[1] = lo * u;
   const auto ig2 = sudodem::make<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>();
   Contact c = contactOf(0, 1);
+  // Timing means nothing under AddressSanitizer: there the same checks run on fewer calls.
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int N = 500;
+#else
   constexpr int N = 20000;
+#endif
   const Quaternionr spin(Eigen::AngleAxis<Real>(1e-4, Vector3r(0.3, 0.5, 0.8).normalized()));
   touching = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -616,6 +621,7 @@ void contactCost(Real coreGap, double& warmUs, double& coldUs, int& touching, do
   coldIterations = static_cast<double>(itCold) / 1000;
   warmUs = std::chrono::duration<double, std::micro>(t1 - t0).count() / N;
   coldUs = std::chrono::duration<double, std::micro>(t2 - t1).count() / N;
+  return N;
 }
 
 TEST(GJKContact, ContactCost) {
@@ -624,7 +630,7 @@ TEST(GJKContact, ContactCost) {
   // (EPA).
   double warmUs = 0, coldUs = 0, warmEpaUs = 0, coldEpaUs = 0, itW = 0, itC = 0, itWE = 0, itCE = 0;
   int touching = 0, touchingEpa = 0;
-  contactCost(0.005, warmUs, coldUs, touching, itW, itC);
+  const int calls = contactCost(0.005, warmUs, coldUs, touching, itW, itC);
   contactCost(-0.002, warmEpaUs, coldEpaUs, touchingEpa, itWE, itCE);
   std::printf("GJK cuboid pair, cores apart: %.3f us (%.1f iterations) per warm-started contact, %.3f us (%.1f) cold\n",
               warmUs, itW, coldUs, itC);
@@ -633,8 +639,8 @@ TEST(GJKContact, ContactCost) {
   RecordProperty("microseconds_per_contact", std::to_string(warmUs));
   RecordProperty("microseconds_per_cold_contact", std::to_string(coldUs));
   RecordProperty("microseconds_per_epa_contact", std::to_string(warmEpaUs));
-  EXPECT_EQ(touching, 40000);
-  EXPECT_EQ(touchingEpa, 40000);
+  EXPECT_EQ(touching, 2 * calls);
+  EXPECT_EQ(touchingEpa, 2 * calls);
 }
 
 }  // namespace

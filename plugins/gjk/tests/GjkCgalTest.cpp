@@ -245,7 +245,13 @@ TEST(GjkCgal, RandomPosePairsAgainstCgal) {
                                                    {K::Cylinder, K::Polyhedron},   {K::Cone, K::Polyhedron},
                                                    {K::Cylinder, K::Cylinder},     {K::Cone, K::Cone},
                                                    {K::Cuboid, K::Cylinder},       {K::Cuboid, K::Polyhedron}};
+  // The sanitized build checks the same kinds on a tenth of the pairs (the CGAL references
+  // are the cost: minutes under AddressSanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kPairs = 200;
+#else
   constexpr int kPairs = 2000;
+#endif
 
   Category cats[4] = {Category("exact, apart"), Category("exact, overlapping"), Category("curved, apart"),
                       Category("curved, overlapping")};

@@ -126,7 +126,7 @@ TEST(CommonNormal, SwappingTheBodiesReversesTheNormal) {
 // Fewer random pairs under AddressSanitizer: the sanitized build runs the same checks, only
 // on a smaller sample (each pair is compared with a brute-force search).
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kRandomPairs = 40;
+constexpr int kRandomPairs = 24;
 #else
 constexpr int kRandomPairs = 400;
 #endif
@@ -237,7 +237,7 @@ TEST(CommonNormal, BlockyPairsFindTheShallowestCommonNormal) {
     if (r.depth > brute * (1 + 1e-3) + 1e-7) ++deeper;
   }
   std::printf("blocky pairs: %d touching, %d deeper local minima\n", touching, deeper);
-  // Enough touching pairs for the test to mean something (118 of 200; 10 of 20 in the
+  // Enough touching pairs for the test to mean something (118 of 200; 7 of 12 in the
   // shortened sanitizer run).
   EXPECT_GE(touching, pairs / 3);
 }
@@ -251,7 +251,12 @@ TEST(CommonNormal, WarmStartedContactCost) {
   const Quaternionr q1 = Quaternionr(0.8, 0.1, 0.4, -0.2).normalized();
   const auto A = ConvexBody::superquadric(s1, Vector3r::Zero(), q1);
   Vector3r u = Vector3r(0.3, 0.5, 0.8).normalized();
+  // The sanitized build runs the same checks over fewer steps (its timing means nothing).
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kSteps = 1000;
+#else
   constexpr int kSteps = 20000;
+#endif
   std::vector<ConvexBody> states;
   std::vector<char> cold;
   states.reserve(kSteps);

@@ -98,7 +98,12 @@ TEST(SuperquadricsMass, MonteCarloAgrees) {
                         {1, 1, 1, 1.9, 1.9}};
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> u(-1, 1);
+  // The tolerances follow N (standard errors): the sanitized build samples less.
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int N = 200000;
+#else
   constexpr int N = 2000000;
+#endif
   for (const auto& c : cases) {
     const auto s = make(c.rx, c.ry, c.rz, c.e1, c.e2);
     const double box = 8 * c.rx * c.ry * c.rz;
@@ -138,10 +143,17 @@ TEST(SuperquadricsMass, MonteCarloAgrees) {
   }
 }
 
+// Random shapes per dense-sampling test; fewer under AddressSanitizer (the sampling is the cost).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kShapeTrials = 14;
+#else
+constexpr int kShapeTrials = 40;
+#endif
+
 TEST(SuperquadricsSupport, MaximisesOverDenseSurfaceSampling) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> ue(0.1, 2), ur(0.2, 1), un(-1, 1);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < kShapeTrials; ++trial) {
     const double e1 = trial == 0 ? 0.1 : trial == 1 ? 2 : ue(rng), e2 = trial == 0 ? 0.1 : trial == 1 ? 2 : ue(rng);
     const auto s = make(ur(rng), ur(rng), ur(rng), e1, e2);
     const auto pts = surfaceSamples(s, 200);
@@ -213,7 +225,7 @@ TEST(SuperquadricsBounds, BoundingRadiusIsTightAndConservative) {
 TEST(SuperquadricsBounds, AabbIsExactForEveryOrientation) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> ue(0.1, 2), ur(0.2, 1), un(-1, 1);
-  for (int trial = 0; trial < 30; ++trial) {
+  for (int trial = 0; trial < kShapeTrials - 10; ++trial) {
     auto s = std::make_shared<Superquadrics>(make(ur(rng), ur(rng), ur(rng), ue(rng), ue(rng)));
     Scene scene;
     const BodyId id = scene.bodies.add(s, 0, Vector3r(0.3, -0.2, 1.0));
