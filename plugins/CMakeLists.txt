@@ -1,5 +1,5 @@
 # One folder = one plugin = one shared library.
-foreach(plugin dem-basic collider-sap recorder generators superquadric triaxial gjk)
+foreach(plugin dem-basic collider-sap recorder generators superquadric triaxial gjk polysuperellipsoid)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt)
     add_subdirectory(${plugin})
     list(APPEND _sudodem_plugin_targets sudodem_plugin_${plugin})

@@ -1,0 +1,14 @@
+# Poly-superellipsoids: shape (closed-form support map, full inertia tensor), bounds.
+set(POLYSUPERELLIPSOID_SOURCES Bo1_PolySuperellipsoid_Aabb.cpp PolySuperellipsoid.cpp)
+sudodem_add_plugin(polysuperellipsoid VERSION 1.0.0 SOURCES ${POLYSUPERELLIPSOID_SOURCES} Plugin.cpp)
+
+if(SUDODEM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  # The plugin's sources are compiled into the test itself: no module is loaded.
+  add_executable(test_polysuperellipsoid tests/ShapeTest.cpp ${POLYSUPERELLIPSOID_SOURCES})
+  target_include_directories(test_polysuperellipsoid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_polysuperellipsoid PRIVATE GTest::gtest_main sudodem_core sudodem_warnings)
+  gtest_discover_tests(test_polysuperellipsoid TEST_PREFIX polysuperellipsoid. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()

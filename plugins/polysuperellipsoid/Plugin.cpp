@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sudodem/Plugin.hpp"
+
+#include "Bo1_PolySuperellipsoid_Aabb.hpp"
+#include "PolySuperellipsoid.hpp"
+#include "sudodem/Registrar.hpp"
+
+namespace {
+
+void registerTypes(sudodem::Registrar& reg) {
+  using namespace sudodem;
+  reg.add<PolySuperellipsoid>();
+  reg.add<Bo1_PolySuperellipsoid_Aabb>();
+}
+
+}  // namespace
+
+SUDODEM_PLUGIN("Poly-superellipsoids (eight superellipsoid octants): shape, bounds", registerTypes)
