@@ -1,5 +1,9 @@
-# Poly-superellipsoids: shape (closed-form support map, full inertia tensor), bounds.
-set(POLYSUPERELLIPSOID_SOURCES Bo1_PolySuperellipsoid_Aabb.cpp PolySuperellipsoid.cpp)
+# Poly-superellipsoids: shape (closed-form support map, full inertia tensor), bounds,
+# material, wall contacts, linear law.
+set(POLYSUPERELLIPSOID_SOURCES
+  Bo1_PolySuperellipsoid_Aabb.cpp Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom.cpp
+  Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys.cpp PolySuperellipsoid.cpp
+  PolySuperellipsoidLaw.cpp)
 sudodem_add_plugin(polysuperellipsoid VERSION 1.0.0 SOURCES ${POLYSUPERELLIPSOID_SOURCES} Plugin.cpp)
 
 if(SUDODEM_BUILD_TESTS)
@@ -7,7 +11,7 @@ if(SUDODEM_BUILD_TESTS)
   include(GoogleTest)
   enable_testing()
   # The plugin's sources are compiled into the test itself: no module is loaded.
-  add_executable(test_polysuperellipsoid tests/ShapeTest.cpp ${POLYSUPERELLIPSOID_SOURCES})
+  add_executable(test_polysuperellipsoid tests/ShapeTest.cpp tests/ContactTest.cpp ${POLYSUPERELLIPSOID_SOURCES})
   target_include_directories(test_polysuperellipsoid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_polysuperellipsoid PRIVATE GTest::gtest_main sudodem_core sudodem_warnings)
   gtest_discover_tests(test_polysuperellipsoid TEST_PREFIX polysuperellipsoid. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

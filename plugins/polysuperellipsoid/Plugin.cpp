@@ -2,7 +2,11 @@
 #include "sudodem/Plugin.hpp"
 
 #include "Bo1_PolySuperellipsoid_Aabb.hpp"
+#include "Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom.hpp"
+#include "Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys.hpp"
 #include "PolySuperellipsoid.hpp"
+#include "PolySuperellipsoidLaw.hpp"
+#include "PolySuperellipsoidMat.hpp"
 #include "sudodem/Registrar.hpp"
 
 namespace {
@@ -11,8 +15,14 @@ void registerTypes(sudodem::Registrar& reg) {
   using namespace sudodem;
   reg.add<PolySuperellipsoid>();
   reg.add<Bo1_PolySuperellipsoid_Aabb>();
+  reg.add<PolySuperellipsoidMat>();
+  reg.add<Ip2_PolySuperellipsoidMat_PolySuperellipsoidMat_PolySuperellipsoidPhys>();
+  reg.add<PolySuperellipsoidLaw>();
+  reg.add<Ig2_Wall_PolySuperellipsoid_PolySuperellipsoidGeom>();
 }
 
 }  // namespace
 
-SUDODEM_PLUGIN("Poly-superellipsoids (eight superellipsoid octants): shape, bounds", registerTypes)
+SUDODEM_PLUGIN(
+    "Poly-superellipsoids (eight superellipsoid octants): shape, bounds, material, wall contacts, linear law",
+    registerTypes)

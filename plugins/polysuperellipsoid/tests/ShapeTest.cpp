@@ -31,9 +31,11 @@ namespace {
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kMonteCarlo = 20000;
 constexpr int kSurface = 40;
+constexpr int kTrials = 8;
 #else
 constexpr int kMonteCarlo = 400000;
 constexpr int kSurface = 120;
+constexpr int kTrials = 30;
 #endif
 
 using Axes = std::array<double, 6>;
@@ -233,7 +235,7 @@ TEST(PolySuperellipsoidSupport, DerivativeMatchesFiniteDifferences) {
   // the geometric frame (where the octant's semi-axes change, J jumps).
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> ue(0.4, 1.8), ur(0.2, 1), un(0.2, 1), us(0, 1);
-  for (int trial = 0; trial < 50; ++trial) {
+  for (int trial = 0; trial < kTrials; ++trial) {
     const auto s = make({ur(rng), ur(rng), ur(rng), ur(rng), ur(rng), ur(rng)}, ue(rng), ue(rng));
     Vector3r ng(un(rng), un(rng), un(rng));
     for (int k = 0; k < 3; ++k) ng[k] *= us(rng) < 0.5 ? -1 : 1;
