@@ -19,9 +19,10 @@ target_compile_features(sudodem_core PUBLIC cxx_std_20)
 target_include_directories(sudodem_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(sudodem_core
-  PUBLIC BOOST_DLL_USE_STD_FS
-  PRIVATE SUDODEM_KERNEL_VERSION="${PROJECT_VERSION}" SUDODEM_KERNEL_VCS_ID="${SUDODEM_VCS_ID}")
+target_compile_definitions(sudodem_core PUBLIC BOOST_DLL_USE_STD_FS)
+# Only Abi.cpp reports the version: a new commit (a new VCS id) recompiles that one file.
+set_source_files_properties(src/Abi.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SUDODEM_KERNEL_VERSION=\"${PROJECT_VERSION}\";SUDODEM_KERNEL_VCS_ID=\"${SUDODEM_VCS_ID}\"")
 target_link_libraries(sudodem_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE spdlog::spdlog PkgConfig::MUPARSER ZLIB::ZLIB ${CMAKE_DL_LIBS} sudodem_warnings)
