@@ -1,9 +1,9 @@
 # Superellipsoids: shape, material, bounds, contact geometry (common-normal search), law.
 set(SUPERQUADRIC_SOURCES
-  Bo1_Superquadrics_Aabb.cpp CommonNormalSolver.cpp Ig2_Sphere_Superquadrics_SuperquadricsGeom.cpp
+  Bo1_Superquadrics_Aabb.cpp Ig2_Sphere_Superquadrics_SuperquadricsGeom.cpp
   Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.cpp Ig2_Wall_Superquadrics_SuperquadricsGeom.cpp
   Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys.cpp Law2_ScGeom_SuperquadricsPhys_SuperquadricsLaw.cpp
-  SuperquadricsLaw.cpp
+  SuperquadricBody.cpp SuperquadricsLaw.cpp
   Superquadrics.cpp)
 sudodem_add_plugin(superquadric VERSION 1.0.0 SOURCES ${SUPERQUADRIC_SOURCES} Plugin.cpp)
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_Sphere_Superquadrics_SuperquadricsGeom.hpp"
 
-#include "SeparationHint.hpp"
+#include "sudodem/SeparationHint.hpp"
 
 namespace sudodem {
 
@@ -15,8 +15,8 @@ bool Ig2_Sphere_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const Sp
   const Real reach = r + s2.boundingRadius();
   if (d.squaredNorm() > reach * reach) return false;
   // The sphere through its support mapping, in the global frame (its orientation does not matter).
-  const ConvexBody A = ConvexBody::unturned(sphere, b.pos[i1]);
-  const ConvexBody B = ConvexBody::superquadric(s2, b.pos[i2], b.ori[i2]);
+  const SuperquadricBody A = SuperquadricBody::unturned(sphere, b.pos[i1]);
+  const SuperquadricBody B = SuperquadricBody::superquadric(s2, b.pos[i2], b.ori[i2]);
   const bool warm = geom != nullptr;
   if (!warm && separation_hint::provesSeparation(c, A, B)) return false;
   const CommonNormalResult res = solver.solve(A, B, warm ? predictedNormal(*geom) : d, warm);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "CommonNormalSolver.hpp"
+#include "SuperquadricBody.hpp"
 #include "Superquadrics.hpp"
 #include "SuperquadricsGeom.hpp"
 #include "sudodem/Functors.hpp"

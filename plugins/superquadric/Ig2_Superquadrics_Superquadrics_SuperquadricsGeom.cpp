@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.hpp"
 
-#include "SeparationHint.hpp"
+#include "sudodem/SeparationHint.hpp"
 
 namespace sudodem {
 
@@ -28,8 +28,8 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, c
     const bool warm = geom != nullptr;
     if (!warm && separation_hint::provesSeparationQuick(c, s1, b.pos[i1], b.ori[i1], s2, b.pos[i2], b.ori[i2]))
       return false;
-    const ConvexBody A = ConvexBody::superquadric(s1, b.pos[i1], b.ori[i1]);
-    const ConvexBody B = ConvexBody::superquadric(s2, b.pos[i2], b.ori[i2]);
+    const SuperquadricBody A = SuperquadricBody::superquadric(s1, b.pos[i1], b.ori[i1]);
+    const SuperquadricBody B = SuperquadricBody::superquadric(s2, b.pos[i2], b.ori[i2]);
     if (!warm && separation_hint::provesSeparation(c, A, B, true)) return false;
     const Vector3r guess = warm ? predictedNormal(*geom) : d;
     const CommonNormalResult r = solver.solve(A, B, guess, warm);

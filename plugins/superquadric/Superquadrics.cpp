@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "FastMath.hpp"
+#include "sudodem/FastMath.hpp"
 #include "sudodem/ParamError.hpp"
 
 namespace sudodem {

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <cmath>
-
 #include "sudodem/ScGeom.hpp"
 
 namespace sudodem {
@@ -42,16 +40,5 @@ class SuperquadricsGeom : public ScGeom {
     state::get(in, "solverIterations", solverIterations);
   }
 };
-
-/// The warm start of the next search: the normal turned once more by the rotation it made
-/// during the last step (n + (n_old x n) x n, second order in the step). The search then
-/// starts within the motion's change of rate of the optimum and usually needs a single
-/// evaluation.
-inline Vector3r predictedNormal(const SuperquadricsGeom& g) {
-  if (g.isShearNew) return g.normal;
-  const Vector3r p = g.normal + g.orthonormalAxis.cross(g.normal);
-  const Real len = p.norm();
-  return len > 0 && std::isfinite(len) ? Vector3r(p / len) : g.normal;
-}
 
 }  // namespace sudodem

@@ -17,8 +17,8 @@
 #include <numbers>
 #include <random>
 
-#include "CommonNormalSolver.hpp"
 #include "Ip2_SuperquadricsMat_SuperquadricsMat_SuperquadricsPhys.hpp"
+#include "SuperquadricBody.hpp"
 #include "Superquadrics.hpp"
 #include "SuperquadricsMat.hpp"
 #include "SuperquadricsPhys.hpp"
@@ -43,8 +43,8 @@ TEST(CommonNormal, IdenticalBodiesAlongPrincipalAxesAreExact) {
       const double overlap = 0.01 * semi[axis];
       Vector3r x2 = Vector3r(1, 2, 3);
       x2[axis] += 2 * semi[axis] - overlap;
-      const auto A = ConvexBody::superquadric(s, Vector3r(1, 2, 3), Quaternionr::Identity());
-      const auto B = ConvexBody::superquadric(s, x2, Quaternionr::Identity());
+      const auto A = SuperquadricBody::superquadric(s, Vector3r(1, 2, 3), Quaternionr::Identity());
+      const auto B = SuperquadricBody::superquadric(s, x2, Quaternionr::Identity());
       const auto r = solver.solve(A, B, x2 - Vector3r(1, 2, 3), false);
       SCOPED_TRACE(testing::Message() << "eps " << e << " axis " << axis);
       ASSERT_TRUE(r.touching);
@@ -58,7 +58,7 @@ TEST(CommonNormal, IdenticalBodiesAlongPrincipalAxesAreExact) {
 
 /// Brute force: the minimum over directions of f(c) = h_A(c) + h_B(-c), from 6000 Fibonacci
 /// directions, each of the 12 best refined by a shrinking pattern search on the sphere.
-double bruteMinOverlap(const ConvexBody& A, const ConvexBody& B, Vector3r* argmin = nullptr) {
+double bruteMinOverlap(const SuperquadricBody& A, const SuperquadricBody& B, Vector3r* argmin = nullptr) {
   auto f = [&](const Vector3r& c) {
     Real h1, h2;
     A.support(c, h1, nullptr);
@@ -112,7 +112,7 @@ TEST(CommonNormal, SwappingTheBodiesReversesTheNormal) {
   const Quaternionr q1 = Quaternionr(0.9, 0.1, -0.3, 0.2).normalized(),
                     q2 = Quaternionr(0.2, 0.7, 0.1, -0.4).normalized();
   const Vector3r x1(0, 0, 0), x2(0.3, 0.12, 0.05);
-  const auto A = ConvexBody::superquadric(s1, x1, q1), B = ConvexBody::superquadric(s2, x2, q2);
+  const auto A = SuperquadricBody::superquadric(s1, x1, q1), B = SuperquadricBody::superquadric(s2, x2, q2);
   const auto r12 = solver.solve(A, B, x2 - x1, false), r21 = solver.solve(B, A, x1 - x2, false);
   ASSERT_TRUE(r12.touching);
   ASSERT_TRUE(r21.touching);
@@ -142,8 +142,8 @@ TEST(CommonNormal, NeitherMissesNorInventsContacts) {
     const Quaternionr q1 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
     const Quaternionr q2 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
     const Vector3r u = Vector3r(un(rng), un(rng), un(rng)).normalized();
-    auto A = ConvexBody::superquadric(s1, Vector3r::Zero(), q1);
-    auto B = ConvexBody::superquadric(s2, Vector3r::Zero(), q2);
+    auto A = SuperquadricBody::superquadric(s1, Vector3r::Zero(), q1);
+    auto B = SuperquadricBody::superquadric(s2, Vector3r::Zero(), q2);
     // Place B along u where the projections on u just touch, times a factor near 1.
     Real ha, hb;
     A.support(u, ha, nullptr);
@@ -201,6 +201,49 @@ TEST(CommonNormal, NeitherMissesNorInventsContacts) {
   EXPECT_LE(deeperLocal, std::max(1, touching / 20));
 }
 
+TEST(CommonNormal, TheSdkBodyGivesTheSameContactsAsTheSuperquadricBody) {
+  // The SDK's ConvexBody reads the shapes through the ConvexShape interface, one support
+  // point at a time; SuperquadricBody evaluates two superquadrics together without virtual
+  // calls. Superquadrics::supportPointPair gives the results of two calls, so both bodies
+  // must give the same contact, bit for bit, cold and warm (random pairs near touching).
+  const CommonNormalSolver solver;
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> ue(0.1, 2), ur(0.2, 1), un(-1, 1), uf(0.9, 1.0);
+  int touching = 0;
+  for (int trial = 0; trial < kRandomPairs / 4; ++trial) {
+    const auto s1 = make(1, ur(rng), ur(rng), ue(rng), ue(rng));
+    const auto s2 = make(ur(rng), 1, ur(rng), ue(rng), ue(rng));
+    const Quaternionr q1 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
+    const Quaternionr q2 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
+    const Vector3r u = Vector3r(un(rng), un(rng), un(rng)).normalized();
+    auto A = SuperquadricBody::superquadric(s1, Vector3r(0.1, 0.2, 0.3), q1);
+    auto B = SuperquadricBody::superquadric(s2, Vector3r::Zero(), q2);
+    Real ha, hb;
+    A.support(u, ha, nullptr);
+    B.support(-u, hb, nullptr);
+    B.pos = A.pos + uf(rng) * (ha - u.dot(A.pos) + hb) * u;
+    ConvexBody a = ConvexBody::placed(s1, A.pos, q1), b = ConvexBody::placed(s2, B.pos, q2);
+    a.blocky = A.blocky;
+    a.smooth = A.smooth;
+    b.blocky = B.blocky;
+    b.smooth = B.smooth;
+    const Vector3r guess = (B.pos - A.pos + 0.1 * Vector3r(un(rng), un(rng), un(rng))).normalized();
+    for (const bool warm : {false, true}) {
+      const auto r1 = solver.solve(A, B, guess, warm), r2 = solver.solve(a, b, guess, warm);
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " warm " << warm);
+      EXPECT_EQ(r1.touching, r2.touching);
+      EXPECT_EQ(r1.depth, r2.depth);
+      EXPECT_EQ(r1.normal, r2.normal);
+      EXPECT_EQ(r1.point1, r2.point1);
+      EXPECT_EQ(r1.point2, r2.point2);
+      EXPECT_EQ(r1.evaluations, r2.evaluations);
+      EXPECT_EQ(r1.stage, r2.stage);
+      touching += r1.touching ? 1 : 0;
+    }
+  }
+  EXPECT_GT(touching, kRandomPairs / 8);  // most pairs overlap (factor 0.9 to 1)
+}
+
 TEST(CommonNormal, BlockyPairsFindTheShallowestCommonNormal) {
   // Exponents below 0.3 make nearly flat faces: f has a local minimum near every face
   // normal, and a search from the centre line alone can settle on a deeper one (the depth
@@ -220,8 +263,8 @@ TEST(CommonNormal, BlockyPairsFindTheShallowestCommonNormal) {
     const Quaternionr q1 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
     const Quaternionr q2 = Quaternionr(un(rng), un(rng), un(rng), un(rng)).normalized();
     const Vector3r u = Vector3r(un(rng), un(rng), un(rng)).normalized();
-    auto A = ConvexBody::superquadric(s1, Vector3r::Zero(), q1);
-    auto B = ConvexBody::superquadric(s2, Vector3r::Zero(), q2);
+    auto A = SuperquadricBody::superquadric(s1, Vector3r::Zero(), q1);
+    auto B = SuperquadricBody::superquadric(s2, Vector3r::Zero(), q2);
     Real ha, hb;
     A.support(u, ha, nullptr);
     B.support(-u, hb, nullptr);
@@ -249,10 +292,10 @@ TEST(CommonNormal, WarmStartedContactCost) {
   const auto s1 = make(0.1, 0.07, 0.05, 0.8, 1.3), s2 = make(0.1, 0.05, 0.06, 1.4, 0.9);
   Quaternionr q2 = Quaternionr(0.3, 0.5, -0.2, 0.6).normalized();
   const Quaternionr q1 = Quaternionr(0.8, 0.1, 0.4, -0.2).normalized();
-  const auto A = ConvexBody::superquadric(s1, Vector3r::Zero(), q1);
+  const auto A = SuperquadricBody::superquadric(s1, Vector3r::Zero(), q1);
   Vector3r u = Vector3r(0.3, 0.5, 0.8).normalized();
   constexpr int kSteps = 20000;
-  std::vector<ConvexBody> states;
+  std::vector<SuperquadricBody> states;
   std::vector<char> cold;
   states.reserve(kSteps);
   const Quaternionr dq(AngleAxisr(1e-4, Vector3r(0.2, 0.9, -0.4).normalized()));
@@ -261,7 +304,7 @@ TEST(CommonNormal, WarmStartedContactCost) {
   for (int k = 0; k < kSteps; ++k) {
     q2 = (dq * q2).normalized();
     u = du * u;
-    auto B = ConvexBody::superquadric(s2, Vector3r::Zero(), q2);
+    auto B = SuperquadricBody::superquadric(s2, Vector3r::Zero(), q2);
     Real ha, hb;
     A.support(u, ha, nullptr);
     B.support(-u, hb, nullptr);
@@ -323,8 +366,8 @@ TEST(CommonNormal, SphereAgainstSuperquadricIsExact) {
   const auto s = make(0.3, 0.2, 0.1, 0.4, 1.7);
   SphereShape ball;
   ball.radius = 0.05;
-  const auto A = ConvexBody::unturned(ball, Vector3r(0, 0, 0.149));
-  const auto B = ConvexBody::superquadric(s, Vector3r::Zero(), Quaternionr::Identity());
+  const auto A = SuperquadricBody::unturned(ball, Vector3r(0, 0, 0.149));
+  const auto B = SuperquadricBody::superquadric(s, Vector3r::Zero(), Quaternionr::Identity());
   const auto r = solver.solve(B, A, A.pos, false);
   ASSERT_TRUE(r.touching);
   EXPECT_NEAR((r.normal - Vector3r::UnitZ()).norm(), 0, 1e-12);

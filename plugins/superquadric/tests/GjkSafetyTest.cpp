@@ -16,7 +16,7 @@
 #include <cstdio>
 #include <random>
 
-#include "CommonNormalSolver.hpp"
+#include "SuperquadricBody.hpp"
 #include "Superquadrics.hpp"
 #include "sudodem/ConvexContact.hpp"
 #include "sudodem/Registrar.hpp"
@@ -31,7 +31,7 @@ Superquadrics cube() {
       nlohmann::json{{"rx", kR}, {"ry", kR}, {"rz", kR}, {"eps1", 0.1}, {"eps2", 0.1}, {"isSphere", false}});
 }
 
-convex::PlacedShape placed(const ConvexBody& b) {
+convex::PlacedShape placed(const SuperquadricBody& b) {
   convex::PlacedShape p;
   p.shape = b.shape;
   p.pos = b.pos;
@@ -41,7 +41,7 @@ convex::PlacedShape placed(const ConvexBody& b) {
 }
 
 /// f(c) = h_A(c) + h_B(-c): the overlap of the projections on c.
-double overlapAlong(const ConvexBody& A, const ConvexBody& B, const Vector3r& c) {
+double overlapAlong(const SuperquadricBody& A, const SuperquadricBody& B, const Vector3r& c) {
   Real h1, h2;
   A.support(c, h1, nullptr);
   B.support(-c, h2, nullptr);
@@ -75,8 +75,8 @@ TEST(BlockyGjkSafety, RandomOverlappingCubesAgreeWithGjkEpa) {
   constexpr int kPoses = 300;
   for (int trial = 0; trial < kPoses; ++trial) {
     const Vector3r u = Vector3r(n(rng), n(rng), n(rng)).normalized();
-    const auto A = ConvexBody::superquadric(s, Vector3r(0.3, -0.2, 0.5), randomRotation(rng));
-    const auto B = ConvexBody::superquadric(s, A.pos + ud(rng) * u, randomRotation(rng));
+    const auto A = SuperquadricBody::superquadric(s, Vector3r(0.3, -0.2, 0.5), randomRotation(rng));
+    const auto B = SuperquadricBody::superquadric(s, A.pos + ud(rng) * u, randomRotation(rng));
     convex::WarmStart ws;
     const convex::Result g = convex::contact(placed(A), placed(B), ws);
     const auto r = solver.solve(A, B, B.pos - A.pos, false);
@@ -97,7 +97,7 @@ TEST(BlockyGjkSafety, RandomOverlappingCubesAgreeWithGjkEpa) {
     maxAngle = std::max(maxAngle, angle);
     // Newton from the bodies' face normals: a deeper local minimum found from any of them.
     bool deeper = false;
-    for (const ConvexBody* body : {&A, &B}) {
+    for (const SuperquadricBody* body : {&A, &B}) {
       for (int k = 0; k < 6 && !deeper; ++k) {
         const Vector3r dir = body->R * ((k % 2 == 0 ? 1.0 : -1.0) * Vector3r::Unit(k / 2));
         if (dir.dot(B.pos - A.pos) <= 0) continue;
@@ -123,7 +123,7 @@ TEST(BlockyGjkSafety, FollowedContactIsNeverDropped) {
   const auto s = cube();
   const CommonNormalSolver solver;
   std::mt19937_64 rng(7);
-  const auto A = ConvexBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
+  const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
   Quaternionr q2 = randomRotation(rng);
   Vector3r u = Vector3r(0.2, -0.5, 0.8).normalized();
   const Quaternionr dq(AngleAxisr(2e-3, Vector3r(0.3, 0.8, -0.5).normalized()));
@@ -136,7 +136,7 @@ TEST(BlockyGjkSafety, FollowedContactIsNeverDropped) {
   for (int k = 0; k < kSteps; ++k) {
     q2 = (dq * q2).normalized();
     u = du * u;
-    auto B = ConvexBody::superquadric(s, Vector3r::Zero(), q2);
+    auto B = SuperquadricBody::superquadric(s, Vector3r::Zero(), q2);
     // Along u, 0.3 r closer than touching of the projections on u (the bodies overlap in most
     // poses; the smallest overlap is in another direction).
     B.pos = (overlapAlong(A, B, u) - 0.3 * kR) * u;
@@ -178,8 +178,8 @@ TEST(BlockyGjkSafety, SameInputSameOutput) {
   std::normal_distribution<double> n(0, 1);
   for (int trial = 0; trial < 50; ++trial) {
     const Vector3r u = Vector3r(n(rng), n(rng), n(rng)).normalized();
-    const auto A = ConvexBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
-    const auto B = ConvexBody::superquadric(s, 1.6 * kR * u, randomRotation(rng));
+    const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
+    const auto B = SuperquadricBody::superquadric(s, 1.6 * kR * u, randomRotation(rng));
     const CommonNormalSolver first, second;
     const auto a = first.solve(A, B, B.pos, false);
     const auto b = second.solve(A, B, B.pos, false);

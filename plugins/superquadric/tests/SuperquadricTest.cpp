@@ -17,7 +17,7 @@
 #include <random>
 
 #include "Bo1_Superquadrics_Aabb.hpp"
-#include "ConvexBody.hpp"
+#include "SuperquadricBody.hpp"
 #include "Superquadrics.hpp"
 #include "sudodem/ParamError.hpp"
 #include "sudodem/Registrar.hpp"
@@ -282,7 +282,7 @@ TEST(SuperquadricsBounds, InscribedBallAndHullAreInside) {
     EXPECT_GE(s.inscribedRadius(), 0.5 * std::min({s.rx, s.ry, s.rz}) * (1 - 1e-9));
     // Points the hull test accepts are inside: x a random short step from a support
     // point p, mostly inwards along the normal (as the contact certificate uses it).
-    const ConvexBody body = ConvexBody::superquadric(s, Vector3r::Zero(), Quaternionr::Identity());
+    const SuperquadricBody body = SuperquadricBody::superquadric(s, Vector3r::Zero(), Quaternionr::Identity());
     int accepted = 0;
     for (int k = 0; k < 400; ++k) {
       Vector3r n(un(rng), un(rng), un(rng));
