@@ -1,5 +1,8 @@
 # Poly-superellipsoids: shape (closed-form support map, full inertia tensor), bounds.
 set(POLYSUPERELLIPSOID_SOURCES Bo1_PolySuperellipsoid_Aabb.cpp PolySuperellipsoid.cpp)
+# Particle contacts (common-normal search of the SDK).
+list(APPEND POLYSUPERELLIPSOID_SOURCES Ig2_ConvexShape_ConvexShape_PolySuperellipsoidGeom.cpp
+  Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom.cpp Ig2_Sphere_PolySuperellipsoid_PolySuperellipsoidGeom.cpp)
 sudodem_add_plugin(polysuperellipsoid VERSION 1.0.0 SOURCES ${POLYSUPERELLIPSOID_SOURCES} Plugin.cpp)
 
 if(SUDODEM_BUILD_TESTS)
@@ -8,6 +11,7 @@ if(SUDODEM_BUILD_TESTS)
   enable_testing()
   # The plugin's sources are compiled into the test itself: no module is loaded.
   add_executable(test_polysuperellipsoid tests/ShapeTest.cpp ${POLYSUPERELLIPSOID_SOURCES})
+  target_sources(test_polysuperellipsoid PRIVATE tests/PairContactTest.cpp)
   target_include_directories(test_polysuperellipsoid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_polysuperellipsoid PRIVATE GTest::gtest_main sudodem_core sudodem_warnings)
   gtest_discover_tests(test_polysuperellipsoid TEST_PREFIX polysuperellipsoid. PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

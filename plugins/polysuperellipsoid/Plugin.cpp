@@ -2,6 +2,9 @@
 #include "sudodem/Plugin.hpp"
 
 #include "Bo1_PolySuperellipsoid_Aabb.hpp"
+#include "Ig2_ConvexShape_ConvexShape_PolySuperellipsoidGeom.hpp"
+#include "Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom.hpp"
+#include "Ig2_Sphere_PolySuperellipsoid_PolySuperellipsoidGeom.hpp"
 #include "PolySuperellipsoid.hpp"
 #include "sudodem/Registrar.hpp"
 
@@ -11,6 +14,9 @@ void registerTypes(sudodem::Registrar& reg) {
   using namespace sudodem;
   reg.add<PolySuperellipsoid>();
   reg.add<Bo1_PolySuperellipsoid_Aabb>();
+  reg.add<Ig2_PolySuperellipsoid_PolySuperellipsoid_PolySuperellipsoidGeom>();
+  reg.add<Ig2_Sphere_PolySuperellipsoid_PolySuperellipsoidGeom>();
+  reg.add<Ig2_ConvexShape_ConvexShape_PolySuperellipsoidGeom>();
 }
 
 }  // namespace
