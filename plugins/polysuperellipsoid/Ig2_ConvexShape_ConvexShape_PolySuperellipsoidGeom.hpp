@@ -21,7 +21,7 @@ class Ig2_ConvexShape_ConvexShape_PolySuperellipsoidGeom final
  public:
   static constexpr const char* kTypeName = "Ig2_ConvexShape_ConvexShape_PolySuperellipsoidGeom";
   static constexpr const char* kTypeDoc =
-      "Contact of a poly-superellipsoid and a convex shape of another family (e.g. a superellipsoid) by the "
+      "Contact of a poly-superellipsoid and a convex shape of another family (a superellipsoid, say) by the "
       "common-normal search on their support mappings; serves the convex pairs no nearer functor takes.";
   static void declare(Declaration<Ig2_ConvexShape_ConvexShape_PolySuperellipsoidGeom>& d) { declareSolverParams(d); }
   bool go(const Scene& scene, const ConvexShape& s1, const ConvexShape& s2, Contact& c,
