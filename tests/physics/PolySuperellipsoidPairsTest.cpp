@@ -62,7 +62,8 @@ nlohmann::json twoBodies(const nlohmann::json& shape1, const nlohmann::json& sha
 }
 
 /// Body 2 moved along x from body 1 to where the projections on x overlap by 1 - factor of
-/// the touching distance (for these shapes and poses, an overlap of the bodies).
+/// the touching distance (for these shapes and poses, an overlap of the bodies; the bodies
+/// approach at 0.4 m/s, 4 um per step).
 void placeAlongX(Simulation& sim, double factor) {
   auto& b = sim.scene.bodies;
   const Vector3r u = Vector3r::UnitX();
@@ -78,8 +79,8 @@ TEST(PolySuperellipsoidPairs, SymmetricBodyIsTheSuperellipsoid) {
   const auto pse = polySuperellipsoid({rx, rx, ry, ry, rz, rz}, e1, e2);
   auto a = loadScene(twoBodies(sq, sq, 1), "pse-sym-sq");
   auto b = loadScene(twoBodies(pse, pse, 1), "pse-sym-pse");
-  placeAlongX(*a, 0.98);
-  placeAlongX(*b, 0.98);
+  placeAlongX(*a, 0.9);
+  placeAlongX(*b, 0.9);
   a->setup();
   b->setup();
   // The same bodies: mass and inertia from the same closed forms (rounding).
@@ -96,10 +97,13 @@ TEST(PolySuperellipsoidPairs, SymmetricBodyIsTheSuperellipsoid) {
   const auto& ga = dynamic_cast<const ScGeom&>(*ca->geom);
   const auto& gb = dynamic_cast<const ScGeom&>(*cb->geom);
   // The support functions are the same closed form computed by two codes (fast powers in
-  // one, libm's in the other): the optimum agrees to rounding, 1e-12 of the size (0.1 m).
+  // one, libm's in the other, a few ulp apart), and each search stops within its tolerance
+  // (a new contact: its last Newton step below 0.1 sqrt(1e-10) rad, leaving ~1e-12 rad): the
+  // normals agree to 1e-11 rad, the depths (second order in the normal) to 1e-13 m, the
+  // contact points (the support points move by J times the normal's difference) to 1e-12 m.
   EXPECT_NEAR((ga.normal - gb.normal).norm(), 0, 1e-11);
   EXPECT_NEAR(ga.penetrationDepth, gb.penetrationDepth, 1e-13);
-  EXPECT_NEAR((ga.contactPoint - gb.contactPoint).norm(), 0, 1e-13);
+  EXPECT_NEAR((ga.contactPoint - gb.contactPoint).norm(), 0, 1e-12);
   EXPECT_NEAR((ca->phys->force - cb->phys->force).norm(), 0, 1e-10 * ca->phys->force.norm());
   std::printf(
       "symmetric poly-superellipsoid vs superellipsoid, first contact: normal %.3g, depth %.3g m, point %.3g m\n",
@@ -125,7 +129,7 @@ TEST(PolySuperellipsoidPairs, SuperellipsoidAndSphereMeetPolySuperellipsoids) {
   for (const auto& other :
        {superquadric(0.1, 0.07, 0.05, 0.8, 1.3), nlohmann::json{{"type", "Sphere"}, {"radius", 0.06}}}) {
     auto sim = loadScene(twoBodies(other, pse, 1), "pse-mixed");
-    placeAlongX(*sim, 0.98);
+    placeAlongX(*sim, 0.9);
     sim->setup();
     sim->step();
     const std::string report = sim->dispatcher.describe(sim->scene);
