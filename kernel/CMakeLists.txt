@@ -4,7 +4,7 @@ add_library(sudodem_core SHARED
   src/Expression.cpp src/InteractionLoop.cpp src/JsonReader.cpp src/JsonSchemaExport.cpp src/Kernel.cpp src/Log.cpp
   src/OutputFile.cpp src/PluginLoader.cpp src/Registry.cpp src/SceneEstimate.cpp src/SceneLoader.cpp src/SceneSchema.cpp
   src/VariableResolver.cpp src/BodyBuilder.cpp src/StageParser.cpp src/Sha256.cpp src/Simulation.cpp
-  src/CriticalTimeStep.cpp src/ConvexContact.cpp)
+  src/CriticalTimeStep.cpp src/ConvexContact.cpp src/RuntimeInsertion.cpp)
 add_library(SudoDEM::core ALIAS sudodem_core)
 # The soname follows the plugin ABI major (read from sdk/include/sudodem/Abi.hpp); installed
 # as SudoDEM::core (lib/cmake/SudoDEM/SudoDEMTargets.cmake).

@@ -137,6 +137,10 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
 
   auto& b = scene_.bodies;
   const Material& mat = *scene_.materials[static_cast<std::size_t>(material)];
+  if (shapeNames_ != nullptr) {
+    const auto& names = *shapeNames_;
+    shape->shapeType = static_cast<int>(std::find(names.begin(), names.end(), shape->typeName) - names.begin());
+  }
   const BodyId id = b.add(shape, material, pos);
   const auto i = static_cast<std::size_t>(id);
   const MassProperties mp = shape->massProperties(mat.density);
@@ -199,6 +203,22 @@ BodyId BodyBuilder::emit(const Vector3r& offset, const Variables& vars) {
   const BodyId id = build(*template_, templatePtr_, offset, true);
   if (id < 0) throw Aborted{};
   return id;
+}
+
+BodyId BodyBuilder::buildTemplate(const json& spec, const std::string& ptr, const Vector3r& offset,
+                                  const Variables& vars) {
+  auto& expr = f_.expression();
+  for (const auto& [k, v] : vars) {
+    if (!shadowed_.count(k)) {
+      shadowed_[k] = expr.hasVariable(k) ? std::optional<double>(expr.variable(k)) : std::nullopt;
+    }
+    expr.setVariable(k, v);
+  }
+  struct End {
+    BodyBuilder& b;
+    ~End() { b.endGenerator(); }
+  } end{*this};
+  return build(spec, ptr, offset, true);
 }
 
 void BodyBuilder::retractLast() {

@@ -86,7 +86,7 @@ std::string namesOf(const std::vector<Candidate>& cands, const std::vector<Fit>&
 }  // namespace
 
 void Dispatcher::build(const Registry& reg, ComponentFactory& factory, Scene& scene, Functors listed,
-                       const Where& where) {
+                       const Where& where, const std::vector<Planned>& planned) {
   Diagnostics& diag = factory.diagnostics();
   const auto& bodies = scene.bodies;
   const auto shapeTypes = reg.namesOfKind(Kind::Shape);
@@ -104,6 +104,15 @@ void Dispatcher::build(const Registry& reg, ComponentFactory& factory, Scene& sc
     ++count[s];
     if (!bodies.isFixed(static_cast<BodyId>(i))) movable[s] = 1;
     materialsOfShape[s].insert(bodies.material[i]);
+  }
+  // Inserted bodies come by the many: they may meet each other.
+  for (const Planned& p : planned) {
+    if (p.shapeType < 0 || p.shapeType >= nShapes_) continue;
+    const auto s = static_cast<std::size_t>(p.shapeType);
+    present[s] = 1;
+    count[s] += 2;
+    if (p.movable) movable[s] = 1;
+    materialsOfShape[s].insert(p.material);
   }
 
   const bool autoBound = listed.bound.empty(), autoGeom = listed.geom.empty(), autoPhys = listed.phys.empty(),

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "sudodem/BodySource.hpp"
 #include "sudodem/Engine.hpp"
 #include "sudodem/Generator.hpp"
 #include "sudodem/Log.hpp"
@@ -22,6 +23,7 @@
 #include "sudodem/kernel/Expression.hpp"
 #include "sudodem/kernel/InteractionLoop.hpp"
 #include "sudodem/kernel/JsonReader.hpp"
+#include "sudodem/kernel/RuntimeInsertion.hpp"
 #include "sudodem/kernel/SceneSchema.hpp"
 #include "sudodem/kernel/StageParser.hpp"
 #include "sudodem/kernel/VariableResolver.hpp"
@@ -296,6 +298,7 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
 
   // Engines.
   Dispatcher::Where where;
+  std::vector<std::string> enginePtrs;  // per built engine
   if (auto v = doc.find("engines"); v != doc.end()) {
     if (!v->is_array()) {
       diag.error("/engines", "'engines' must be an array, not " + jsonTypeName(*v));
@@ -318,8 +321,36 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
           where.law = listed("laws");
         }
         scene.engines.push_back(e);
+        enginePtrs.push_back(ptr);
       }
     }
+  }
+
+  // Engines that add bodies while the scene runs: one body from each of their templates,
+  // built and removed again, checks the template and shows the dispatch tables its shape
+  // and material. Its random draws come from a stream of its own: the scene's stays as the
+  // generators left it.
+  std::vector<Dispatcher::Planned> planned;
+  {
+    const std::uint64_t version = scene.bodiesVersion;
+    Rng protoRng(scene.seed);
+    expr.setRng(&protoRng);
+    for (std::size_t i = 0; i < scene.engines.size(); ++i) {
+      const auto* src = dynamic_cast<const BodySource*>(scene.engines[i].get());
+      if (src == nullptr) continue;
+      BodyBuilder proto(factory, scene, labels, protoRng);
+      proto.setShapeNames(&shapeNames);
+      for (const auto& t : src->bodyTemplates()) {
+        if (t.body == nullptr) continue;
+        const BodyId id = proto.buildTemplate(*t.body, enginePtrs[i] + t.pointer, Vector3r::Zero(), t.variables);
+        if (id < 0) continue;
+        const auto k = static_cast<std::size_t>(id);
+        planned.push_back({scene.bodies.shapeType[k], scene.bodies.material[k], !scene.bodies.isFixed(id)});
+        proto.retractLast();
+      }
+    }
+    expr.setRng(&rng);
+    scene.bodiesVersion = version;
   }
   // Labels must be unique: recorders and stages find engines by label.
   {
@@ -351,7 +382,7 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
   listed.geom = factory.builtOfKind(Kind::GeomFunctor);
   listed.phys = factory.builtOfKind(Kind::PhysFunctor);
   listed.law = factory.builtOfKind(Kind::LawFunctor);
-  sim->dispatcher.build(registry_, factory, scene, std::move(listed), where);
+  sim->dispatcher.build(registry_, factory, scene, std::move(listed), where, planned);
   diag.throwIfAny();
   for (auto& e : scene.engines) {
     if (auto* il = dynamic_cast<InteractionLoop*>(e.get())) il->setDispatcher(&sim->dispatcher);
@@ -415,6 +446,8 @@ std::unique_ptr<Simulation> SceneLoader::build(const json& doc, const std::strin
               shortNumber(critical().dt) + " s (" + critical().how +
               "); the run may blow up: use a smaller dt, or \"dt\": {\"auto\": 0.3}");
   }
+  sim->insertion = std::make_unique<RuntimeInsertion>(registry_, scene, expr, labels);
+  scene.insertion = sim->insertion.get();
   resolved["seed"] = scene.seed;
   resolved["dimension"] = scene.dimension;
   sim->resolved = std::move(resolved);

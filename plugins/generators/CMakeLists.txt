@@ -1,5 +1,5 @@
 # Body generators for the scene's "bodies": {"generate": "Grid" | "RandomBox", ..., "body": {...}}.
-sudodem_add_plugin(generators VERSION 1.0.0 SOURCES Grid.cpp RandomBox.cpp Plugin.cpp)
+sudodem_add_plugin(generators VERSION 1.0.0 SOURCES Grid.cpp RandomBox.cpp LayerInserter.cpp Plugin.cpp)
 
 if(SUDODEM_BUILD_TESTS)
   find_package(GTest REQUIRED)

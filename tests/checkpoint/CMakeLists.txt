@@ -28,6 +28,13 @@ sudodem_resume_test(checkpoint_resume_gjk_cuboids_1thread ${CK_DIR}/gjk-cuboids-
 sudodem_resume_test(checkpoint_resume_gjk_cuboids_2threads ${CK_DIR}/gjk-cuboids-column.json 300 100 2
   -DRECORD=energy.dat -DMIN_CONTACTS=15)
 
+# Bodies inserted while the scene runs (LayerInserter): the checkpoint at step 3001 falls
+# between the insertions at steps 2500 and 5000; the resumed run must insert the same bodies.
+sudodem_resume_test(checkpoint_resume_layer_deposition_1thread ${CK_DIR}/layer-deposition.json
+  5600 3000 1 -DRECORD=deposit.dat)
+sudodem_resume_test(checkpoint_resume_layer_deposition_2threads ${CK_DIR}/layer-deposition.json
+  5600 3000 2 -DRECORD=deposit.dat)
+
 add_test(NAME checkpoint_roundtrip_and_refusals
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${CK_DIR}/spheres-pile.json -DAT=600
           -DWORK=${CK_WORK}/roundtrip -P ${CK_DIR}/roundtrip.cmake)

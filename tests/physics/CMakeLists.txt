@@ -1,6 +1,6 @@
 add_executable(physics_tests
   FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp SuperquadricsTest.cpp StagesTest.cpp TriaxialTest.cpp
-  BlowUpTest.cpp GjkTest.cpp)
+  BlowUpTest.cpp GjkTest.cpp LayerInserterTest.cpp)
 target_link_libraries(physics_tests PRIVATE sudodem_test_support GTest::gtest_main sudodem_warnings)
 if(SUDODEM_ALL_PLUGIN_TARGETS)
   add_dependencies(physics_tests ${SUDODEM_ALL_PLUGIN_TARGETS})

@@ -27,3 +27,9 @@ add_test(NAME threads_example3_cuboids_identical_full
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example3-cuboids.json
           -DSTEPS=100000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example3-cuboids-full -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
 set_tests_properties(threads_example3_cuboids_identical_full PROPERTIES LABELS "slow;threads" TIMEOUT 7200)
+
+# Bodies inserted while the scene runs (LayerInserter): three layers of spheres.
+add_test(NAME threads_layer_deposition_identical
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/layer-deposition-spheres.json
+          -DSTEPS=5600 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layer-deposition -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_layer_deposition_identical PROPERTIES LABELS threads)

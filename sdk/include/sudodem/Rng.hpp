@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace sudodem {
@@ -56,6 +58,20 @@ class Rng {
     spare_ = v * f;
     haveSpare_ = true;
     return mean + sigma * u * f;
+  }
+
+  /// The whole state, for checkpoints: a stream restored with setState() continues with the
+  /// numbers the saved one would have drawn.
+  struct State {
+    std::array<std::uint64_t, 4> words{};
+    double spare = 0;
+    bool haveSpare = false;
+  };
+  State state() const { return {{s_[0], s_[1], s_[2], s_[3]}, spare_, haveSpare_}; }
+  void setState(const State& st) {
+    for (int k = 0; k < 4; ++k) s_[k] = st.words[static_cast<std::size_t>(k)];
+    spare_ = st.spare;
+    haveSpare_ = st.haveSpare;
   }
 
  private:

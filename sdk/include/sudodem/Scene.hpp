@@ -16,6 +16,7 @@ namespace sudodem {
 
 class Engine;
 class BoundFunctor;
+class InsertionContext;
 
 /// The whole simulated state. Engines and functors read and write it; the kernel owns it.
 class Scene {
@@ -37,6 +38,10 @@ class Scene {
 
   /// Incremented whenever bodies are added or removed, so colliders know to rebuild.
   std::uint64_t bodiesVersion = 0;
+
+  /// Builds bodies from scene-format templates while the scene runs (engines that insert
+  /// bodies); set by the kernel for the scene's lifetime, null in a scene it did not load.
+  InsertionContext* insertion = nullptr;
 
   std::filesystem::path outputDir;
   std::filesystem::path sceneFile;

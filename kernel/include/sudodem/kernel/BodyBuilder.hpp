@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sudodem/Generator.hpp"
 #include "sudodem/Scene.hpp"
@@ -27,6 +28,15 @@ class BodyBuilder : public GeneratorContext {
   /// One body from `spec`, `offset` added to its position; -1 after reporting its problems.
   BodyId build(const nlohmann::json& spec, const std::string& pointer, const Vector3r& offset, bool isTemplate,
                nlohmann::json* filled = nullptr);
+
+  /// One body from the template `spec` (at `pointer`), `offset` added to its position, with `vars` in scope for its
+  /// expressions only; -1 after reporting its problems. For templates outside a generator
+  /// entry: the prototypes of engines that add bodies, and those engines' bodies at run time.
+  BodyId buildTemplate(const nlohmann::json& spec, const std::string& pointer, const Vector3r& offset,
+                       const Variables& vars);
+  /// The registry's shape type names: build() then sets each body's dispatch index itself
+  /// (the loader sets them for the scene's bodies all at once).
+  void setShapeNames(const std::vector<std::string>* names) { shapeNames_ = names; }
 
   BodyId emit(const Vector3r& offset, const Variables& vars) override;
   double lastBoundingRadius() const override { return lastRadius_; }
@@ -51,6 +61,7 @@ class BodyBuilder : public GeneratorContext {
   std::string templatePtr_;
   std::map<std::string, std::optional<double>> shadowed_;
   double lastRadius_ = 0;
+  const std::vector<std::string>* shapeNames_ = nullptr;
 };
 
 }  // namespace sudodem

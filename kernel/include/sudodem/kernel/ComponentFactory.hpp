@@ -56,6 +56,9 @@ class ComponentFactory {
 
   /// Every functor built so far, by kind, in scene order (the dispatch tables are built from them).
   const std::vector<std::shared_ptr<Component>>& builtOfKind(Kind k) const;
+  /// Drops the record of what was built (a factory that builds bodies while the scene runs
+  /// would otherwise keep every shape it ever made).
+  void forgetBuilt() { built_.clear(); }
 
   /// Looks up a type of the given kind; reports unknown or wrong-kind names.
   const TypeInfo* lookup(Kind kind, const std::string& name, const std::string& pointer);

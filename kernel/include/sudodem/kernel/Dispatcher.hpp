@@ -29,9 +29,18 @@ class Dispatcher {
   struct Where {
     std::string bound = "/engines", geom = "/engines", phys = "/engines", law = "/engines";
   };
+  /// A kind of body that is not in the scene yet but will be added while it runs (by an
+  /// engine that inserts bodies, see BodySource): the tables cover it as if several such
+  /// bodies were present.
+  struct Planned {
+    int shapeType = 0;
+    int material = 0;
+    bool movable = true;
+  };
   /// Auto-picked functors are built by `factory`, like listed ones: their defaults are
   /// validated and evaluated by the same code, and problems go to its Diagnostics.
-  void build(const Registry& registry, ComponentFactory& factory, Scene& scene, Functors listed, const Where& where);
+  void build(const Registry& registry, ComponentFactory& factory, Scene& scene, Functors listed, const Where& where,
+             const std::vector<Planned>& planned = {});
 
   /// Fixes the body order of a new contact and caches its functors. Returns false (and
   /// caches nothing) if the tables have no functors for the pair: such pairs cannot occur

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sudodem/Action.hpp"
+#include "sudodem/InsertionContext.hpp"
 #include "sudodem/Params.hpp"
 #include "sudodem/Scene.hpp"
 #include "sudodem/kernel/Dispatcher.hpp"
@@ -70,6 +71,8 @@ class Simulation {
   bool extendPastStages = false;
   /// The scene document with every default filled in (for provenance.json and checkpoints).
   nlohmann::json resolved;
+  /// What Scene::insertion points to: engines build bodies from templates with it.
+  std::unique_ptr<InsertionContext> insertion;
   /// Kernel and plugin versions, stored in checkpoints for the record.
   nlohmann::json checkpointInfo;
 
