@@ -46,7 +46,6 @@ std::uint64_t ownSeed(std::uint64_t sceneSeed) {
 }  // namespace
 
 void LayerInserter::declare(Declaration<LayerInserter>& d) {
-  PeriodicEngine::declareBase(d);
   // Depositing starts with the first step, as SudoDEM's script adds its first layer before running.
   d.setDefault("initRun", true);
   d.json("body", &LayerInserter::body_, nullptr,

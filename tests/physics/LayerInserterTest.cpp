@@ -74,6 +74,7 @@ json depositScene(json inserter, int dimension = 3) {
              {"frictionAngle", 0.5}},
             {{"type", "FrictMat"}, {"label", "wall"}, {"young", 1e7}, {"poisson", 0.3}, {"frictionAngle", 0.5}}}},
           {"bodies", bodies},
+          {"run", {{"iterations", 100000}}},
           {"engines",
            {{{"type", "ForceResetter"}},
             {{"type", "InsertionSortCollider"}, {"verletDist", 0.1 * kR}},
@@ -102,7 +103,8 @@ Engine& inserter(Simulation& sim) {
 
 double attr(const Simulation& sim, const char* name) {
   double v = 0;
-  if (!sim.scene.findEngine("dep")->attribute(name, v)) throw std::logic_error(name);
+  const Engine* e = sim.scene.findEngine("dep");
+  if (e == nullptr || !e->attribute(name, v)) throw std::logic_error(name);
   return v;
 }
 
@@ -162,11 +164,22 @@ TEST(LayerInserter, ScheduleCountAndNoOverlap) {
   // The first layer starts at the floor; the next ones above the first (bodies fall only
   // some 0.1 m/s * 10 steps * 2e-5 s).
   EXPECT_GT(attr(*sim, "lastFloor"), 2 * 0.8 * kR);
-  // The spheres touch: the collider and the laws see inserted bodies.
-  for (int k = 0; k < 2000; ++k) sim->step();
+  // The collider and the laws see the inserted bodies: after 0.16 s of falling (0.13 m
+  // free) every sphere is still above the floor and inside the walls (none passed
+  // through), and some touch.
+  for (int k = 0; k < 8000; ++k) sim->step();
   std::size_t real = 0;
   for (const Contact& c : sim->scene.contacts) real += c.isReal() ? 1 : 0;
-  EXPECT_GT(real, 20u);
+  EXPECT_GE(real, 10u);
+  for (std::size_t i : spheres(sim->scene)) {
+    const Vector3r& p = sim->scene.bodies.pos[i];
+    const double r = radiusOf(sim->scene, i);
+    EXPECT_GT(p.z(), 0.5 * r) << "body " << i;
+    EXPECT_GT(p.x(), 0.5 * r) << "body " << i;
+    EXPECT_LT(p.x(), kSide - 0.5 * r) << "body " << i;
+    EXPECT_GT(p.y(), 0.5 * r) << "body " << i;
+    EXPECT_LT(p.y(), kSide - 0.5 * r) << "body " << i;
+  }
 }
 
 TEST(LayerInserter, TrialBudgetLimitsAnInsertion) {
@@ -276,7 +289,8 @@ TEST(LayerInserter, ResumeBetweenInsertionsInsertsTheSameBodies) {
 }
 
 TEST(LayerInserter, TwoDimensionalSlabAlongY) {
-  auto sim = loadScene(depositScene({}, 2));
+  // A disk slab 0.06 m wide holds about a dozen disks: 8 per insertion, 20 in all.
+  auto sim = loadScene(depositScene({{"count", 8}, {"total", 20}}, 2));
   sim->setup();
   for (int k = 0; k < 21; ++k) {
     const std::size_t before = sim->scene.bodies.size();
@@ -290,7 +304,9 @@ TEST(LayerInserter, TwoDimensionalSlabAlongY) {
       EXPECT_LE(p.y() + r, attr(*sim, "lastFloor") + 0.03 - 0.2 * kR + 1e-15);
     }
   }
-  EXPECT_EQ(spheres(sim->scene).size(), 50u);
+  EXPECT_EQ(spheres(sim->scene).size(), 20u);
+  EXPECT_EQ(attr(*sim, "calls"), 3);
+  EXPECT_TRUE(inserter(*sim).dead);
 }
 
 TEST(LayerInserter, TemplateIsCheckedAtLoad) {

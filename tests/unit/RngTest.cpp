@@ -157,5 +157,19 @@ TEST(Rng, NormalHasTheRequestedMeanAndVariance) {
   EXPECT_NEAR(double(within) / n, 0.682689492, 5 * std::sqrt(0.6827 * 0.3173 / n));
 }
 
+TEST(Rng, RestoredStateContinuesTheStream) {
+  // With a normal deviate's spare pending too: the restored stream must give it next.
+  Rng a(5);
+  for (int i = 0; i < 7; ++i) a.next();
+  (void)a.normal(0, 1);
+  const Rng::State saved = a.state();
+  std::vector<double> expected;
+  for (int i = 0; i < 5; ++i) expected.push_back(a.normal(0, 1) + a.uniform01());
+  Rng b(123);
+  b.setState(saved);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(b.normal(0, 1) + b.uniform01(), expected[static_cast<std::size_t>(i)]);
+  EXPECT_TRUE(saved.haveSpare);
+}
+
 }  // namespace
 }  // namespace sudodem
