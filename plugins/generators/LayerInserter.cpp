@@ -55,7 +55,8 @@ void LayerInserter::declare(Declaration<LayerInserter>& d) {
       .required();
   d.integer("count", &LayerInserter::count_, 1, "bodies placed per insertion, at most").min(1).required();
   d.integer("total", &LayerInserter::total_, 1,
-            "bodies to insert in all; once they are in, the engine goes dead and raises <label>.done")
+            "bodies to insert in all; once they are in, the engine goes dead and raises the event label.done (dep.done "
+            "for the label dep; LayerInserter.done without a label)")
       .min(1)
       .required();
   d.vector3("min", &LayerInserter::min_, {0, 0, 0},

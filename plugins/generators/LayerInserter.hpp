@@ -23,7 +23,8 @@ class LayerInserter final : public PeriodicEngine, public BodySource {
   static constexpr const char* kTypeDoc =
       "Adds bodies while the scene runs: every period up to 'count' bodies from a body template at random "
       "non-overlapping positions in a slab above the top of the packing (or in a fixed box), until 'total'; then "
-      "dead, raising the event <label>.done. The template may use n, layer and i.";
+      "dead, raising the event named after its label (dep.done for the label dep). The template may use n, layer and "
+      "i.";
   static void declare(Declaration<LayerInserter>& d);
   void configure() override;
 
