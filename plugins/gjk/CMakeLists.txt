@@ -7,7 +7,7 @@ set(GJK_SHAPE_SOURCES
   Bo1_GJKParticle_Aabb.cpp ConvexHull.cpp GJKCone.cpp GJKCuboid.cpp GJKCylinder.cpp GJKPolyhedron.cpp
   GJKSphere.cpp VoronoiCell.cpp)
 set(GJK_CONTACT_SOURCES
-  GJKParticleLaw.cpp GJKSearch.cpp Ig2_GJKParticle_ConvexShape_GJKParticleGeom.cpp
+  ContactPatch.cpp GJKParticleLaw.cpp GJKSearch.cpp Ig2_GJKParticle_ConvexShape_GJKParticleGeom.cpp
   Ig2_GJKParticle_GJKParticle_GJKParticleGeom.cpp Ig2_Wall_GJKParticle_GJKParticleGeom.cpp
   Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys.cpp)
 set(GJK_SOURCES ${GJK_SHAPE_SOURCES} ${GJK_CONTACT_SOURCES})

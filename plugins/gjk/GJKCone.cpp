@@ -82,4 +82,28 @@ Real GJKCone::insideFunction(const Vector3r& x) const {
   return std::max(base, lateral);
 }
 
+void GJKCone::contactFeature(const Vector3r& n, Feature& out) const {
+  const Real zBase = -0.25 * height;
+  if (-n[2] > kFeatureCos) {
+    // Fixed in the body frame: the octagon turns with the body, never slides around the rim.
+    out.count = 8;
+    for (int m = 0; m < 8; ++m) {
+      const Real phi = std::numbers::pi / 4 * m;
+      out.p[m] = Vector3r(radius * std::cos(phi), radius * std::sin(phi), zBase);
+    }
+    return;
+  }
+  out.count = 1;
+  out.p[0] = support(n);
+  const Real rho = std::hypot(n[0], n[1]);
+  if (!(rho > 0)) return;
+  // The outward normal of the lateral surface above azimuth (n_x, n_y): (h w, r) / |(h, r)|.
+  const Real slant = (height * rho + radius * n[2]) / std::hypot(height, radius);
+  if (slant > kFeatureCos) {
+    out.count = 2;
+    out.p[0] = Vector3r(0, 0, 0.75 * height);
+    out.p[1] = Vector3r(radius * n[0] / rho, radius * n[1] / rho, zBase);
+  }
+}
+
 }  // namespace sudodem

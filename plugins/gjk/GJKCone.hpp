@@ -40,6 +40,9 @@ class GJKCone final : public GJKParticle {
   /// The larger of the base gauge -z / (h/4) and the lateral gauge (h rho + r z) / (3rh/4):
   /// each is 1 on its part of the surface and 0 at the centroid, so < 1 inside, 1 on the surface.
   Real insideFunction(const Vector3r& x) const override;
+  /// The base disc (as an inscribed octagon), the slant line from the apex to the rim or the
+  /// support point facing n.
+  void contactFeature(const Vector3r& n, Feature& out) const override;
 
  private:
   Vector3r support(const Vector3r& d) const;

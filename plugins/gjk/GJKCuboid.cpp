@@ -52,4 +52,33 @@ Real GJKCuboid::supportValue(const Vector3r& n) const { return n.cwiseAbs().dot(
 
 Real GJKCuboid::insideFunction(const Vector3r& x) const { return x.cwiseAbs().cwiseQuotient(extent).maxCoeff(); }
 
+void GJKCuboid::contactFeature(const Vector3r& n, Feature& out) const {
+  const Vector3r c = support(n);  // the corner facing n
+  int k = 0, l = 0;               // the axes of the largest and the smallest |n_i|
+  n.cwiseAbs().maxCoeff(&k);
+  n.cwiseAbs().minCoeff(&l);
+  if (std::abs(n[k]) > kFeatureCos) {
+    // The face normal to axis k: its corners in order around it.
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const Real si[4] = {1, -1, -1, 1}, sj[4] = {1, 1, -1, -1};
+    out.count = 4;
+    for (int m = 0; m < 4; ++m) {
+      out.p[m] = c;
+      out.p[m][i] = si[m] * extent[i];
+      out.p[m][j] = sj[m] * extent[j];
+    }
+    return;
+  }
+  if (std::abs(n[l]) < kFeatureSin) {
+    // The edge along axis l.
+    out.count = 2;
+    out.p[0] = out.p[1] = c;
+    out.p[0][l] = -extent[l];
+    out.p[1][l] = extent[l];
+    return;
+  }
+  out.count = 1;
+  out.p[0] = c;
+}
+
 }  // namespace sudodem

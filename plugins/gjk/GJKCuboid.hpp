@@ -35,6 +35,8 @@ class GJKCuboid final : public GJKParticle {
   Real insideFunction(const Vector3r& x) const override;
 
   const std::vector<Vector3r>& coreVertices() const override { return corners_; }
+  /// The face (4 corners), edge or corner facing n.
+  void contactFeature(const Vector3r& n, Feature& out) const override;
 
  private:
   std::vector<Vector3r> corners_;

@@ -70,4 +70,26 @@ Real GJKCylinder::insideFunction(const Vector3r& x) const {
   return std::max(std::hypot(x[0], x[1]) / radius, std::abs(x[2]) / (0.5 * height));
 }
 
+void GJKCylinder::contactFeature(const Vector3r& n, Feature& out) const {
+  if (std::abs(n[2]) > kFeatureCos) {
+    // Fixed in the body frame: the octagon turns with the body, never slides around the rim.
+    const Real z = n[2] > 0 ? 0.5 * height : -0.5 * height;
+    out.count = 8;
+    for (int m = 0; m < 8; ++m) {
+      const Real phi = std::numbers::pi / 4 * m;
+      out.p[m] = Vector3r(radius * std::cos(phi), radius * std::sin(phi), z);
+    }
+    return;
+  }
+  const Vector3r s = support(n);
+  out.p[0] = s;
+  out.count = 1;
+  if (std::abs(n[2]) < kFeatureSin && (s[0] != 0 || s[1] != 0)) {
+    out.count = 2;
+    out.p[0][2] = -0.5 * height;
+    out.p[1] = s;
+    out.p[1][2] = 0.5 * height;
+  }
+}
+
 }  // namespace sudodem

@@ -33,6 +33,9 @@ class GJKCylinder final : public GJKParticle {
   Real inscribedRadius() const override;
   /// max(rho / r, |z| / (h/2)).
   Real insideFunction(const Vector3r& x) const override;
+  /// The end disc (as an inscribed octagon), the straight line of the side or the support
+  /// point facing n.
+  void contactFeature(const Vector3r& n, Feature& out) const override;
 
  private:
   Vector3r support(const Vector3r& d) const;

@@ -40,6 +40,27 @@ class GJKParticle : public ConvexShape {
     return none;
   }
 
+  /// The feature of the core that faces a direction, for the contact patch of two particles
+  /// (ContactPatch.hpp): `count` points in the body frame, 1 a vertex, 2 an edge or a
+  /// straight line of a curved surface, 3 or more a planar face (its boundary in order).
+  /// count 0: no feature (a ball, or a face with more than kMaxPoints corners): the contact
+  /// keeps GJK's point.
+  struct Feature {
+    static constexpr int kMaxPoints = 16;
+    int count = 0;
+    Vector3r p[kMaxPoints];
+  };
+  /// A face counts as facing unit direction n (body frame) when its outward normal is within
+  /// this angle's cosine of n, an edge or straight line when it is within the angle of
+  /// perpendicular to n (kFeatureSin): faces of resting bodies are parallel to far less, and
+  /// a face tilted more touches only along its lowest edge, which the edge feature covers.
+  static constexpr Real kFeatureCos = 0.99875;  // cos(0.05)
+  static constexpr Real kFeatureSin = 0.049979;  // sin(0.05)
+  virtual void contactFeature(const Vector3r& n, Feature& out) const {
+    (void)n;
+    out.count = 0;
+  }
+
   /// The margin parameter, declared by every concrete shape (declarationOf<T> reads T::declare
   /// only, not the bases').
   template <class T>

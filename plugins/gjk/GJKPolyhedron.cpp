@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -159,6 +160,73 @@ void GJKPolyhedron::configure() {
     });
     if (!known) facets_.push_back(f);
     rIn_ = std::min(rIn_, f.offset);
+  }
+
+  // Each facet's corners, in order of their angle about its centre: the faces that the
+  // contact patch clips (merged coplanar triangles are one face).
+  facetStart_.assign(1, 0);
+  facetVerts_.clear();
+  const Real onPlane = 1e-7 * rMax_;
+  for (const auto& f : facets_) {
+    std::vector<int> ids;
+    Vector3r centre = Vector3r::Zero();
+    for (int i = 0; i < static_cast<int>(verts_.size()); ++i) {
+      if (std::abs(f.normal.dot(verts_[static_cast<std::size_t>(i)]) - f.offset) <= onPlane) {
+        ids.push_back(i);
+        centre += verts_[static_cast<std::size_t>(i)];
+      }
+    }
+    centre /= static_cast<Real>(std::max<std::size_t>(ids.size(), 1));
+    const Vector3r u = (verts_[static_cast<std::size_t>(ids.front())] - centre).normalized();
+    const Vector3r w = f.normal.cross(u);
+    std::vector<std::pair<Real, int>> byAngle;
+    for (int i : ids) {
+      const Vector3r x = verts_[static_cast<std::size_t>(i)] - centre;
+      byAngle.emplace_back(std::atan2(x.dot(w), x.dot(u)), i);
+    }
+    std::sort(byAngle.begin(), byAngle.end());
+    for (const auto& [angle, i] : byAngle) facetVerts_.push_back(i);
+    facetStart_.push_back(static_cast<int>(facetVerts_.size()));
+  }
+}
+
+std::vector<int> GJKPolyhedron::facetVertices(int f) const {
+  const auto k = static_cast<std::size_t>(f);
+  return {facetVerts_.begin() + facetStart_[k], facetVerts_.begin() + facetStart_[k + 1]};
+}
+
+void GJKPolyhedron::contactFeature(const Vector3r& n, Feature& out) const {
+  std::size_t best = 0;
+  Real bestCos = -2;
+  for (std::size_t f = 0; f < facets_.size(); ++f) {
+    const Real c = facets_[f].normal.dot(n);
+    if (c > bestCos) bestCos = c, best = f;
+  }
+  const int size = facetStart_[best + 1] - facetStart_[best];
+  if (bestCos > kFeatureCos) {
+    out.count = 0;
+    if (size > Feature::kMaxPoints) return;
+    out.count = size;
+    for (int m = 0; m < size; ++m)
+      out.p[m] = verts_[static_cast<std::size_t>(facetVerts_[static_cast<std::size_t>(facetStart_[best] + m)])];
+    return;
+  }
+  const int s = supportVertex(n, facetVerts_[static_cast<std::size_t>(facetStart_[best])]);
+  const Vector3r& v = verts_[static_cast<std::size_t>(s)];
+  out.count = 1;
+  out.p[0] = v;
+  // The edge from the support vertex that rises least along -n: nearly perpendicular to n,
+  // it touches along its length.
+  Real bestRise = -kFeatureSin;
+  for (int k = nbStart_[static_cast<std::size_t>(s)]; k < nbStart_[static_cast<std::size_t>(s) + 1]; ++k) {
+    const Vector3r& x = verts_[static_cast<std::size_t>(nb_[static_cast<std::size_t>(k)])];
+    const Vector3r e = x - v;
+    const Real rise = e.dot(n) / e.norm();
+    if (rise > bestRise) {
+      bestRise = rise;
+      out.count = 2;
+      out.p[1] = x;
+    }
   }
 }
 

@@ -66,6 +66,11 @@ class GJKPolyhedron final : public GJKParticle {
     Real offset;      ///< distance of the plane from the centroid (> 0)
   };
   const std::vector<Facet>& facets() const { return facets_; }
+  /// The vertices of facet f in order around its outward normal.
+  std::vector<int> facetVertices(int f) const;
+  /// The facet whose normal is nearest n, the edge most nearly perpendicular to n at the
+  /// support vertex, or that vertex.
+  void contactFeature(const Vector3r& n, Feature& out) const override;
   /// The hull's centroid in the frame the vertices were given in.
   const Vector3r& inputCentroid() const { return inputCentroid_; }
   /// The inertia tensor per unit density about the centroid, in the input frame.
@@ -75,6 +80,7 @@ class GJKPolyhedron final : public GJKParticle {
   std::vector<Vector3r> verts_;
   std::vector<int> nbStart_, nb_;
   std::vector<Facet> facets_;
+  std::vector<int> facetStart_, facetVerts_;  ///< facet f: facetVerts_[facetStart_[f] .. facetStart_[f + 1])
   Real volume_ = 0, rMax_ = 0, rIn_ = 0;
   Vector3r unitMoments_ = Vector3r::Zero();
   Quaternionr principalFrame_ = Quaternionr::Identity();

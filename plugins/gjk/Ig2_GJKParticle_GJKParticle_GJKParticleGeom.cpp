@@ -3,6 +3,7 @@
 
 #include <typeinfo>
 
+#include "ContactPatch.hpp"
 #include "CounterAttributes.hpp"
 #include "GJKSearch.hpp"
 #include "GJKSphere.hpp"
@@ -40,10 +41,23 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   if (!gjk_search::touch(c, geom, A, B, counters, r, warm)) return false;
   GJKParticleGeom& g = isNew ? create(c) : *geom;
   g.warm = warm;
-  // GJK's closest points, also for faces lying on faces (one point of the patch). Spreading
-  // the point over the touching vertices, as the wall functor does, was tried: with one
-  // spring of the deepest vertex's depth at a moving point the force is not conservative,
-  // and two stacked cubes rocked with 100 times the kinetic energy (docs/shapes/gjk.md).
+  // Features lying on each other (face on face, edge on face, parallel edges) are pushed at
+  // the overlap-weighted centroid of their patch rather than at GJK's closest points, one
+  // point of the patch that jumps across it when the tilt changes sign (ContactPatch.hpp).
+  GJKParticle::Feature f1, f2;
+  s1.contactFeature(A.R.transpose() * r.normal, f1);
+  if (f1.count >= 2) s2.contactFeature(-(B.R.transpose() * r.normal), f2);
+  if (f2.count >= 2) {
+    for (int k = 0; k < f1.count; ++k) f1.p[k] = A.pos + A.R * f1.p[k];
+    for (int k = 0; k < f2.count; ++k) f2.p[k] = B.pos + B.R * f2.p[k];
+    Vector3r centre;
+    const Vector3r mid = 0.5 * (r.point1 + r.point2);
+    if (ContactPatch::centre(f1.p, f1.count, f2.p, f2.count, mid, r.normal, s1.margin + s2.margin, centre)) {
+      const Vector3r half = 0.5 * r.depth * r.normal;
+      g.update(scene, c.id1, c.id2, r.normal, centre + half, centre - half, r.depth, r.iterations, isNew, false);
+      return true;
+    }
+  }
   g.update(scene, c.id1, c.id2, r.normal, r.point1, r.point2, r.depth, r.iterations, isNew, false);
   return true;
 }

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -133,6 +134,56 @@ TEST(GjkTipping, CuboidTipsOnlyOnceItsCentreOfMassPassesTheEdge) {
               above * 180 / kPi, critical * 180 / kPi);
   EXPECT_LT(below, 10 * kPi / 180) << "fell back onto its base (rocking on it, far from the 90 deg of a tipped body)";
   EXPECT_GT(above, 60 * kPi / 180) << "tipped over onto its side";
+}
+
+/// A column of `n` cubes of example 3 (half-size 5 mm, margin 0.5 mm, Kn 1e4, local damping
+/// 0.3, dt 1e-5) on the floor, every other one shifted by 1 mm and tilted by 0.01 rad, run
+/// for `seconds`; returns the largest angular velocity of a cube at the end.
+double stackAngularVelocity(int n, double seconds) {
+  const double e = 0.005, m = 0.0005;
+  nlohmann::json bodies = nlohmann::json::array();
+  bodies.push_back({{"shape", {{"type", "Wall"}, {"axis", 2}, {"sense", 1}}}, {"pos", {0, 0, 0}}, {"material", "floor"}});
+  for (int i = 0; i < n; ++i) {
+    const double a = i % 2 ? 0.01 : 0.0;
+    const Quaternionr q(AngleAxisr(a, Vector3r(0.6, 0.8, 0)));
+    bodies.push_back({{"shape", {{"type", "GJKCuboid"}, {"extent", {e, e, e}}, {"margin", m}}},
+                      {"pos", {0.001 * (i % 2), -0.0005 * (i % 2), e + m + i * (2 * e + 2 * m + 0.0002)}},
+                      {"ori", {q.w(), q.x(), q.y(), q.z()}},
+                      {"material", "cube"}});
+  }
+  nlohmann::json doc = {
+      {"sudodem", 1},
+      {"dt", 1e-5},
+      {"materials",
+       {{{"type", "GJKParticleMat"}, {"label", "cube"}, {"Kn", 1e4}, {"Ks", 7e3}, {"frictionAngle", std::atan(0.5)}, {"density", 2650}},
+        {{"type", "GJKParticleMat"}, {"label", "floor"}, {"Kn", 1e4}, {"Ks", 7e3}, {"frictionAngle", std::atan(1.0)}}}},
+      {"bodies", bodies},
+      {"engines",
+       {{{"type", "ForceResetter"}},
+        {{"type", "InsertionSortCollider"}, {"verletDist", 0.002}},
+        {{"type", "InteractionLoop"},
+         {"geometry", {"Ig2_Wall_GJKParticle_GJKParticleGeom", "Ig2_GJKParticle_GJKParticle_GJKParticleGeom"}},
+         {"physics", {"Ip2_GJKParticleMat_GJKParticleMat_GJKParticlePhys"}},
+         {"laws", {"GJKParticleLaw"}}},
+        {{"type", "NewtonIntegrator"}, {"damping", 0.3}, {"gravity", {0, 0, -9.8}}}}},
+      {"run", {{"time", seconds}}}};
+  auto sim = loadScene(doc, "gjk-stack");
+  sim->run();
+  double w = 0;
+  for (std::size_t i = 1; i < sim->scene.bodies.size(); ++i) w = std::max(w, sim->scene.bodies.angVel[i].norm());
+  return w;
+}
+
+TEST(GjkStack, StackedCubesComeToRest) {
+  // A face lying on a face is pushed at its patch's overlap-weighted centroid; pushed at
+  // GJK's closest point, which jumps across the patch as the tilt changes sign, the cubes
+  // keep rocking at (torque / inertia) dt = 0.03-0.1 rad/s. Under local damping the
+  // settled column's angular velocities fall below 1e-4 rad/s within the second.
+  for (const int n : {2, 3}) {
+    const double w = stackAngularVelocity(n, 1.0);
+    std::printf("column of %d cubes after 1 s: largest angular velocity %.3g rad/s\n", n, w);
+    EXPECT_LT(w, 1e-4) << "column of " << n;
+  }
 }
 
 struct BoxCheck {

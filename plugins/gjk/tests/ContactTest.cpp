@@ -11,6 +11,8 @@
 // - a cuboid against a superellipsoid (the cross-family functor) agrees with the
 //   brute-force minimum overlap of the two support functions; against a sphere it is exact;
 // - the geometry survives a checkpoint round trip; the counters are readable attributes;
+// - faces lying on faces are pushed at their patch's overlap-weighted centroid, which moves
+//   continuously with the tilt and is the same in both body orders;
 // - the CPU cost of a warm-started and a cold contact, with and without EPA (printed).
 
 #include <gtest/gtest.h>
@@ -153,6 +155,73 @@ TEST(GJKContact, SwappedBodiesGiveEqualAndOppositeForces) {
   EXPECT_EQ(touching, 5);
   // The shear spring was loaded (not only the normal force compared).
   EXPECT_GT(ab.phys->shearForce.norm(), 0);
+}
+
+/// The contact point of a GJKCuboid of half-size 0.1 (margin 0.005) resting on another one,
+/// the upper body shifted by (dx, dy), tilted by `tilt` about y and turned by `turn` about z,
+/// its core `gap` above the lower one's top face; both orders of the bodies.
+struct PatchPoints {
+  Vector3r ab, ba;
+  Real depth = 0;
+};
+PatchPoints stackedCubePoint(Real dx, Real dy, Real tilt, Real turn, Real gap) {
+  Scene scene;
+  scene.dt = 1e-4;
+  scene.materials = {gjkMat(1e6, 4e5, 0.4, 0, 0)};
+  const auto cube = sudodem::make<GJKCuboid>(nlohmann::json{{"extent", {0.1, 0.1, 0.1}}, {"margin", 0.005}});
+  const Quaternionr q = Quaternionr(AngleAxisr(tilt, Vector3r::UnitY())) * Quaternionr(AngleAxisr(turn, Vector3r::UnitZ()));
+  // The upper core's lowest point is `gap` above the lower one's top face z = 0.1.
+  Real lowest = 1;
+  for (const auto& v : cube->coreVertices()) lowest = std::min(lowest, (q * v).z());
+  const BodyId a = addBody(scene, cube, 0, Vector3r::Zero());
+  const BodyId b = addBody(scene, cube, 0, Vector3r(dx, dy, 0.1 + gap - lowest), q);
+  const auto ig2 = sudodem::make<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>();
+  Contact ab = contactOf(a, b), ba = contactOf(b, a);
+  EXPECT_TRUE(ig2->invoke(scene, ab));
+  EXPECT_TRUE(ig2->invoke(scene, ba));
+  PatchPoints out;
+  out.ab = static_cast<const GJKParticleGeom&>(*ab.geom).contactPoint;
+  out.ba = static_cast<const GJKParticleGeom&>(*ba.geom).contactPoint;
+  out.depth = static_cast<const GJKParticleGeom&>(*ab.geom).penetrationDepth;
+  return out;
+}
+
+TEST(GJKContactPatch, FaceOnFaceIsPushedAtThePatchCentroid) {
+  // Parallel faces, the upper cube shifted by (0.05, 0.02): the patch is the rectangle
+  // [-0.05, 0.1] x [-0.08, 0.1] with a uniform overlap, pushed at its centre (0.025, 0.01),
+  // midway between the surfaces (z = 0.1 + gap / 2). Exact up to round-off (1e-12).
+  const auto p = stackedCubePoint(0.05, 0.02, 0, 0, 0.004);
+  EXPECT_NEAR(p.depth, 0.006, 1e-12);
+  EXPECT_NEAR((p.ab - Vector3r(0.025, 0.01, 0.102)).norm(), 0, 1e-12) << p.ab.transpose();
+  EXPECT_NEAR((p.ba - p.ab).norm(), 0, 1e-12);
+  // Turned by 45 degrees about the normal (an octagon of overlap, symmetric about the
+  // centre line of the shift along x): on that line, and the same in both body orders.
+  const auto t = stackedCubePoint(0.03, 0, 0, std::numbers::pi / 4, 0.004);
+  EXPECT_NEAR(t.ab.y(), 0, 1e-12);
+  EXPECT_GT(t.ab.x(), 0);
+  EXPECT_LT(t.ab.x(), 0.03);
+  EXPECT_NEAR((t.ba - t.ab).norm(), 0, 1e-12);
+}
+
+TEST(GJKContactPatch, TiltMovesThePointContinuouslyTowardsTheDeeperSide) {
+  // The upper cube tilted about y by -2e-5 .. 2e-5 rad (its lowest edge 0.004 above the lower
+  // core: the overlap 0.006 at that edge falls by 0.2 tilt per unit length across the face):
+  // GJK's closest point jumps from x = +0.1 to x = -0.1 where the tilt changes sign; the
+  // patch centroid moves smoothly (steps of at most 0.1 % of the face per sample, 1e-6 rad
+  // apart) and lies on the deeper side (x of the sign of the tilt... the lower edge).
+  Real last = 0;
+  for (int k = -20; k <= 20; ++k) {
+    const Real tilt = 1e-6 * k;
+    const auto p = stackedCubePoint(0, 0, tilt, 0, 0.004);
+    EXPECT_NEAR((p.ba - p.ab).norm(), 0, 1e-12) << "tilt " << tilt;
+    // Turned about +y by tilt > 0, the upper face's -x side... is lower: the centroid moves
+    // to x < 0 for tilt < 0? Its sign follows the lower side: x * tilt >= 0 here.
+    EXPECT_GE(p.ab.x() * tilt, 0) << "tilt " << tilt;
+    if (k > -20) {
+      EXPECT_LT(std::abs(p.ab.x() - last), 2e-4) << "tilt " << tilt;
+    }
+    last = p.ab.x();
+  }
 }
 
 TEST(GJKContact, DeepOverlapKeepsTheContactAndPushesApart) {

@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ContactPatch.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sudodem {
+
+namespace {
+
+constexpr int kMax = ContactPatch::kMaxVertices;
+
+inline Real cross2(const Vector2r& a, const Vector2r& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// A linear function of the plane coordinates, c + g . q: a height of a flat feature, an
+/// edge's inside test, the local overlap.
+struct Linear {
+  Real c = 0;
+  Vector2r g = Vector2r::Zero();
+  Real at(const Vector2r& q) const { return c + g.dot(q); }
+};
+
+/// The contact plane: coordinates q along t1, t2 and height s along n, from `origin`.
+struct Frame {
+  Vector3r o, n, t1, t2;
+  Frame(const Vector3r& origin, const Vector3r& normal) : o(origin), n(normal) {
+    Eigen::Index k = 0;
+    normal.cwiseAbs().minCoeff(&k);
+    Vector3r e = Vector3r::Zero();
+    e[k] = 1;
+    t1 = normal.cross(e).normalized();
+    t2 = normal.cross(t1);
+  }
+  Vector2r plane(const Vector3r& x) const { return {(x - o).dot(t1), (x - o).dot(t2)}; }
+  Real height(const Vector3r& x) const { return (x - o).dot(n); }
+};
+
+/// The height over the plane of a flat face through points p (Newell's normal, about their
+/// mean): false when the face is not flat enough to face n.
+bool faceHeight(const Vector3r* p, int count, const Frame& f, Linear& h) {
+  Vector3r mean = Vector3r::Zero();
+  for (int i = 0; i < count; ++i) mean += p[i];
+  mean /= count;
+  Vector3r m = Vector3r::Zero();
+  for (int i = 0; i < count; ++i) m += (p[i] - mean).cross(p[(i + 1) % count] - mean);
+  const Real mn = m.dot(f.n);
+  if (!(std::abs(mn) > 0.5 * m.norm())) return false;
+  // m . (o + q1 t1 + q2 t2 + s n - mean) = 0, solved for s.
+  h.c = m.dot(mean - f.o) / mn;
+  h.g = Vector2r(-m.dot(f.t1) / mn, -m.dot(f.t2) / mn);
+  return true;
+}
+
+/// Projected corners of a face, counter-clockwise; false for a face seen edge-on.
+bool projectFace(const Vector3r* p, int count, const Frame& f, Vector2r* q) {
+  Real area = 0;
+  for (int i = 0; i < count; ++i) q[i] = f.plane(p[i]);
+  for (int i = 0; i < count; ++i) area += cross2(q[i], q[(i + 1) % count]);
+  if (!(std::abs(area) > 0)) return false;
+  if (area < 0) std::reverse(q, q + count);
+  return true;
+}
+
+/// The inside (left) of the directed edge a -> b as a linear function.
+Linear leftOf(const Vector2r& a, const Vector2r& b) {
+  const Vector2r d = b - a;
+  Linear l;
+  l.g = Vector2r(-d.y(), d.x());
+  l.c = -l.g.dot(a);
+  return l;
+}
+
+/// Sutherland-Hodgman: the part of the convex polygon `in` where l >= 0; -1 if it would not fit.
+int clip(const Vector2r* in, int n, const Linear& l, Vector2r* out) {
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vector2r& a = in[i];
+    const Vector2r& b = in[(i + 1) % n];
+    const Real fa = l.at(a), fb = l.at(b);
+    if (fa >= 0) {
+      if (m == kMax) return -1;
+      out[m++] = a;
+    }
+    if ((fa >= 0) != (fb >= 0)) {
+      if (m == kMax) return -1;
+      out[m++] = a + fa / (fa - fb) * (b - a);
+    }
+  }
+  return m;
+}
+
+/// Where the force goes on a patch with the linear overlap w >= 0: between the patch's
+/// centroid q0 and its w-weighted centroid cw, at q0 + (cw - q0) mean(w) / max(w). With the
+/// force kn max(w) (GJK's depth) its moment about q0 is then kn mean(w) (cw - q0) =
+/// kn integral(w (q - q0)) / area: the moment of a uniform bed of springs over the patch,
+/// which depends on the tilt alone. At cw itself the moment would be kn max(w) (cw - q0),
+/// and as max(w) / mean(w) swings with the bouncing of the bodies the normal and the
+/// rocking motions pump each other (two stacked cubes kept bouncing at 1e-3 m/s).
+Vector2r forcePoint(const Vector2r& q0, const Vector2r& cw, Real meanW, Real maxW) {
+  return q0 + (meanW / maxW) * (cw - q0);
+}
+
+/// The force point of a polygon with the linear density w (given at its vertices), clamped
+/// to the polygon's box (a sliver's centroids are all round-off).
+bool polygonPoint(const Vector2r* q, const Real* w, int n, Vector2r& c) {
+  Real area = 0, mass = 0, maxW = 0;
+  Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
+  for (int i = 0; i < n; ++i) maxW = std::max(maxW, w[i]);
+  for (int i = 1; i + 1 < n; ++i) {
+    const Vector2r a = q[i] - q[0], b = q[i + 1] - q[0];
+    const Real t = 0.5 * cross2(a, b);
+    const Real s = w[0] + w[i] + w[i + 1];
+    area += t;
+    first += t / 3 * (a + b);
+    mass += t * s / 3;
+    // The integral of w q over the triangle, q relative to q[0]: t/12 (s (a + b) + w_i a + w_{i+1} b).
+    moment += t / 12 * (s * (a + b) + w[i] * a + w[i + 1] * b);
+  }
+  if (!(mass > 0) || !(area > 0) || !(maxW > 0)) return false;
+  c = q[0] + forcePoint(first / area, moment / mass, mass / area, maxW);
+  Vector2r lo = q[0], hi = q[0];
+  for (int i = 1; i < n; ++i) lo = lo.cwiseMin(q[i]), hi = hi.cwiseMax(q[i]);
+  c = c.cwiseMax(lo).cwiseMin(hi);
+  return true;
+}
+
+/// A piece of a segment q(t) = a + t (b - a), t in [t0, t1], where the overlap is linear in
+/// t, w(t) = w0 + t (w1 - w0): the force point of its part where w > 0.
+bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w0, Real w1, Vector2r& c) {
+  const Real wa = w0 + t0 * (w1 - w0), wb = w0 + t1 * (w1 - w0);
+  if (!(t1 > t0) || !(wa > 0 || wb > 0)) return false;
+  Real ta = t0, tb = t1, va = wa, vb = wb;
+  if (va < 0) ta = t0 + (t1 - t0) * wa / (wa - wb), va = 0;
+  if (vb < 0) tb = t0 + (t1 - t0) * wa / (wa - wb), vb = 0;
+  // A linear density on [ta, tb] has its centroid at (va + 2 vb) / (3 (va + vb)) of the way.
+  const Real f = (va + 2 * vb) / (3 * (va + vb));
+  const Real along = forcePoint(Vector2r(0.5, 0), Vector2r(f, 0), 0.5 * (va + vb), std::max(va, vb)).x();
+  c = a + (ta + along * (tb - ta)) * (b - a);
+  return true;
+}
+
+}  // namespace
+
+bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin,
+                          const Vector3r& n, Real marginSum, Vector3r& centre) {
+  if (n1 < 2 || n2 < 2) return false;
+  const Frame f(origin, n);
+  Vector2r c;
+  if (n1 >= 3 && n2 >= 3) {
+    // Face on face: body 1's face clipped by each edge of body 2's, then to w >= 0.
+    Linear h1, h2;
+    Vector2r bufA[kMax], bufB[kMax], q2[kMax];
+    if (!faceHeight(p1, n1, f, h1) || !faceHeight(p2, n2, f, h2)) return false;
+    if (!projectFace(p1, n1, f, bufA) || !projectFace(p2, n2, f, q2)) return false;
+    Vector2r* in = bufA;
+    Vector2r* out = bufB;
+    int m = n1;
+    for (int i = 0; i < n2 && m > 0; ++i) {
+      m = clip(in, m, leftOf(q2[i], q2[(i + 1) % n2]), out);
+      if (m < 0) return false;
+      std::swap(in, out);
+    }
+    if (m < 3) return false;
+    const Linear w{marginSum - (h2.c - h1.c), -(h2.g - h1.g)};
+    m = clip(in, m, w, out);
+    if (m < 3) return false;
+    Real wv[kMax];
+    for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
+    if (!polygonPoint(out, wv, m, c)) return false;
+  } else if (n1 == 2 && n2 == 2) {
+    // Parallel edges (two cylinders side by side): the common stretch of the two lines.
+    const Vector2r a = f.plane(p1[0]), b = f.plane(p1[1]), d = f.plane(p2[0]), e = f.plane(p2[1]);
+    const Vector2r ab = b - a, de = e - d;
+    const Real lab = ab.squaredNorm(), lde = de.squaredNorm();
+    if (!(lab > 0) || !(lde > 0)) return false;
+    if (std::abs(cross2(ab, de)) > GJKParticle::kFeatureSin * std::sqrt(lab * lde)) return false;
+    const Real td = (d - a).dot(ab) / lab, te = (e - a).dot(ab) / lab;
+    const Real t0 = std::max<Real>(0, std::min(td, te)), t1 = std::min<Real>(1, std::max(td, te));
+    if (!(t1 > t0)) return false;
+    // Heights along body 1's line at t = 0 and 1; body 2's at the points of its line there.
+    const Real s1a = f.height(p1[0]), s1b = f.height(p1[1]);
+    const Real sd = f.height(p2[0]), se = f.height(p2[1]);
+    const Real ua = (a - d).dot(de) / lde, ub = (b - d).dot(de) / lde;
+    const Real s2a = sd + ua * (se - sd), s2b = sd + ub * (se - sd);
+    if (!segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c)) return false;
+  } else {
+    // An edge on a face: the part of the edge over the face.
+    const bool edge1 = n1 == 2;
+    const Vector3r* edge = edge1 ? p1 : p2;
+    const Vector3r* face = edge1 ? p2 : p1;
+    const int nf = edge1 ? n2 : n1;
+    Linear hf;
+    Vector2r q[kMax];
+    if (!faceHeight(face, nf, f, hf) || !projectFace(face, nf, f, q)) return false;
+    const Vector2r a = f.plane(edge[0]), b = f.plane(edge[1]);
+    Real t0 = 0, t1 = 1;
+    for (int i = 0; i < nf && t0 < t1; ++i) {
+      const Linear l = leftOf(q[i], q[(i + 1) % nf]);
+      const Real la = l.at(a), lb = l.at(b);
+      if (la < 0 && lb < 0) return false;
+      if (la < 0) t0 = std::max(t0, la / (la - lb));
+      if (lb < 0) t1 = std::min(t1, la / (la - lb));
+    }
+    // The local core gap: body 2's height minus body 1's.
+    const Real ga = edge1 ? hf.at(a) - f.height(edge[0]) : f.height(edge[0]) - hf.at(a);
+    const Real gb = edge1 ? hf.at(b) - f.height(edge[1]) : f.height(edge[1]) - hf.at(b);
+    if (!segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c)) return false;
+  }
+  centre = f.o + c.x() * f.t1 + c.y() * f.t2;
+  return true;
+}
+
+bool ContactPatch::onPlane(const Vector3r* p, int count, const Vector3r& origin, const Vector3r& n, Real margin,
+                           Vector3r& centre) {
+  if (count < 2) return false;
+  const Frame f(origin, n);
+  Vector2r c;
+  if (count >= 3) {
+    Vector2r q[kMax], out[kMax];
+    Linear h;
+    if (!faceHeight(p, count, f, h) || !projectFace(p, count, f, q)) return false;
+    const Linear w{margin - h.c, -h.g};
+    const int m = clip(q, count, w, out);
+    if (m < 3) return false;
+    Real wv[kMax];
+    for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
+    if (!polygonPoint(out, wv, m, c)) return false;
+  } else {
+    const Vector2r a = f.plane(p[0]), b = f.plane(p[1]);
+    if (!segmentPoint(a, b, 0, 1, margin - f.height(p[0]), margin - f.height(p[1]), c)) return false;
+  }
+  centre = f.o + c.x() * f.t1 + c.y() * f.t2;
+  return true;
+}
+
+}  // namespace sudodem

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "GJKParticle.hpp"
+
+namespace sudodem {
+
+/// Where two GJK particles whose features lie against each other (face on face, edge on
+/// face, parallel edges) are pushed: the centroid of the contact patch weighted by the local
+/// overlap of the rounded bodies.
+///
+/// GJK's closest points are one point of such a patch, and which one flips with the sign of
+/// the relative tilt; the torque of the contact force then switches from one side of the
+/// patch to the other in a single step and keeps stacked bodies rocking (a bang-bang torque
+/// whose chatter survives any damping: an angular velocity of about (torque / inertia) dt).
+/// Here the two features, seen along the contact normal, are clipped against each other in
+/// the contact plane (Sutherland-Hodgman for two faces, parametric clipping for an edge),
+/// the result is clipped again to where the local overlap
+///   w(q) = margin1 + margin2 - (height of body 2's feature - height of body 1's feature)
+/// is positive (w is linear on it: both features are flat), and the force point is the
+/// centroid of the patch with density w. It moves continuously with the poses, and a tilt
+/// shifts it towards the deeper side: a restoring torque that grows with the tilt, as a
+/// distributed contact pressure gives. No heap allocation (fixed buffers on the stack).
+class ContactPatch {
+ public:
+  /// Features of body 1 (facing +n) and body 2 (facing -n) in global coordinates, the contact
+  /// plane through `origin` with unit normal n (from body 1 to body 2) and the sum of the
+  /// margins. True with `centre` set (a point of that plane) when the features overlap
+  /// over a segment or an area with positive local overlap; false (keep GJK's point) for a
+  /// vertex, crossing edges, or a patch with no overlap.
+  static bool centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin, const Vector3r& n,
+                     Real marginSum, Vector3r& centre);
+
+  /// A particle's feature `p` (global, facing -n) on a plane through `origin` with unit
+  /// normal n (towards the particle), the particle's margin: the force point in that plane
+  /// for a face or an edge within the margin of the plane; false for a vertex or no overlap.
+  static bool onPlane(const Vector3r* p, int count, const Vector3r& origin, const Vector3r& n, Real margin,
+                      Vector3r& centre);
+
+  /// The most vertices a clipped patch can have: two features' corners plus the overlap cut.
+  static constexpr int kMaxVertices = 2 * GJKParticle::Feature::kMaxPoints + 2;
+};
+
+}  // namespace sudodem
