@@ -61,6 +61,12 @@ bool projectFace(const Vector3r* p, int count, const Frame& f, Vector2r* q) {
   return true;
 }
 
+Real polygonArea(const Vector2r* q, int n) {
+  Real a = 0;
+  for (int i = 0; i < n; ++i) a += cross2(q[i], q[(i + 1) % n]);
+  return 0.5 * a;
+}
+
 /// The inside (left) of the directed edge a -> b as a linear function.
 Linear leftOf(const Vector2r& a, const Vector2r& b) {
   const Vector2r d = b - a;
@@ -89,20 +95,9 @@ int clip(const Vector2r* in, int n, const Linear& l, Vector2r* out) {
   return m;
 }
 
-/// Where the force goes on a patch with the linear overlap w >= 0: between the patch's
-/// centroid q0 and its w-weighted centroid cw, at q0 + (cw - q0) mean(w) / max(w). With the
-/// force kn max(w) (GJK's depth) its moment about q0 is then kn mean(w) (cw - q0) =
-/// kn integral(w (q - q0)) / area: the moment of a uniform bed of springs over the patch,
-/// which depends on the tilt alone. At cw itself the moment would be kn max(w) (cw - q0),
-/// and as max(w) / mean(w) swings with the bouncing of the bodies the normal and the
-/// rocking motions pump each other (two stacked cubes kept bouncing at 1e-3 m/s).
-Vector2r forcePoint(const Vector2r& q0, const Vector2r& cw, Real meanW, Real maxW) {
-  return q0 + (meanW / maxW) * (cw - q0);
-}
-
 /// The force point of a polygon with the linear density w (given at its vertices), clamped
 /// to the polygon's box (a sliver's centroids are all round-off).
-bool polygonPoint(const Vector2r* q, const Real* w, int n, Vector2r& c) {
+bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2r& c, Real& depth) {
   Real area = 0, mass = 0, maxW = 0;
   Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
   for (int i = 0; i < n; ++i) maxW = std::max(maxW, w[i]);
@@ -117,7 +112,8 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Vector2r& c) {
     moment += t / 12 * (s * (a + b) + w[i] * a + w[i + 1] * b);
   }
   if (!(mass > 0) || !(area > 0) || !(maxW > 0)) return false;
-  c = q[0] + forcePoint(first / area, moment / mass, mass / area, maxW);
+  c = q[0] + moment / mass;
+  depth = mass / refArea;
   Vector2r lo = q[0], hi = q[0];
   for (int i = 1; i < n; ++i) lo = lo.cwiseMin(q[i]), hi = hi.cwiseMax(q[i]);
   c = c.cwiseMax(lo).cwiseMin(hi);
@@ -126,7 +122,7 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Vector2r& c) {
 
 /// A piece of a segment q(t) = a + t (b - a), t in [t0, t1], where the overlap is linear in
 /// t, w(t) = w0 + t (w1 - w0): the force point of its part where w > 0.
-bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w0, Real w1, Vector2r& c) {
+bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w0, Real w1, Vector2r& c, Real& depth) {
   const Real wa = w0 + t0 * (w1 - w0), wb = w0 + t1 * (w1 - w0);
   if (!(t1 > t0) || !(wa > 0 || wb > 0)) return false;
   Real ta = t0, tb = t1, va = wa, vb = wb;
@@ -134,15 +130,15 @@ bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w
   if (vb < 0) tb = t0 + (t1 - t0) * wa / (wa - wb), vb = 0;
   // A linear density on [ta, tb] has its centroid at (va + 2 vb) / (3 (va + vb)) of the way.
   const Real f = (va + 2 * vb) / (3 * (va + vb));
-  const Real along = forcePoint(Vector2r(0.5, 0), Vector2r(f, 0), 0.5 * (va + vb), std::max(va, vb)).x();
-  c = a + (ta + along * (tb - ta)) * (b - a);
+  c = a + (ta + f * (tb - ta)) * (b - a);
+  depth = 0.5 * (va + vb) * (tb - ta) / (t1 - t0);
   return true;
 }
 
 }  // namespace
 
 bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin,
-                          const Vector3r& n, Real marginSum, Vector3r& centre) {
+                          const Vector3r& n, Real marginSum, Vector3r& centre, Real& depth) {
   if (n1 < 2 || n2 < 2) return false;
   const Frame f(origin, n);
   Vector2r c;
@@ -162,11 +158,12 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
     }
     if (m < 3) return false;
     const Linear w{marginSum - (h2.c - h1.c), -(h2.g - h1.g)};
+    const Real area = polygonArea(in, m);
     m = clip(in, m, w, out);
     if (m < 3) return false;
     Real wv[kMax];
     for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
-    if (!polygonPoint(out, wv, m, c)) return false;
+    if (!polygonPoint(out, wv, m, area, c, depth)) return false;
   } else if (n1 == 2 && n2 == 2) {
     // Parallel edges (two cylinders side by side): the common stretch of the two lines.
     const Vector2r a = f.plane(p1[0]), b = f.plane(p1[1]), d = f.plane(p2[0]), e = f.plane(p2[1]);
@@ -182,7 +179,7 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
     const Real sd = f.height(p2[0]), se = f.height(p2[1]);
     const Real ua = (a - d).dot(de) / lde, ub = (b - d).dot(de) / lde;
     const Real s2a = sd + ua * (se - sd), s2b = sd + ub * (se - sd);
-    if (!segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c)) return false;
+    if (!segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c, depth)) return false;
   } else {
     // An edge on a face: the part of the edge over the face.
     const bool edge1 = n1 == 2;
@@ -204,14 +201,14 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
     // The local core gap: body 2's height minus body 1's.
     const Real ga = edge1 ? hf.at(a) - f.height(edge[0]) : f.height(edge[0]) - hf.at(a);
     const Real gb = edge1 ? hf.at(b) - f.height(edge[1]) : f.height(edge[1]) - hf.at(b);
-    if (!segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c)) return false;
+    if (!segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c, depth)) return false;
   }
   centre = f.o + c.x() * f.t1 + c.y() * f.t2;
   return true;
 }
 
 bool ContactPatch::onPlane(const Vector3r* p, int count, const Vector3r& origin, const Vector3r& n, Real margin,
-                           Vector3r& centre) {
+                           Vector3r& centre, Real& depth) {
   if (count < 2) return false;
   const Frame f(origin, n);
   Vector2r c;
@@ -224,10 +221,10 @@ bool ContactPatch::onPlane(const Vector3r* p, int count, const Vector3r& origin,
     if (m < 3) return false;
     Real wv[kMax];
     for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
-    if (!polygonPoint(out, wv, m, c)) return false;
+    if (!polygonPoint(out, wv, m, polygonArea(q, count), c, depth)) return false;
   } else {
     const Vector2r a = f.plane(p[0]), b = f.plane(p[1]);
-    if (!segmentPoint(a, b, 0, 1, margin - f.height(p[0]), margin - f.height(p[1]), c)) return false;
+    if (!segmentPoint(a, b, 0, 1, margin - f.height(p[0]), margin - f.height(p[1]), c, depth)) return false;
   }
   centre = f.o + c.x() * f.t1 + c.y() * f.t2;
   return true;

@@ -29,13 +29,13 @@ class ContactPatch {
   /// over a segment or an area with positive local overlap; false (keep GJK's point) for a
   /// vertex, crossing edges, or a patch with no overlap.
   static bool centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin, const Vector3r& n,
-                     Real marginSum, Vector3r& centre);
+                     Real marginSum, Vector3r& centre, Real& depth);
 
   /// A particle's feature `p` (global, facing -n) on a plane through `origin` with unit
   /// normal n (towards the particle), the particle's margin: the force point in that plane
   /// for a face or an edge within the margin of the plane; false for a vertex or no overlap.
   static bool onPlane(const Vector3r* p, int count, const Vector3r& origin, const Vector3r& n, Real margin,
-                      Vector3r& centre);
+                      Vector3r& centre, Real& depth);
 
   /// The most vertices a clipped patch can have: two features' corners plus the overlap cut.
   static constexpr int kMaxVertices = 2 * GJKParticle::Feature::kMaxPoints + 2;

@@ -29,7 +29,7 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
   int vertex = isNew ? contact_hint::vertex(c) : geom->warm.hint2;
   const Vector3r core = b.pos[ip] + R * s.supportPointFrom(nl, vertex);
   const Vector3r p2 = core - s.margin * n;             // deepest point of the rounded particle
-  const Real depth = side * (b.pos[iw][ax] - p2[ax]);  // = h_core + margin - side * offset
+  Real depth = side * (b.pos[iw][ax] - p2[ax]);  // = h_core + margin - side * offset
   if (!(depth > 0)) {
     contact_hint::storeVertex(c, vertex);
     return false;
@@ -45,7 +45,9 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
     Vector3r onWall = b.pos[ip];
     onWall[ax] = b.pos[iw][ax];
     Vector3r centre;
-    if (ContactPatch::onPlane(f.p, f.count, onWall, n, s.margin, centre)) {
+    Real patchDepth = 0;
+    if (ContactPatch::onPlane(f.p, f.count, onWall, n, s.margin, centre, patchDepth)) {
+      depth = patchDepth;
       p1 = centre;
       p2Patch = centre - depth * n;
     }
