@@ -95,6 +95,19 @@ int clip(const Vector2r* in, int n, const Linear& l, Vector2r* out) {
   return m;
 }
 
+/// The depth that the law turns into the force (kn times it): over a patch in full contact
+/// (`inContact` = 1, the share of the features' common area or length where the overlap is
+/// positive) the mean overlap, the force of a uniform bed of springs over the common area,
+/// whose moment follows from the same energy: the contact is conservative and a body
+/// resting on a face stops rocking. As the patch lifts off towards one edge or vertex it
+/// tends to the deepest overlap, the depth of an edge or a vertex contact, so that the force
+/// does not jump where the touching feature changes (a face tilted beyond the feature
+/// angle becomes its edge, an edge becomes its vertex).
+Real blendedDepth(Real mean, Real deepest, Real inContact) {
+  const Real lifted = 1 - std::clamp<Real>(inContact, 0, 1);
+  return mean + lifted * lifted * (deepest - mean);
+}
+
 /// The force point of a polygon with the linear density w (given at its vertices), clamped
 /// to the polygon's box (a sliver's centroids are all round-off).
 bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2r& c, Real& depth) {
@@ -113,7 +126,7 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2
   }
   if (!(mass > 0) || !(area > 0) || !(maxW > 0)) return false;
   c = q[0] + moment / mass;
-  depth = mass / refArea;
+  depth = blendedDepth(mass / refArea, maxW, area / refArea);
   Vector2r lo = q[0], hi = q[0];
   for (int i = 1; i < n; ++i) lo = lo.cwiseMin(q[i]), hi = hi.cwiseMax(q[i]);
   c = c.cwiseMax(lo).cwiseMin(hi);
@@ -131,7 +144,7 @@ bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w
   // A linear density on [ta, tb] has its centroid at (va + 2 vb) / (3 (va + vb)) of the way.
   const Real f = (va + 2 * vb) / (3 * (va + vb));
   c = a + (ta + f * (tb - ta)) * (b - a);
-  depth = 0.5 * (va + vb) * (tb - ta) / (t1 - t0);
+  depth = blendedDepth(0.5 * (va + vb) * (tb - ta) / (t1 - t0), std::max(va, vb), (tb - ta) / (t1 - t0));
   return true;
 }
 
