@@ -54,7 +54,7 @@ class GJKParticle : public ConvexShape {
   /// this angle's cosine of n, an edge or straight line when it is within the angle of
   /// perpendicular to n (kFeatureSin): faces of resting bodies are parallel to far less, and
   /// a face tilted more touches only along its lowest edge, which the edge feature covers.
-  static constexpr Real kFeatureCos = 0.99875;  // cos(0.05)
+  static constexpr Real kFeatureCos = 0.99875;   // cos(0.05)
   static constexpr Real kFeatureSin = 0.049979;  // sin(0.05)
   virtual void contactFeature(const Vector3r& n, Feature& out) const {
     (void)n;

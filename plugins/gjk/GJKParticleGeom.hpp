@@ -18,8 +18,10 @@ class GJKParticleGeom : public ScGeom {
   static constexpr const char* kTypeName = "GJKParticleGeom";
   using Super = ScGeom;
 
-  Vector3r point1 = Vector3r::Zero();  ///< deepest point of rounded body 1 (along +normal)
-  Vector3r point2 = Vector3r::Zero();  ///< deepest point of rounded body 2 (along -normal)
+  /// Deepest point of rounded body 1 (along +normal); for a contact patch (a face or an edge
+  /// on a face, ContactPatch.hpp) the patch's force point moved by half the depth along +normal.
+  Vector3r point1 = Vector3r::Zero();
+  Vector3r point2 = Vector3r::Zero();  ///< the same for body 2 (along -normal)
   convex::WarmStart warm;
   int solverIterations = 0;  ///< GJK + EPA iterations of the last search (0: closed form)
 

@@ -28,7 +28,7 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
   if (!(s.supportBound(nl) + s.margin > side * offset)) return false;
   int vertex = isNew ? contact_hint::vertex(c) : geom->warm.hint2;
   const Vector3r core = b.pos[ip] + R * s.supportPointFrom(nl, vertex);
-  const Vector3r p2 = core - s.margin * n;             // deepest point of the rounded particle
+  const Vector3r p2 = core - s.margin * n;       // deepest point of the rounded particle
   Real depth = side * (b.pos[iw][ax] - p2[ax]);  // = h_core + margin - side * offset
   if (!(depth > 0)) {
     contact_hint::storeVertex(c, vertex);

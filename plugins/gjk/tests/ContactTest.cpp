@@ -169,7 +169,8 @@ PatchPoints stackedCubePoint(Real dx, Real dy, Real tilt, Real turn, Real gap) {
   scene.dt = 1e-4;
   scene.materials = {gjkMat(1e6, 4e5, 0.4, 0, 0)};
   const auto cube = sudodem::make<GJKCuboid>(nlohmann::json{{"extent", {0.1, 0.1, 0.1}}, {"margin", 0.005}});
-  const Quaternionr q = Quaternionr(AngleAxisr(tilt, Vector3r::UnitY())) * Quaternionr(AngleAxisr(turn, Vector3r::UnitZ()));
+  const Quaternionr q =
+      Quaternionr(AngleAxisr(tilt, Vector3r::UnitY())) * Quaternionr(AngleAxisr(turn, Vector3r::UnitZ()));
   // The upper core's lowest point is `gap` above the lower one's top face z = 0.1.
   Real lowest = 1;
   for (const auto& v : cube->coreVertices()) lowest = std::min(lowest, (q * v).z());
