@@ -220,27 +220,4 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
   return true;
 }
 
-bool ContactPatch::onPlane(const Vector3r* p, int count, const Vector3r& origin, const Vector3r& n, Real margin,
-                           Vector3r& centre, Real& depth) {
-  if (count < 2) return false;
-  const Frame f(origin, n);
-  Vector2r c;
-  if (count >= 3) {
-    Vector2r q[kMax], out[kMax];
-    Linear h;
-    if (!faceHeight(p, count, f, h) || !projectFace(p, count, f, q)) return false;
-    const Linear w{margin - h.c, -h.g};
-    const int m = clip(q, count, w, out);
-    if (m < 3) return false;
-    Real wv[kMax];
-    for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
-    if (!polygonPoint(out, wv, m, polygonArea(q, count), c, depth)) return false;
-  } else {
-    const Vector2r a = f.plane(p[0]), b = f.plane(p[1]);
-    if (!segmentPoint(a, b, 0, 1, margin - f.height(p[0]), margin - f.height(p[1]), c, depth)) return false;
-  }
-  centre = f.o + c.x() * f.t1 + c.y() * f.t2;
-  return true;
-}
-
 }  // namespace sudodem

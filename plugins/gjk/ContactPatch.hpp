@@ -20,22 +20,20 @@ namespace sudodem {
 /// is positive (w is linear on it: both features are flat), and the force point is the
 /// centroid of the patch with density w. It moves continuously with the poses, and a tilt
 /// shifts it towards the deeper side: a restoring torque that grows with the tilt, as a
-/// distributed contact pressure gives. No heap allocation (fixed buffers on the stack).
+/// distributed contact pressure gives. The depth handed to the law is the mean overlap
+/// over the features' common area while all of it touches (a uniform bed of springs: force
+/// and moment derive from one energy), blended into the deepest overlap as the patch lifts
+/// off (see blendedDepth in ContactPatch.cpp). No heap allocation (fixed buffers on the stack).
 class ContactPatch {
  public:
   /// Features of body 1 (facing +n) and body 2 (facing -n) in global coordinates, the contact
   /// plane through `origin` with unit normal n (from body 1 to body 2) and the sum of the
-  /// margins. True with `centre` set (a point of that plane) when the features overlap
+  /// margins. True with `centre` (a point of that plane) and `depth` (what the law turns
+  /// into the normal force) set when the features overlap
   /// over a segment or an area with positive local overlap; false (keep GJK's point) for a
   /// vertex, crossing edges, or a patch with no overlap.
   static bool centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin, const Vector3r& n,
                      Real marginSum, Vector3r& centre, Real& depth);
-
-  /// A particle's feature `p` (global, facing -n) on a plane through `origin` with unit
-  /// normal n (towards the particle), the particle's margin: the force point in that plane
-  /// for a face or an edge within the margin of the plane; false for a vertex or no overlap.
-  static bool onPlane(const Vector3r* p, int count, const Vector3r& origin, const Vector3r& n, Real margin,
-                      Vector3r& centre, Real& depth);
 
   /// The most vertices a clipped patch can have: two features' corners plus the overlap cut.
   static constexpr int kMaxVertices = 2 * GJKParticle::Feature::kMaxPoints + 2;

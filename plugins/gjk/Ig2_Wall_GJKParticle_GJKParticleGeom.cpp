@@ -2,7 +2,6 @@
 #include "Ig2_Wall_GJKParticle_GJKParticleGeom.hpp"
 
 #include "ContactHint.hpp"
-#include "ContactPatch.hpp"
 
 namespace sudodem {
 
@@ -28,35 +27,40 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
   if (!(s.supportBound(nl) + s.margin > side * offset)) return false;
   int vertex = isNew ? contact_hint::vertex(c) : geom->warm.hint2;
   const Vector3r core = b.pos[ip] + R * s.supportPointFrom(nl, vertex);
-  const Vector3r p2 = core - s.margin * n;       // deepest point of the rounded particle
-  Real depth = side * (b.pos[iw][ax] - p2[ax]);  // = h_core + margin - side * offset
+  const Vector3r p2 = core - s.margin * n;             // deepest point of the rounded particle
+  const Real depth = side * (b.pos[iw][ax] - p2[ax]);  // = h_core + margin - side * offset
   if (!(depth > 0)) {
     contact_hint::storeVertex(c, vertex);
     return false;
   }
-  // A face or an edge lying on the wall is pushed inside its patch (ContactPatch.hpp), not at
-  // one support point, which would jump between corners (or from a disc's centre to its
-  // rim) as the tilt changes sign and rock the body; a vertex keeps the deepest point.
-  Vector3r p1 = p2, p2Patch = p2;
-  GJKParticle::Feature f;
-  s.contactFeature(nl, f);
-  if (f.count >= 2) {
-    for (int k = 0; k < f.count; ++k) f.p[k] = b.pos[ip] + R * f.p[k];
-    Vector3r onWall = b.pos[ip];
-    onWall[ax] = b.pos[iw][ax];
-    Vector3r centre;
-    Real patchDepth = 0;
-    if (ContactPatch::onPlane(f.p, f.count, onWall, n, s.margin, centre, patchDepth)) {
-      depth = patchDepth;
-      p1 = centre;
-      p2Patch = centre - depth * n;
+  // A polytope core pushes where it touches: the contact point is the mean of the touching
+  // vertices weighted by their own overlaps, so a face resting on the wall is pushed at its
+  // centre (one corner would put a spurious torque on it, and a small tilt would move the
+  // point from corner to corner), and the point moves continuously as the body rocks. The
+  // depth (the force) is the deepest vertex's.
+  Vector3r point = p2;
+  const auto& verts = s.coreVertices();
+  if (!verts.empty()) {
+    Vector3r sum = Vector3r::Zero();
+    Real weights = 0;
+    const Real plane = b.pos[iw][ax] + side * s.margin;  // a core point at this height just touches
+    for (const auto& v : verts) {
+      const Vector3r x = b.pos[ip] + R * v;
+      const Real w = side * (plane - x[ax]);
+      if (w > 0) {
+        sum += w * x;
+        weights += w;
+      }
     }
+    if (weights > 0) point = sum / weights - s.margin * n;
   }
-  p1[ax] = b.pos[iw][ax];
   GJKParticleGeom& g = isNew ? create(c) : *geom;
   g.warm.direction = n;
   g.warm.hint2 = vertex;
-  g.update(scene, c.id1, c.id2, n, p1, p2Patch, depth, 0, isNew, true);
+  const Vector3r p2Spread = point;
+  Vector3r p1 = p2Spread;
+  p1[ax] = b.pos[iw][ax];
+  g.update(scene, c.id1, c.id2, n, p1, p2Spread, depth, 0, isNew, true);
   return true;
 }
 
