@@ -209,14 +209,13 @@ TEST(GJKContactPatch, TiltMovesThePointContinuouslyTowardsTheDeeperSide) {
   // core: the overlap 0.006 at that edge falls by 0.2 tilt per unit length across the face):
   // GJK's closest point jumps from x = +0.1 to x = -0.1 where the tilt changes sign; the
   // patch centroid moves smoothly (steps of at most 0.1 % of the face per sample, 1e-6 rad
-  // apart) and lies on the deeper side (x of the sign of the tilt... the lower edge).
+  // apart) and lies on the deeper side.
   Real last = 0;
   for (int k = -20; k <= 20; ++k) {
     const Real tilt = 1e-6 * k;
     const auto p = stackedCubePoint(0, 0, tilt, 0, 0.004);
     EXPECT_NEAR((p.ba - p.ab).norm(), 0, 1e-12) << "tilt " << tilt;
-    // Turned about +y by tilt > 0, the upper face's -x side... is lower: the centroid moves
-    // to x < 0 for tilt < 0? Its sign follows the lower side: x * tilt >= 0 here.
+    // Turned about +y by tilt > 0, the upper cube's bottom face is lower at +x: x * tilt >= 0.
     EXPECT_GE(p.ab.x() * tilt, 0) << "tilt " << tilt;
     if (k > -20) {
       EXPECT_LT(std::abs(p.ab.x() - last), 2e-4) << "tilt " << tilt;
