@@ -206,7 +206,7 @@ TEST(GJKContactPatch, FaceOnFaceIsPushedAtThePatchCentroid) {
 
 TEST(GJKContactPatch, TiltMovesThePointContinuouslyTowardsTheDeeperSide) {
   // The upper cube tilted about y by -2e-5 .. 2e-5 rad (its lowest edge 0.004 above the lower
-  // core: the overlap 0.006 at that edge falls by 0.2 tilt per unit length across the face):
+  // core: the overlap, 0.006 at that edge, falls by `tilt` per unit length across the face):
   // GJK's closest point jumps from x = +0.1 to x = -0.1 where the tilt changes sign; the
   // patch centroid moves smoothly (steps of at most 0.1 % of the face per sample, 1e-6 rad
   // apart) and lies on the deeper side.
