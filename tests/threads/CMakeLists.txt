@@ -33,3 +33,14 @@ add_test(NAME threads_layer_deposition_identical
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/layer-deposition-spheres.json
           -DSTEPS=5600 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layer-deposition -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
 set_tests_properties(threads_layer_deposition_identical PROPERTIES LABELS threads)
+
+# Poly-superellipsoids deposited in layers (seed example 4): identical with 1 and 2 threads
+# over the first two insertions (12 000 steps); the whole run (80 000 steps) under label slow.
+add_test(NAME threads_example4_polysuperellipsoids_identical
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example4-polysuperellipsoids.json
+          -DSTEPS=12000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example4 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_example4_polysuperellipsoids_identical PROPERTIES LABELS threads)
+add_test(NAME threads_example4_polysuperellipsoids_identical_full
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example4-polysuperellipsoids.json
+          -DSTEPS=80000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example4-full -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_example4_polysuperellipsoids_identical_full PROPERTIES LABELS "slow;threads" TIMEOUT 7200)
