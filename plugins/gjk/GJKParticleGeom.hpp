@@ -25,15 +25,6 @@ class GJKParticleGeom : public ScGeom {
   convex::WarmStart warm;
   int solverIterations = 0;  ///< GJK + EPA iterations of the last search (0: closed form)
 
-  /// At the first touch: the distances of the bodies' centres from the contact point, as
-  /// the reference radii of stiffness rules that scale with size; a wall (body 1 when
-  /// `wall1`) takes the particle's.
-  void setReferenceRadii(const Scene& scene, BodyId id1, BodyId id2, bool wall1) {
-    const auto& pos = scene.bodies.pos;
-    radius2 = (contactPoint - pos[static_cast<std::size_t>(id2)]).norm();
-    radius1 = wall1 ? radius2 : (contactPoint - pos[static_cast<std::size_t>(id1)]).norm();
-  }
-
   /// The step's update from a search's answer: points, depth, normal and kinematics
   /// (ScGeom::precompute at the midpoint of the two deepest points).
   void update(const Scene& scene, BodyId id1, BodyId id2, const Vector3r& n, const Vector3r& p1, const Vector3r& p2,

@@ -18,15 +18,6 @@ class SuperquadricsGeom : public ScGeom {
   Vector3r point2 = Vector3r::Zero();  ///< surface point of body 2 (support in -normal)
   int solverIterations = 0;
 
-  /// At the first touch: the distances of the bodies' centres from the contact point, as
-  /// the reference radii of stiffness rules that scale with size (FrictMat, RolFrictMat);
-  /// a wall (body 1 when `wall1`) takes the particle's.
-  void setReferenceRadii(const Scene& scene, BodyId id1, BodyId id2, bool wall1) {
-    const auto& pos = scene.bodies.pos;
-    radius2 = (contactPoint - pos[static_cast<std::size_t>(id2)]).norm();
-    radius1 = wall1 ? radius2 : (contactPoint - pos[static_cast<std::size_t>(id1)]).norm();
-  }
-
   void saveState(nlohmann::json& out) const override {
     ScGeom::saveState(out);
     state::put(out, "point1", point1);

@@ -40,6 +40,14 @@ class ScGeom : public IGeom {
     r2 = radius2;
     return radius1 > 0 && radius2 > 0;
   }
+  /// At the first touch of a shape without a radius of its own: the distances of the
+  /// bodies' centres from contactPoint as the reference radii; a wall (body 1 when `wall1`)
+  /// takes the particle's.
+  void setReferenceRadii(const Scene& scene, BodyId id1, BodyId id2, bool wall1) {
+    const auto& pos = scene.bodies.pos;
+    radius2 = (contactPoint - pos[static_cast<std::size_t>(id2)]).norm();
+    radius1 = wall1 ? radius2 : (contactPoint - pos[static_cast<std::size_t>(id1)]).norm();
+  }
 
   /// Turns the frame to `newNormal` (the first touch starts an unturned frame).
   void turnFrame(const Scene& scene, BodyId id1, BodyId id2, const Vector3r& newNormal, bool isNew) {
