@@ -35,6 +35,8 @@ class PlaneShape : public Shape {
   MassProperties massProperties(Real) const override { return {}; }
   bool fixedByDefault() const override { return true; }
   Real boundingRadius() const override { return std::numeric_limits<Real>::infinity(); }
+  /// In a 2D scene a wall is a line of the x-y plane: its normal is x or y, never z.
+  bool fitsDimension(int dimension) const override { return dimension == 3 || axis != 2; }
 };
 
 }  // namespace sudodem

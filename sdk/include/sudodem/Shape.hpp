@@ -31,6 +31,11 @@ class Shape : public Component {
   virtual bool fixedByDefault() const { return false; }
   /// Radius of a sphere around the body's centre that holds the whole shape (infinity if unbounded).
   virtual Real boundingRadius() const = 0;
+  /// Whether the shape can live in a scene of this dimension (2: bodies in the x-y plane,
+  /// turning about z; 3: space). A shape is 3D-only unless it says otherwise, so that a
+  /// shape plugin written for 3D is refused in a 2D scene rather than giving a wrong mass;
+  /// planar shapes (superellipses, disks) say 2 only; spheres and walls fit both.
+  virtual bool fitsDimension(int dimension) const { return dimension == 3; }
 };
 
 }  // namespace sudodem

@@ -24,6 +24,8 @@ class SphereShape : public ConvexShape {
     return mp;
   }
   Real boundingRadius() const override { return radius; }
+  /// A ball moving in the plane of a 2D scene (YADE's way of running 2D).
+  bool fitsDimension(int /*dimension*/) const override { return true; }
   bool aspherical() const override { return false; }
   Real inscribedRadius() const override { return radius; }
   Vector3r supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const override {
