@@ -28,7 +28,7 @@ void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, c
                                       b.angVel[i1].cross(g.radius1 * n));
 }
 
-bool Ig2_Sphere_Sphere_ScGeom::go(const Scene& scene, const Sphere& s1, const Sphere& s2, Contact& c,
+bool Ig2_Sphere_Sphere_ScGeom::go(const Scene& scene, const SphereShape& s1, const SphereShape& s2, Contact& c,
                                   ScGeom* geom) const {
   const auto& b = scene.bodies;
   const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);

@@ -1,18 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "Sphere.hpp"
 #include "sudodem/Functors.hpp"
 #include "sudodem/ScGeom.hpp"
+#include "sudodem/SphereShape.hpp"
 
 namespace sudodem {
 
-class Ig2_Sphere_Sphere_ScGeom final : public Ig2For<Sphere, Sphere, ScGeom> {
+/// Typed on the SDK's SphereShape: any ball-like shape (this plugin's Sphere, the disks of
+/// the superellipse2d plugin in a 2D scene) gets these contacts, without a copy of them.
+class Ig2_Sphere_Sphere_ScGeom final : public Ig2For<SphereShape, SphereShape, ScGeom> {
  public:
   static constexpr const char* kTypeName = "Ig2_Sphere_Sphere_ScGeom";
-  static constexpr const char* kTypeDoc = "Contact geometry of two spheres.";
+  static constexpr const char* kTypeDoc = "Contact geometry of two spheres (any SphereShape: Sphere, Disk).";
   static void declare(Declaration<Ig2_Sphere_Sphere_ScGeom>& d);
-  bool go(const Scene& scene, const Sphere& s1, const Sphere& s2, Contact& c, ScGeom* geom) const override;
+  bool go(const Scene& scene, const SphereShape& s1, const SphereShape& s2, Contact& c, ScGeom* geom) const override;
 
   Real interactionDetectionFactor = 1;
   bool avoidGranularRatcheting = true;

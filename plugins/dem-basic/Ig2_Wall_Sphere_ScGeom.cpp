@@ -10,7 +10,7 @@ void Ig2_Wall_Sphere_ScGeom::declare(Declaration<Ig2_Wall_Sphere_ScGeom>& d) {
             "avoid granular ratcheting in the relative velocity (as Ig2_Sphere_Sphere_ScGeom; SudoDEM's noRatch)");
 }
 
-bool Ig2_Wall_Sphere_ScGeom::go(const Scene& scene, const Wall& wall, const Sphere& sphere, Contact& c,
+bool Ig2_Wall_Sphere_ScGeom::go(const Scene& scene, const PlaneShape& wall, const SphereShape& sphere, Contact& c,
                                 ScGeom* geom) const {
   const auto& b = scene.bodies;
   const auto iw = static_cast<std::size_t>(c.id1), is = static_cast<std::size_t>(c.id2);
