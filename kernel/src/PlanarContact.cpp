@@ -124,35 +124,35 @@ PlanarContactResult PlanarContact::cold(const ConvexBody& A, const ConvexBody& B
   // Start at the centre line: for bodies apart it usually separates at once.
   const Real theta0 = (d.x() == 0 && d.y() == 0) ? 0.0 : std::atan2(d.y(), d.x());
   const Real h = 2 * std::numbers::pi / N;
-  std::vector<Sample> s(static_cast<std::size_t>(N));
+  // The scan needs delta alone (support values, no points or derivatives).
+  std::vector<Real> f(static_cast<std::size_t>(N));
   int evaluations = 0;
   for (int i = 0; i < N; ++i) {
-    s[static_cast<std::size_t>(i)] = evaluate(A, B, theta0 + i * h);
+    const Real fi = overlap(A, B, theta0 + i * h);
+    f[static_cast<std::size_t>(i)] = fi;
     ++evaluations;
-    if (s[static_cast<std::size_t>(i)].f < 0) return toResult(s[static_cast<std::size_t>(i)], evaluations);
+    if (fi < 0) return toResult(evaluate(A, B, theta0 + i * h), evaluations + 1);
   }
+  auto at = [&](int i) { return f[static_cast<std::size_t>((i % N + N) % N)]; };
   // Discrete local minima (cyclic), best first.
   std::vector<int> minima;
   for (int i = 0; i < N; ++i) {
-    const Real f = s[static_cast<std::size_t>(i)].f;
-    const Real fp = s[static_cast<std::size_t>((i + N - 1) % N)].f, fn = s[static_cast<std::size_t>((i + 1) % N)].f;
-    if (f <= fp && f < fn) minima.push_back(i);
+    if (at(i) <= at(i - 1) && at(i) < at(i + 1)) minima.push_back(i);
   }
   if (minima.empty()) minima.push_back(0);  // delta constant (two disks): any angle
-  std::sort(minima.begin(), minima.end(),
-            [&](int a, int b) { return s[static_cast<std::size_t>(a)].f < s[static_cast<std::size_t>(b)].f; });
+  std::sort(minima.begin(), minima.end(), [&](int a, int b) { return at(a) < at(b); });
   constexpr std::size_t kMaxRefined = 6;
   if (minima.size() > kMaxRefined) minima.resize(kMaxRefined);
   PlanarContactResult best;
   bool have = false;
   for (int i : minima) {
-    const Sample& prev = s[static_cast<std::size_t>((i + N - 1) % N)];
-    const Sample& next = s[static_cast<std::size_t>((i + 1) % N)];
-    const Real th = s[static_cast<std::size_t>(i)].theta;
-    // The neighbours' angles unwrapped around this sample.
-    const Real lo = th - h, hi = th + h;
+    // A discrete minimum: delta' changes sign between the neighbours (lo, hi) unless the
+    // minimum is at a sample within rounding; the refinement checks their signs.
+    const Real th = theta0 + i * h;
+    const Sample prev = evaluate(A, B, th - h), next = evaluate(A, B, th + h);
+    evaluations += 3;
     const PlanarContactResult r =
-        refineFrom(A, B, s[static_cast<std::size_t>(i)], prev.df<0, lo, next.df> 0, hi, evaluations);
+        refineFrom(A, B, evaluate(A, B, th), prev.df<0, th - h, next.df> 0, th + h, evaluations);
     if (!have || r.depth < best.depth) {
       best = r;
       have = true;

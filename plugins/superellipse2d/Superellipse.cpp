@@ -28,26 +28,44 @@ QNorm qNorm(Real m0, Real m1, Real q, bool hessian) {
   const Real big = zeroBig ? a0 : a1, small = zeroBig ? a1 : a0;
   if (!(big > 0)) return o;
   const Real r = small / big;
-  const Real rq1 = r > 0 ? std::pow(r, q - 1) : 0.0;  // r^(q-1)
-  const Real S = 1 + r * rq1;                         // 1 + r^q
-  const Real Sp = std::pow(S, 1 / q);                 // S^(1/q)
-  o.value = big * Sp;
-  // g_i = sgn(m_i) (|m_i| / v)^(q-1): (1 / Sp)^(q-1) for the larger, r^(q-1) times that
-  // for the smaller.
-  const Real gBig = std::pow(Sp, 1 - q);
+  // With S = 1 + r^q: v = big S^(1/q); g_big = S^((1-q)/q), g_small = r^(q-1) g_big;
+  // S^(1/q) = S g_big. Two logarithms and two exponentials in all (the contact search
+  // evaluates this twice per step and pair).
+  const Real rq1 = r > 0 ? std::exp((q - 1) * std::log(r)) : 0.0;  // r^(q-1)
+  const Real S = 1 + r * rq1;
+  const Real gBig = std::exp((1 - q) / q * std::log1p(r * rq1));
   const Real gSmall = rq1 * gBig;
+  o.value = big * S * gBig;
   o.g0 = std::copysign(zeroBig ? gBig : gSmall, m0);
   o.g1 = std::copysign(zeroBig ? gSmall : gBig, m1);
   if (hessian) {
-    // H_ij = (q-1)/v (t_i^(q-2) delta_ij - g_i g_j), t_i = |m_i| / v. t_small^(q-2) is
-    // infinite at t = 0 for q < 2 (a flat face of a blocky shape: its support point races
-    // along the face there): floored, so that the search gets a finite, large curvature.
-    const Real tBig = 1 / Sp, tSmall = r * tBig;
-    const Real dBig = std::pow(tBig, q - 2);
-    const Real dSmall = std::pow(std::max(tSmall, Real(1e-9)), q - 2);
+    // H_ij = (q-1)/v (t_i^(q-2) delta_ij - g_i g_j), t_i = |m_i| / v: t_big^(q-2) =
+    // S^((2-q)/q) = S g_big^2 and t_small^(q-2) = r^(q-2) times that. The latter is
+    // infinite at r = 0 for q < 2 (a flat face of a blocky shape: its support point races
+    // along the face there): r is floored, so that the search gets a finite, large
+    // curvature.
+    const Real dBig = S * gBig * gBig;
+    constexpr Real kFloor = 1e-9;
+    const Real dSmall = r > kFloor ? rq1 / r * dBig : std::exp((q - 2) * std::log(kFloor)) * dBig;
     const Real c = (q - 1) / o.value;
     o.h00 = c * ((zeroBig ? dBig : dSmall) - o.g0 * o.g0);
     o.h11 = c * ((zeroBig ? dSmall : dBig) - o.g1 * o.g1);
+    o.h01 = -c * o.g0 * o.g1;
+  }
+  return o;
+}
+
+/// q = 2 (the ellipse): the Euclidean norm, without powers.
+QNorm euclid(Real m0, Real m1, bool hessian) {
+  QNorm o;
+  o.value = std::hypot(m0, m1);
+  if (!(o.value > 0)) return o;
+  o.g0 = m0 / o.value;
+  o.g1 = m1 / o.value;
+  if (hessian) {
+    const Real c = 1 / o.value;
+    o.h00 = c * (1 - o.g0 * o.g0);
+    o.h11 = c * (1 - o.g1 * o.g1);
     o.h01 = -c * o.g0 * o.g1;
   }
   return o;
@@ -126,7 +144,7 @@ MassProperties Superellipse::massProperties(Real density) const {
 }
 
 Vector3r Superellipse::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const {
-  const QNorm k = qNorm(rx * n[0], ry * n[1], q_, J != nullptr);
+  const QNorm k = q_ == 2 ? euclid(rx * n[0], ry * n[1], J != nullptr) : qNorm(rx * n[0], ry * n[1], q_, J != nullptr);
   h = k.value;
   if (J != nullptr) {
     J->setZero();
@@ -137,7 +155,9 @@ Vector3r Superellipse::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) con
   return {rx * k.g0, ry * k.g1, 0};
 }
 
-Real Superellipse::supportValue(const Vector3r& n) const { return qNorm(rx * n[0], ry * n[1], q_, false).value; }
+Real Superellipse::supportValue(const Vector3r& n) const {
+  return q_ == 2 ? std::hypot(rx * n[0], ry * n[1]) : qNorm(rx * n[0], ry * n[1], q_, false).value;
+}
 
 Real Superellipse::insideFunction(const Vector3r& x) const {
   const Real p = 2 / eps;

@@ -2,7 +2,7 @@
 # plugin gets them: sudodem_add_conformance_tests(<target> SAMPLES <file>). The samples
 # give required parameters and shapes that make a fair test (an oblique superellipsoid
 # rather than the defaults).
-foreach(p dem-basic collider-sap recorder generators superquadric polysuperellipsoid)
+foreach(p dem-basic collider-sap recorder generators superquadric polysuperellipsoid superellipse2d)
   if(NOT TARGET sudodem_plugin_${p})
     continue()
   endif()
