@@ -19,6 +19,9 @@ void NewtonIntegrator::declare(Declaration<NewtonIntegrator>& d) {
             "SudoDEM's shape-family switch; accepted and ignored: every aspherical shape is integrated through its "
             "angular momentum")
       .range(0, 4);
+  d.ignored("isSuperellipse", ParamType::Bool, false,
+            "SudoDEM's 2D integrator switch (sudodem2d); accepted and ignored: a 2D scene (\"dimension\": 2) "
+            "integrates every body in the plane");
   d.attribute(
       "kineticEnergy", [](const NewtonIntegrator& n) { return n.scene_ != nullptr ? kineticEnergy(*n.scene_) : 0.0; },
       "translational plus rotational kinetic energy of the bodies that are not fixed");

@@ -1,7 +1,7 @@
 add_executable(physics_tests
   FreeFallTest.cpp Example0Test.cpp SphereWallTest.cpp SlidingTest.cpp SuperquadricsTest.cpp StagesTest.cpp TriaxialTest.cpp
   BlowUpTest.cpp GjkTest.cpp PolySuperellipsoidTest.cpp PolySuperellipsoidPairsTest.cpp LayerInserterTest.cpp
-  Example4Test.cpp)
+  Example4Test.cpp Superellipse2dTest.cpp Example5Test.cpp)
 target_link_libraries(physics_tests PRIVATE sudodem_test_support GTest::gtest_main sudodem_warnings)
 if(SUDODEM_ALL_PLUGIN_TARGETS)
   add_dependencies(physics_tests ${SUDODEM_ALL_PLUGIN_TARGETS})
@@ -19,6 +19,9 @@ set_tests_properties(example0_full_length PROPERTIES LABELS "slow;physics")
 add_test(NAME example4_polysuperellipsoids_to_rest
   COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=PolySuperellipsoidExample4Slow.DISABLED_EndsAtRestInsideTheBox)
 set_tests_properties(example4_polysuperellipsoids_to_rest PROPERTIES LABELS "slow;physics" TIMEOUT 3600)
+add_test(NAME example5_superellipses_2d_to_rest
+  COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=SuperellipseExample5Slow.DISABLED_EndsAtRestInsideTheBox)
+set_tests_properties(example5_superellipses_2d_to_rest PROPERTIES LABELS "slow;physics" TIMEOUT 3600)
 add_test(NAME example1_superellipsoids_to_rest
   COMMAND physics_tests --gtest_also_run_disabled_tests --gtest_filter=SuperquadricsExample1Slow.DISABLED_EndsAtRestInsideTheBox)
 set_tests_properties(example1_superellipsoids_to_rest PROPERTIES LABELS "slow;physics" TIMEOUT 3600)

@@ -44,3 +44,15 @@ add_test(NAME threads_example4_polysuperellipsoids_identical_full
   COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example4-polysuperellipsoids.json
           -DSTEPS=80000 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example4-full -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
 set_tests_properties(threads_example4_polysuperellipsoids_identical_full PROPERTIES LABELS "slow;threads" TIMEOUT 7200)
+
+# Superellipses deposited in layers in a 2D scene (seed example 5): identical with 1 and 2
+# threads over the first 1500 steps (15 insertions, the first layers landing); the whole run
+# (about 17 000 steps) under label slow.
+add_test(NAME threads_example5_superellipses_2d_identical
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example5-superellipses-2d.json
+          -DSTEPS=1500 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example5 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_example5_superellipses_2d_identical PROPERTIES LABELS threads)
+add_test(NAME threads_example5_superellipses_2d_identical_full
+  COMMAND ${CMAKE_COMMAND} -DRUN=$<TARGET_FILE:sudodem-run> -DSCENE=${PROJECT_SOURCE_DIR}/scenes/example5-superellipses-2d.json
+          -DSTEPS=17100 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example5-full -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_threads.cmake)
+set_tests_properties(threads_example5_superellipses_2d_identical_full PROPERTIES LABELS "slow;threads" TIMEOUT 7200)
