@@ -4,11 +4,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "sudodem/Material.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/PlaneShape.hpp"
 #include "sudodem/Shape.hpp"
+#include "sudodem/Suggest.hpp"
 #include "sudodem/kernel/SceneSchema.hpp"
 
 namespace sudodem {
@@ -20,6 +23,12 @@ namespace {
 std::string stripped(std::string s) {
   s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }), s.end());
   return s;
+}
+
+std::string numberText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.12g", v);
+  return buf;
 }
 
 Vector3r vec3(const json& v) { return {v.at(0).get<Real>(), v.at(1).get<Real>(), v.at(2).get<Real>()}; }
@@ -94,12 +103,93 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
     if (!m) return std::nullopt;
     return json(*m);
   };
-  checks["ori"] = [this, &schema](const json& v, const std::string& p) -> std::optional<json> {
+  const bool flat = scene_.dimension == 2;
+  checks["ori"] = [this, &schema, flat](const json& v, const std::string& p) -> std::optional<json> {
     if (v.is_string() && stripped(v.get<std::string>()) == "randomOrientation()") {
-      const Quaternionr q = randomOrientation();
+      const Quaternionr q = flat ? randomTurnAboutZ() : randomOrientation();
       return json::array({q.w(), q.x(), q.y(), q.z()});
     }
-    return f_.value(*schema.schema.find("ori"), v, p);
+    if (flat && (v.is_number() || v.is_string())) {
+      auto angle = f_.number(v, p, "'ori' (the angle about z)");
+      if (!angle) return std::nullopt;
+      return json::array({std::cos(*angle / 2), 0.0, 0.0, std::sin(*angle / 2)});
+    }
+    if (v.is_number()) {
+      f_.diagnostics().error(p,
+                             "'ori' must be a quaternion [w, x, y, z] or \"randomOrientation()\" in a 3D scene; "
+                             "a single angle (about z) is for 2D scenes (\"dimension\": 2)");
+      return std::nullopt;
+    }
+    auto q = f_.value(*schema.schema.find("ori"), v, p);
+    if (!q || !flat) return q;
+    // A 2D body turns about z only: a quaternion [w, 0, 0, z]. Rounding in a quaternion
+    // computed elsewhere is forgiven, and then removed, so that nothing turns out of the plane.
+    const double x = (*q)[1].get<double>(), y = (*q)[2].get<double>();
+    if (std::abs(x) > 1e-12 || std::abs(y) > 1e-12) {
+      f_.diagnostics().error(p,
+                             "in a 2D scene a body turns about z only: 'ori' must be the angle about z (rad) or a "
+                             "quaternion [w, 0, 0, z], not one with x = " +
+                                 numberText(x) + ", y = " + numberText(y) + " (after normalisation)");
+      return std::nullopt;
+    }
+    (*q)[1] = 0.0;
+    (*q)[2] = 0.0;
+    return q;
+  };
+  // In a 2D scene bodies lie in z = 0 and stay there: a blocked degree of freedom keeps its
+  // velocity, so a z velocity would carry the body out of the plane.
+  auto inPlane = [this, &schema, flat](const char* key, std::string why) {
+    return [this, &schema, flat, key, why](const json& v, const std::string& p) -> std::optional<json> {
+      auto x = f_.value(*schema.schema.find(key), v, p);
+      if (!x || !flat) return x;
+      const double z = (*x)[2].get<double>();
+      if (z != 0) {
+        f_.diagnostics().error(
+            p, "in a 2D scene " + why + ": '" + key + "' must have z = 0 ([x, y] or [x, y, 0]), not " + numberText(z));
+        return std::nullopt;
+      }
+      return x;
+    };
+  };
+  checks["pos"] = inPlane("pos", "bodies lie in the plane z = 0");
+  checks["vel"] =
+      inPlane("vel", "bodies move in the plane z = 0 (the z translation is blocked and keeps its velocity)");
+  checks["angVel"] = [this, &schema, flat](const json& v, const std::string& p) -> std::optional<json> {
+    if (!flat) return f_.value(*schema.schema.find("angVel"), v, p);
+    if (v.is_number() || v.is_string()) {
+      auto w = f_.number(v, p, "'angVel' (the spin about z)");
+      if (!w) return std::nullopt;
+      return json::array({0.0, 0.0, *w});
+    }
+    if (v.is_array() && v.size() == 2) {
+      f_.diagnostics().error(p,
+                             "in a 2D scene 'angVel' is the spin about z, a number (rad/s), not a 2-vector "
+                             "(or a 3-vector [0, 0, wz])");
+      return std::nullopt;
+    }
+    auto w = f_.value(*schema.schema.find("angVel"), v, p);
+    if (!w) return std::nullopt;
+    if ((*w)[0].get<double>() != 0 || (*w)[1].get<double>() != 0) {
+      f_.diagnostics().error(p,
+                             "in a 2D scene a body spins about z only: 'angVel' must be a number (rad/s) or [0, 0, "
+                             "wz], not one with x = " +
+                                 numberText((*w)[0].get<double>()) + ", y = " + numberText((*w)[1].get<double>()));
+      return std::nullopt;
+    }
+    return w;
+  };
+  checks["inertia"] = [this](const json& v, const std::string& p) -> std::optional<json> {
+    // Three moments in 2D too: a 2-vector must not be taken for [Ixx, Iyy, 0].
+    auto xs = f_.numbers(v, p, 3, "'inertia' (the principal moments [Ixx, Iyy, Izz])");
+    if (!xs) return std::nullopt;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!((*xs)[k] > 0)) {
+        f_.diagnostics().error(p + "/" + std::to_string(k),
+                               "each principal moment of 'inertia' must be > 0, not " + numberText((*xs)[k]));
+        return std::nullopt;
+      }
+    }
+    return json(*xs);
   };
   checks["blockedDOFs"] = [this](const json& v, const std::string& p) -> std::optional<json> {
     auto bits = parseDofs(v, p);
@@ -125,9 +215,16 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
   const auto& comps = params->components("shape");
   auto shape = comps.empty() ? nullptr : std::dynamic_pointer_cast<Shape>(comps.front());
   if (!shape) return -1;
+  if (!fitsScene(*shape, spec, ptr)) return -1;
   if (!scene_.materials[static_cast<std::size_t>(material)]) return -1;  // its error is reported already
 
   const Vector3r pos = offset + vec3(val["pos"]);
+  if (flat && pos.z() != 0) {
+    // The template said z = 0: the generator placed the body out of the plane.
+    diag.error(ptr, "in a 2D scene bodies lie in the plane z = 0, but this one would be at z = " + numberText(pos.z()) +
+                        " (the generator's position " + numberText(offset.z()) + " plus 'pos')");
+    return -1;
+  }
   const auto& o = val["ori"];
   const Quaternionr ori(o[0].get<Real>(), o[1].get<Real>(), o[2].get<Real>(), o[3].get<Real>());
   const Vector3r vel = vec3(val["vel"]), angVel = vec3(val["angVel"]), color = vec3(val["color"]);
@@ -143,7 +240,15 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
   }
   const BodyId id = b.add(shape, material, pos);
   const auto i = static_cast<std::size_t>(id);
-  const MassProperties mp = shape->massProperties(mat.density);
+  MassProperties mp = shape->massProperties(mat.density);
+  const bool massGiven = !val["mass"].is_null(), inertiaGiven = !val["inertia"].is_null();
+  if (massGiven) {
+    const Real m = val["mass"].get<Real>();
+    // The shape's mass distribution with another total: as a material of another density would give.
+    if (!inertiaGiven && mp.mass > 0) mp.inertia *= m / mp.mass;
+    mp.mass = m;
+  }
+  if (inertiaGiven) mp.inertia = vec3(val["inertia"]);
   b.mass[i] = mp.mass;
   b.inertia[i] = mp.inertia;
   // Most shapes are given in their principal frame: their orientation stays bit for bit the
@@ -158,6 +263,12 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
   dofs = static_cast<std::uint8_t>(dofs | blocked);
   if (scene_.dimension == 2) dofs = static_cast<std::uint8_t>(dofs | DOF_Z | DOF_RX | DOF_RY);
   b.blockedDOFs[i] = dofs;
+  constexpr std::uint8_t kRotations = DOF_RX | DOF_RY | DOF_RZ;
+  if (massGiven && !inertiaGiven && !(mp.inertia.minCoeff() > 0) && (dofs & kRotations) != kRotations) {
+    diag.error(ptr + "/mass", "a " + shape->typeName +
+                                  " has no inertia of its own to go with the 'mass'; give 'inertia' "
+                                  "too, or block the body's rotations (\"blockedDOFs\": \"XYZ\")");
+  }
   if (dofs != DOF_ALL && !(mp.mass > 0)) {
     diag.error(ptr, "the body is not fixed but has no mass (" +
                         std::string(shape->volume() > 0 ? "its material's density is 0"
@@ -185,6 +296,8 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
     out["blockedDOFs"] = letters;
     out["color"] = {color.x(), color.y(), color.z()};
     out["label"] = label;
+    if (massGiven) out["mass"] = mp.mass;
+    if (inertiaGiven) out["inertia"] = {mp.inertia.x(), mp.inertia.y(), mp.inertia.z()};
   }
   lastRadius_ = shape->boundingRadius();
   ++scene_.bodiesVersion;
@@ -263,6 +376,39 @@ Quaternionr BodyBuilder::randomOrientation() {
   const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
   const double t1 = 2 * std::numbers::pi * u2, t2 = 2 * std::numbers::pi * u3;
   return Quaternionr(b * std::cos(t2), a * std::sin(t1), a * std::cos(t1), b * std::sin(t2)).normalized();
+}
+
+/// Uniform on the turns about z: the orientations of a 2D body.
+Quaternionr BodyBuilder::randomTurnAboutZ() {
+  const double angle = 2 * std::numbers::pi * rng_.uniform01();
+  return Quaternionr(std::cos(angle / 2), 0, 0, std::sin(angle / 2));
+}
+
+bool BodyBuilder::fitsScene(const Shape& shape, const json& spec, const std::string& ptr) {
+  const int dim = scene_.dimension;
+  if (shape.fitsDimension(dim)) return true;
+  const std::string p = ptr + "/shape";
+  if (dim == 2 && PlaneShape::is(shape) && static_cast<const PlaneShape&>(shape).axis == 2) {
+    const json* s = spec.is_object() && spec.contains("shape") ? &spec["shape"] : nullptr;
+    const bool atAxis = s != nullptr && s->is_object() && s->contains("axis");
+    f_.diagnostics().error(
+        atAxis ? p + "/axis" : p,
+        "a " + shape.typeName +
+            " with axis 2 (normal to z) cannot be used in a 2D scene "
+            "(\"dimension\": 2): the bodies lie in the x-y plane, where a wall is a line; use axis 0 "
+            "(normal x) or 1 (normal y)");
+    return false;
+  }
+  const int other = dim == 2 ? 3 : 2;
+  const std::string what = shape.fitsDimension(other) ? " is a " + std::to_string(other) + "D shape and" : "";
+  const std::string scene = dim == 2 ? "a 2D scene (\"dimension\": 2)" : "a 3D scene (\"dimension\": 3, the default)";
+  const auto names = f_.shapesFitting(dim);
+  const std::string article =
+      std::string("AEIOUaeiou").find(shape.typeName.front()) != std::string::npos ? "an " : "a ";
+  f_.diagnostics().error(p, article + shape.typeName + what + " cannot be used in " + scene + "; shapes that fit " +
+                                (dim == 2 ? "a 2D" : "a 3D") +
+                                " scene: " + (names.empty() ? std::string("(none registered)") : joinNames(names)));
+  return false;
 }
 
 std::optional<std::uint8_t> BodyBuilder::parseDofs(const json& v, const std::string& ptr) {

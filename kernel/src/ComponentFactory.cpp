@@ -7,6 +7,7 @@
 
 #include "sudodem/Log.hpp"
 #include "sudodem/ParamError.hpp"
+#include "sudodem/Shape.hpp"
 #include "sudodem/Suggest.hpp"
 
 namespace sudodem {
@@ -115,6 +116,81 @@ std::optional<std::vector<double>> ComponentFactory::numbers(const json& v, cons
   }
   if (!ok) return std::nullopt;
   return out;
+}
+
+namespace {
+
+// A value inside the parameter's range, for a parameter that has no default: the shapes
+// are built only to ask them which dimension they fit, never used.
+json standIn(const ParamSpec& p) {
+  auto inRange = [&p](double x) {
+    if (p.min && (p.minExclusive ? x <= *p.min : x < *p.min)) x = *p.min + 1;
+    if (p.max && x > *p.max) x = *p.max;
+    return x;
+  };
+  switch (p.type) {
+    case ParamType::Float:
+      return inRange(1.0);
+    case ParamType::Int:
+      return static_cast<long long>(std::floor(inRange(1.0)));
+    case ParamType::Bool:
+      return false;
+    case ParamType::String:
+      return p.choices.empty() ? std::string() : p.choices.front();
+    case ParamType::Vector3:
+      return json::array({1.0, 1.0, 1.0});
+    case ParamType::Vector2:
+      return json::array({1.0, 1.0});
+    case ParamType::Quaternion:
+      return json::array({1.0, 0.0, 0.0, 0.0});
+    case ParamType::StringList:
+    case ParamType::ComponentList:
+      return json::array();
+    default:
+      return json();
+  }
+}
+
+bool isZero(const json& v) {
+  if (v.is_number()) return v.get<double>() == 0;
+  if (!v.is_array() || v.empty()) return false;
+  for (const auto& x : v) {
+    if (!x.is_number() || x.get<double>() != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> ComponentFactory::shapesFitting(int dimension) {
+  std::vector<std::string> names;
+  for (const TypeInfo* t : registry_.ofKind(Kind::Shape)) {
+    auto it = fits_.find(t->name);
+    if (it == fits_.end()) {
+      std::optional<std::pair<bool, bool>> fit;
+      // With the defaults first; then with zero sizes (the defaults of required extents)
+      // replaced too, for shapes whose configure() refuses a zero size.
+      for (int attempt = 0; attempt < 2 && !fit; ++attempt) {
+        json v = json::object();
+        bool buildable = true;
+        for (const auto& p : t->schema.params()) {
+          if (p.type == ParamType::Component) buildable = false;
+          const bool missing = p.required || p.defaultValue.is_null();
+          v[p.name] = missing || (attempt == 1 && isZero(p.defaultValue)) ? standIn(p) : p.defaultValue;
+        }
+        if (!buildable) break;
+        try {
+          auto s = std::dynamic_pointer_cast<Shape>(t->factory(Params(v)));
+          if (s) fit = std::make_pair(s->fitsDimension(2), s->fitsDimension(3));
+        } catch (const std::exception&) {
+          // Not buildable without real input: the type is left out of the list.
+        }
+      }
+      it = fits_.emplace(t->name, fit).first;
+    }
+    if (it->second && (dimension == 2 ? it->second->first : it->second->second)) names.push_back(t->name);
+  }
+  return names;
 }
 
 const TypeInfo* ComponentFactory::lookup(Kind kind, const std::string& name, const std::string& ptr) {

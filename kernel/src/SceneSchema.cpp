@@ -28,24 +28,43 @@ SceneSchema makeBody(bool positionRequired) {
         "a material label or index into 'materials' (default: the last material defined)");
   s.jsonSchema["material"] = {{"anyOf", json::array({json{{"type", "string"}}, json{{"type", "integer"}}})}};
   if (positionRequired) {
-    c.add("pos", ParamType::Vector3, nullptr, "the body's position [x, y, z]").units("m").required();
+    c.add("pos", ParamType::Vector3, nullptr, "the body's position [x, y, z] (2D: [x, y], or z = 0)")
+        .units("m")
+        .required();
   } else {
     c.vector3("pos", {0, 0, 0}, "an offset added to the position the generator gives the body").units("m");
   }
   c.add("ori", ParamType::Quaternion, json::array({1, 0, 0, 0}),
-        "orientation as a quaternion [w, x, y, z] (normalised), or \"randomOrientation()\" (uniform)");
+        "orientation as a quaternion [w, x, y, z] (normalised), or \"randomOrientation()\" (uniform); in a 2D "
+        "scene also the angle about z (rad), and a quaternion must turn about z");
   s.jsonSchema["ori"] = {
       {"anyOf",
        json::array({json{{"type", "array"}, {"items", numberOrExpressionSchema()}, {"minItems", 4}, {"maxItems", 4}},
-                    json{{"const", "randomOrientation()"}}})}};
-  c.vector3("vel", {0, 0, 0}, "initial velocity").units("m/s");
-  c.vector3("angVel", {0, 0, 0}, "initial angular velocity").units("rad/s");
+                    json{{"const", "randomOrientation()"}}, json{{"type", "number"}},
+                    json{{"type", "string"}, {"description", "expression: the angle about z (2D)"}}})}};
+  c.vector3("vel", {0, 0, 0}, "initial velocity (2D: [vx, vy], or vz = 0)").units("m/s");
+  c.vector3("angVel", {0, 0, 0}, "initial angular velocity (2D: the spin about z, a number)").units("rad/s");
+  s.jsonSchema["angVel"] = {
+      {"anyOf",
+       json::array({json{{"type", "array"}, {"items", numberOrExpressionSchema()}, {"minItems", 3}, {"maxItems", 3}},
+                    numberOrExpressionSchema()})}};
   c.add("fixed", ParamType::Bool, nullptr,
         "all six degrees of freedom blocked (default: the shape's choice; walls are)");
   c.string("blockedDOFs", "", "blocked degrees of freedom: x, y, z (translation), X, Y, Z (rotation)");
   s.jsonSchema["blockedDOFs"] = {{"type", "string"}, {"pattern", "^[xyzXYZ]*$"}};
   c.vector3("color", {0.5, 0.5, 0.5}, "colour for output, RGB in [0, 1]");
   c.string("label", "", "a name for the body");
+  // Appended after the keys that may draw random numbers, so that older scenes draw theirs as before.
+  c.add("mass", ParamType::Float, nullptr,
+        "the body's mass instead of the one its shape and material density give (its inertia scales with it "
+        "unless 'inertia' is given)")
+      .units("kg")
+      .min(0, true);
+  c.add("inertia", ParamType::Vector3, nullptr,
+        "principal moments of inertia [Ixx, Iyy, Izz] about the body's axes instead of the shape's (each > 0)")
+      .units("kg m^2");
+  s.jsonSchema["inertia"] = {
+      {"type", "array"}, {"items", numberOrExpressionSchema()}, {"minItems", 3}, {"maxItems", 3}};
   return s;
 }
 

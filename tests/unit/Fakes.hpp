@@ -46,6 +46,8 @@ class FakeBall : public Shape {
     return mp;
   }
   Real boundingRadius() const override { return radius; }
+  /// The kernel's tests load fake bodies into scenes of both dimensions.
+  bool fitsDimension(int) const override { return true; }
 };
 
 /// A massless, unbounded shape that is fixed by default (like a wall).
@@ -55,6 +57,7 @@ class FakeWall : public Shape {
   MassProperties massProperties(Real) const override { return {}; }
   bool fixedByDefault() const override { return true; }
   Real boundingRadius() const override { return std::numeric_limits<Real>::infinity(); }
+  bool fitsDimension(int) const override { return true; }
 };
 
 class FakeMat : public Material {

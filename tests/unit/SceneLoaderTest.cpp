@@ -339,7 +339,7 @@ TEST_F(SceneLoaderFixture, UnknownBodyKey) {
   bodies(R"([{"shape": {"type": "ShapeA", "radius": 0.5}, "material": "a", "pos": [0, 0, 0], "colour": [1, 0, 0]}])");
   EXPECT_TRUE(hasProblem(problems(), "/bodies/0/colour",
                          {"unknown body key 'colour'", "did you mean 'color'?",
-                          "(valid: shape, material, pos, ori, vel, angVel, fixed, blockedDOFs, color, label)"}));
+                          "(valid: shape, material, pos, ori, vel, angVel, fixed, blockedDOFs, color, label, mass, inertia)"}));
 }
 
 TEST_F(SceneLoaderFixture, MissingBodyKeys) {

@@ -50,6 +50,9 @@ class BodyBuilder : public GeneratorContext {
   /// Generator variables (i, j, k, n ...) exist only inside their generator's template.
   void endGenerator();
   Quaternionr randomOrientation();
+  Quaternionr randomTurnAboutZ();
+  /// Whether the shape fits the scene's dimension; reports at the body's shape if not.
+  bool fitsScene(const Shape& shape, const nlohmann::json& spec, const std::string& pointer);
   std::optional<std::uint8_t> parseDofs(const nlohmann::json& v, const std::string& pointer);
   std::optional<int> materialIndex(const nlohmann::json& v, const std::string& pointer);
 

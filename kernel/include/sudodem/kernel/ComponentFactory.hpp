@@ -64,6 +64,9 @@ class ComponentFactory {
   const TypeInfo* lookup(Kind kind, const std::string& name, const std::string& pointer);
 
   std::vector<std::string> lookupNames(Kind kind) const { return registry_.namesOfKind(kind); }
+  /// The registered shape types whose instances fit a scene of `dimension` (each type is
+  /// built once with its defaults, or stand-ins for required values, and asked).
+  std::vector<std::string> shapesFitting(int dimension);
   Diagnostics& diagnostics() { return diag_; }
   Expression& expression() { return expr_; }
   int dimension() const { return dimension_; }
@@ -89,6 +92,8 @@ class ComponentFactory {
   Expression& expr_;
   int dimension_;
   std::map<Kind, std::vector<std::shared_ptr<Component>>> built_;
+  /// shapesFitting()'s answers per type: whether it fits 2D and 3D (nullopt: cannot be built without input).
+  std::map<std::string, std::optional<std::pair<bool, bool>>> fits_;
 };
 
 /// JSON type name for messages ("a string", "an array").
