@@ -162,9 +162,8 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
       return json::array({0.0, 0.0, *w});
     }
     if (v.is_array() && v.size() == 2) {
-      f_.diagnostics().error(p,
-                             "in a 2D scene 'angVel' is the spin about z, a number (rad/s), not a 2-vector "
-                             "(or a 3-vector [0, 0, wz])");
+      f_.diagnostics().error(
+          p, "in a 2D scene 'angVel' is the spin about z: a number (rad/s) or [0, 0, wz], not a 2-vector");
       return std::nullopt;
     }
     auto w = f_.value(*schema.schema.find("angVel"), v, p);

@@ -30,9 +30,9 @@ sudodem_resume_test(checkpoint_resume_gjk_cuboids_2threads ${CK_DIR}/gjk-cuboids
 
 # A 2D scene (spheres with friction and spin in a box of four walls, gravity along -y):
 # the blocked z, X, Y and the 2D orientations survive the checkpoint; the recorder too.
-sudodem_resume_test(checkpoint_resume_spheres_2d_1thread ${CK_DIR}/spheres-2d-box.json 3000 1500 1
+sudodem_resume_test(checkpoint_resume_spheres_2d_1thread ${CK_DIR}/spheres-2d-box.json 3000 2400 1
   -DRECORD=box2d.dat -DMIN_CONTACTS=20)
-sudodem_resume_test(checkpoint_resume_spheres_2d_2threads ${CK_DIR}/spheres-2d-box.json 3000 1500 2
+sudodem_resume_test(checkpoint_resume_spheres_2d_2threads ${CK_DIR}/spheres-2d-box.json 3000 2400 2
   -DRECORD=box2d.dat -DMIN_CONTACTS=20)
 
 # Bodies inserted while the scene runs (LayerInserter): the checkpoint at step 3001 falls

@@ -29,11 +29,17 @@ using nlohmann::json;
 /// Planar only, like a disk.
 class FakeDisk : public fakes::FakeBall {
  public:
+  static void declare(Declaration<FakeDisk>& d) {
+    d.real("radius", &FakeDisk::radius, 0, "size").required().min(0, true).units("m");
+  }
   bool fitsDimension(int dimension) const override { return dimension == 2; }
 };
 /// Space only, like a superquadric.
 class FakeBlock : public fakes::FakeBall {
  public:
+  static void declare(Declaration<FakeBlock>& d) {
+    d.real("radius", &FakeBlock::radius, 0, "size").required().min(0, true).units("m");
+  }
   bool fitsDimension(int dimension) const override { return dimension == 3; }
 };
 /// The SDK's plane (both dimensions unless normal to z), with its axis as a parameter.
@@ -44,6 +50,9 @@ class FakePlane : public PlaneShape {
 /// Cannot be built without real input: left out of the lists, whatever it fits.
 class FakeBroken : public fakes::FakeBall {
  public:
+  static void declare(Declaration<FakeBroken>& d) {
+    d.real("radius", &FakeBroken::radius, 0, "size").required().min(0, true).units("m");
+  }
   void configure() override { throw std::invalid_argument("never built"); }
 };
 
@@ -58,6 +67,7 @@ struct TwoDimensionFixture : ::testing::Test {
     fakes::component<FakeBroken>(r, Kind::Shape, "Broken", "never built");
     fakes::boundFunctor<fakes::FakeBound>(r, "Bo1_Disk", "Disk", "bounds");
     fakes::boundFunctor<fakes::FakeBound>(r, "Bo1_Block", "Block", "bounds");
+    fakes::boundFunctor<fakes::FakeBound>(r, "Bo1_Plane", "Plane", "bounds");
     r.setCurrentPlugin("core");
     return k;
   }();
@@ -220,7 +230,7 @@ TEST_F(TwoDimensionFixture, AngVelIsTheSpinAboutZ) {
 
   ball(R"("angVel": [1, 2])");
   EXPECT_TRUE(hasProblem(problems(), "/bodies/0/angVel",
-                         {"in a 2D scene 'angVel' is the spin about z, a number (rad/s), not a 2-vector"}));
+                         {"in a 2D scene 'angVel' is the spin about z: a number (rad/s) or [0, 0, wz], not a 2-vector"}));
   ball(R"("angVel": [1, 0, 2])");
   EXPECT_TRUE(hasProblem(problems(), "/bodies/0/angVel", {"a body spins about z only", "x = 1, y = 0"}));
   doc["dimension"] = 3;
