@@ -31,6 +31,11 @@ std::string numberText(double v) {
   return buf;
 }
 
+std::string withArticle(const std::string& name) {
+  const bool vowel = !name.empty() && std::string("AEIOUaeiou").find(name.front()) != std::string::npos;
+  return (vowel ? "an " : "a ") + name;
+}
+
 Vector3r vec3(const json& v) { return {v.at(0).get<Real>(), v.at(1).get<Real>(), v.at(2).get<Real>()}; }
 
 }  // namespace
@@ -264,7 +269,7 @@ BodyId BodyBuilder::build(const json& spec, const std::string& ptr, const Vector
   b.blockedDOFs[i] = dofs;
   constexpr std::uint8_t kRotations = DOF_RX | DOF_RY | DOF_RZ;
   if (massGiven && !inertiaGiven && !(mp.inertia.minCoeff() > 0) && (dofs & kRotations) != kRotations) {
-    diag.error(ptr + "/mass", "a " + shape->typeName +
+    diag.error(ptr + "/mass", withArticle(shape->typeName) +
                                   " has no inertia of its own to go with the 'mass'; give 'inertia' "
                                   "too, or block the body's rotations (\"blockedDOFs\": \"XYZ\")");
   }
@@ -392,7 +397,7 @@ bool BodyBuilder::fitsScene(const Shape& shape, const json& spec, const std::str
     const bool atAxis = s != nullptr && s->is_object() && s->contains("axis");
     f_.diagnostics().error(
         atAxis ? p + "/axis" : p,
-        "a " + shape.typeName +
+        withArticle(shape.typeName) +
             " with axis 2 (normal to z) cannot be used in a 2D scene "
             "(\"dimension\": 2): the bodies lie in the x-y plane, where a wall is a line; use axis 0 "
             "(normal x) or 1 (normal y)");
@@ -402,9 +407,7 @@ bool BodyBuilder::fitsScene(const Shape& shape, const json& spec, const std::str
   const std::string what = shape.fitsDimension(other) ? " is a " + std::to_string(other) + "D shape and" : "";
   const std::string scene = dim == 2 ? "a 2D scene (\"dimension\": 2)" : "a 3D scene (\"dimension\": 3, the default)";
   const auto names = f_.shapesFitting(dim);
-  const std::string article =
-      std::string("AEIOUaeiou").find(shape.typeName.front()) != std::string::npos ? "an " : "a ";
-  f_.diagnostics().error(p, article + shape.typeName + what + " cannot be used in " + scene + "; shapes that fit " +
+  f_.diagnostics().error(p, withArticle(shape.typeName) + what + " cannot be used in " + scene + "; shapes that fit " +
                                 (dim == 2 ? "a 2D" : "a 3D") +
                                 " scene: " + (names.empty() ? std::string("(none registered)") : joinNames(names)));
   return false;
