@@ -163,27 +163,38 @@ bool isZero(const json& v) {
 }  // namespace
 
 std::vector<std::string> ComponentFactory::shapesFitting(int dimension) {
+  // Free-form values without a default are most often lists of sizes ([rx+, rx-, ...]):
+  // arrays of ones of the usual lengths are tried for them.
+  auto ones = [](std::size_t n) { return json(std::vector<double>(n, 1.0)); };
+  const std::vector<json> freeFormGuesses = {json(), ones(6), ones(3), ones(2), ones(4), ones(1), json(1.0)};
   std::vector<std::string> names;
   for (const TypeInfo* t : registry_.ofKind(Kind::Shape)) {
     auto it = fits_.find(t->name);
     if (it == fits_.end()) {
       std::optional<std::pair<bool, bool>> fit;
+      bool buildable = true, freeForm = false;
+      for (const auto& p : t->schema.params()) {
+        if (p.type == ParamType::Component) buildable = false;
+        if (p.type == ParamType::Json && (p.required || p.defaultValue.is_null())) freeForm = true;
+      }
       // With the defaults first; then with zero sizes (the defaults of required extents)
       // replaced too, for shapes whose configure() refuses a zero size.
-      for (int attempt = 0; attempt < 2 && !fit; ++attempt) {
-        json v = json::object();
-        bool buildable = true;
-        for (const auto& p : t->schema.params()) {
-          if (p.type == ParamType::Component) buildable = false;
-          const bool missing = p.required || p.defaultValue.is_null();
-          v[p.name] = missing || (attempt == 1 && isZero(p.defaultValue)) ? standIn(p) : p.defaultValue;
-        }
-        if (!buildable) break;
-        try {
-          auto s = std::dynamic_pointer_cast<Shape>(t->factory(Params(v)));
-          if (s) fit = std::make_pair(s->fitsDimension(2), s->fitsDimension(3));
-        } catch (const std::exception&) {
-          // Not buildable without real input: the type is left out of the list.
+      for (int zeros = 0; zeros < 2 && buildable && !fit; ++zeros) {
+        for (std::size_t g = 0; g < freeFormGuesses.size() && !fit && (g == 0 || freeForm); ++g) {
+          json v = json::object();
+          for (const auto& p : t->schema.params()) {
+            const bool missing = p.required || p.defaultValue.is_null();
+            if (missing && p.type == ParamType::Json)
+              v[p.name] = freeFormGuesses[g];
+            else
+              v[p.name] = missing || (zeros == 1 && isZero(p.defaultValue)) ? standIn(p) : p.defaultValue;
+          }
+          try {
+            auto s = std::dynamic_pointer_cast<Shape>(t->factory(Params(v)));
+            if (s) fit = std::make_pair(s->fitsDimension(2), s->fitsDimension(3));
+          } catch (const std::exception&) {
+            // Not buildable from these values; a type no try builds is left out of the list.
+          }
         }
       }
       it = fits_.emplace(t->name, fit).first;

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -17,6 +18,7 @@
 #include "TestKernel.hpp"
 #include "sudodem/PlaneShape.hpp"
 #include "sudodem/kernel/CheckpointFile.hpp"
+#include "sudodem/kernel/ComponentFactory.hpp"
 #include "sudodem/kernel/SceneLoader.hpp"
 
 namespace sudodem {
@@ -229,8 +231,9 @@ TEST_F(TwoDimensionFixture, AngVelIsTheSpinAboutZ) {
   EXPECT_EQ(sim->resolved["bodies"][0]["angVel"], json({0.0, 0.0, 3.0}));
 
   ball(R"("angVel": [1, 2])");
-  EXPECT_TRUE(hasProblem(problems(), "/bodies/0/angVel",
-                         {"in a 2D scene 'angVel' is the spin about z: a number (rad/s) or [0, 0, wz], not a 2-vector"}));
+  EXPECT_TRUE(
+      hasProblem(problems(), "/bodies/0/angVel",
+                 {"in a 2D scene 'angVel' is the spin about z: a number (rad/s) or [0, 0, wz], not a 2-vector"}));
   ball(R"("angVel": [1, 0, 2])");
   EXPECT_TRUE(hasProblem(problems(), "/bodies/0/angVel", {"a body spins about z only", "x = 1, y = 0"}));
   doc["dimension"] = 3;
@@ -294,6 +297,28 @@ TEST_F(TwoDimensionFixture, BadMassAndInertia) {
   EXPECT_TRUE(hasProblem(ps, "/bodies/2/inertia/1", {"each principal moment of 'inertia' must be > 0, not -2"}));
   EXPECT_TRUE(hasProblem(ps, "/bodies/3/mass", {"a FakeWall has no inertia of its own", "give 'inertia' too"}));
   EXPECT_TRUE(hasProblem(ps, "/bodies/4/mass", {"fast"}));
+}
+
+TEST(TwoDimensionShapes, EveryStagedShapeTypeIsBuiltForTheLists) {
+  // The lists of shapes that fit a dimension build each type from its defaults and stand-ins:
+  // a type that cannot be built so would silently be missing from both lists.
+  Kernel& k = test::stagedKernel();
+  Diagnostics diag("scene.json");
+  Expression expr;
+  ComponentFactory f(k.registry(), diag, expr, 2);
+  const auto two = f.shapesFitting(2), three = f.shapesFitting(3);
+  auto has = [](const std::vector<std::string>& v, const std::string& n) {
+    return std::find(v.begin(), v.end(), n) != v.end();
+  };
+  for (const auto& name : k.registry().namesOfKind(Kind::Shape))
+    EXPECT_TRUE(has(two, name) || has(three, name)) << name << " is in neither list";
+  EXPECT_TRUE(has(two, "Sphere") && has(three, "Sphere"));
+  EXPECT_TRUE(has(two, "Wall") && has(three, "Wall"));
+  if (k.registry().find("Superquadrics") != nullptr) {
+    EXPECT_FALSE(has(two, "Superquadrics"));
+    EXPECT_TRUE(has(three, "Superquadrics"));
+  }
+  EXPECT_TRUE(diag.ok()) << "building the types for the lists reports nothing";
 }
 
 // With the real plugins: spheres of a 2D box (tests/checkpoint/spheres-2d-box.json).
