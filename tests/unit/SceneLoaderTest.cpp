@@ -337,9 +337,10 @@ TEST_F(SceneLoaderFixture, BodyProperties) {
 
 TEST_F(SceneLoaderFixture, UnknownBodyKey) {
   bodies(R"([{"shape": {"type": "ShapeA", "radius": 0.5}, "material": "a", "pos": [0, 0, 0], "colour": [1, 0, 0]}])");
-  EXPECT_TRUE(hasProblem(problems(), "/bodies/0/colour",
-                         {"unknown body key 'colour'", "did you mean 'color'?",
-                          "(valid: shape, material, pos, ori, vel, angVel, fixed, blockedDOFs, color, label, mass, inertia)"}));
+  EXPECT_TRUE(
+      hasProblem(problems(), "/bodies/0/colour",
+                 {"unknown body key 'colour'", "did you mean 'color'?",
+                  "(valid: shape, material, pos, ori, vel, angVel, fixed, blockedDOFs, color, label, mass, inertia)"}));
 }
 
 TEST_F(SceneLoaderFixture, MissingBodyKeys) {
