@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "sudodem/FastMath.hpp"
 #include "sudodem/ParamError.hpp"
 
 namespace sudodem {
@@ -30,10 +31,10 @@ QNorm qNorm(Real m0, Real m1, Real q, bool hessian) {
   const Real r = small / big;
   // With S = 1 + r^q: v = big S^(1/q); g_big = S^((1-q)/q), g_small = r^(q-1) g_big;
   // S^(1/q) = S g_big. Two logarithms and two exponentials in all (the contact search
-  // evaluates this twice per step and pair).
-  const Real rq1 = r > 0 ? std::exp((q - 1) * std::log(r)) : 0.0;  // r^(q-1)
+  // evaluates this twice per step and pair), the SDK's table-driven ones.
+  const Real rq1 = r > 0 ? fastmath::exp((q - 1) * fastmath::log(r)) : 0.0;  // r^(q-1)
   const Real S = 1 + r * rq1;
-  const Real gBig = std::exp((1 - q) / q * std::log1p(r * rq1));
+  const Real gBig = fastmath::exp((1 - q) / q * fastmath::log(S));
   const Real gSmall = rq1 * gBig;
   o.value = big * S * gBig;
   o.g0 = std::copysign(zeroBig ? gBig : gSmall, m0);
@@ -46,7 +47,7 @@ QNorm qNorm(Real m0, Real m1, Real q, bool hessian) {
     // curvature.
     const Real dBig = S * gBig * gBig;
     constexpr Real kFloor = 1e-9;
-    const Real dSmall = r > kFloor ? rq1 / r * dBig : std::exp((q - 2) * std::log(kFloor)) * dBig;
+    const Real dSmall = r > kFloor ? rq1 / r * dBig : fastmath::exp((q - 2) * fastmath::log(kFloor)) * dBig;
     const Real c = (q - 1) / o.value;
     o.h00 = c * ((zeroBig ? dBig : dSmall) - o.g0 * o.g0);
     o.h11 = c * ((zeroBig ? dSmall : dBig) - o.g1 * o.g1);

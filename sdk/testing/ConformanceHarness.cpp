@@ -122,13 +122,18 @@ std::vector<ConformanceHarness::Chain> ConformanceHarness::chainsFor(const TypeI
 std::string ConformanceHarness::concrete(Kind kind, const std::string& name) const {
   const Registry& reg = kernel_.registry();
   if (reg.find(kind, name) != nullptr) return name;
-  std::string other;
+  // The plugin's own type first, then one the samples name (the sample author's choice
+  // among other plugins' types: a Sphere, not a 2D-only Disk that also stands in for a
+  // SphereShape), then any.
+  std::string sampled, other;
   for (const TypeInfo* t : reg.ofKind(kind)) {
     const auto lin = reg.lineage(t->name);
     if (std::find(lin.begin(), lin.end(), name) == lin.end()) continue;
     if (t->plugin == plugin_) return t->name;
+    if (sampled.empty() && hasSample(t->name)) sampled = t->name;
     if (other.empty()) other = t->name;
   }
+  if (!sampled.empty()) return sampled;
   return other.empty() ? name : other;
 }
 
