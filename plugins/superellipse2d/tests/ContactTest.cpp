@@ -308,6 +308,37 @@ TEST(SuperellipseContact, DiskDepthIsTheClosedForm) {
   }
 }
 
+TEST(SuperellipseContact, PlanarSearchOfTwoDisksIsTheSphereFormula) {
+  // The SDK's search is generic over ConvexShape: two disks give r1 + r2 - d along the
+  // line of centres, the contact point r1 - depth / 2 from the first centre.
+  const auto d1 = sudodem::make<Disk>(nlohmann::json{{"radius", 0.5}});
+  const auto d2 = sudodem::make<Disk>(nlohmann::json{{"radius", 0.3}});
+  const Vector3r x2(0.42, 0.56, 0);  // distance 0.7
+  const PlanarContact solver;
+  const PlanarContactResult r = solver.cold(ConvexBody::unturned(*d1, Vector3r::Zero()), ConvexBody::unturned(*d2, x2));
+  ASSERT_TRUE(r.touching);
+  EXPECT_NEAR(r.depth, 0.1, 1e-12);
+  EXPECT_LT((r.normal - x2.normalized()).norm(), 1e-9);
+  EXPECT_LT((0.5 * (r.point1 + r.point2) - 0.45 / 0.7 * x2).norm(), 1e-9);
+}
+
+TEST(SuperellipseContact, GeometryStateRoundTrips) {
+  // A checkpoint restores the warm start (angle) and the surface points.
+  Ig2_Superellipse_Superellipse_SuperellipseGeom ig2;
+  Pair p(make(1.0, 0.5, 0.7), make(0.6, 0.3, 1.2));
+  p.place(1, Vector3r(1.3, 0.4, 0), 0.5);
+  ASSERT_TRUE(ig2.invoke(p.scene, p.c));
+  nlohmann::json j;
+  p.geom().saveState(j);
+  SuperellipseGeom g;
+  g.loadState(j);
+  EXPECT_EQ(g.angle, p.geom().angle);
+  EXPECT_EQ(g.point1, p.geom().point1);
+  EXPECT_EQ(g.point2, p.geom().point2);
+  EXPECT_EQ(g.penetrationDepth, p.geom().penetrationDepth);
+  EXPECT_EQ(g.normal, p.geom().normal);
+}
+
 TEST(SuperellipseContact, DISABLED_Timing) {
   // The cost of one warm search (the pair moved a little since the last step) and of one
   // cold search (a contact that starts), eps 0.5 and 1.5, aspect ratio 2.
