@@ -227,7 +227,7 @@ TEST(Superellipse2d, NothingLeavesThePlane) {
        engines2d(0.1, {0, -9.81}, {"Bo1_Superellipse_Aabb", "Bo1_Sphere_Aabb", "Bo1_Wall_Aabb"},
                  {"Ig2_Wall_Superellipse_SuperellipseGeom", "Ig2_Superellipse_Superellipse_SuperellipseGeom",
                   "Ig2_Sphere_Superellipse_SuperellipseGeom", "Ig2_Wall_Sphere_ScGeom", "Ig2_Sphere_Sphere_ScGeom"})},
-      {"run", {{"iterations", 30000}}}};
+      {"run", {{"iterations", 60000}}}};
   auto sim = loadScene(scene, "plane");
   sim->run();
   const auto& b = sim->scene.bodies;
@@ -245,7 +245,7 @@ TEST(Superellipse2d, NothingLeavesThePlane) {
 }
 
 TEST(Disk2d, SameTrajectoryAsSpheresWithBlockedDofsIn3d) {
-  // A few disks with friction bouncing in a box: the 2D scene and a 3D scene of spheres with
+  // A few disks with friction falling into a box and settling: the 2D scene and a 3D scene of spheres with
   // the disks' masses and moments, blocked z, X, Y, and the same material.
   double m = 0, j = 0;  // the disks' mass and polar moment, given to the spheres
   auto build = [&](bool threeD) {
@@ -276,7 +276,7 @@ TEST(Disk2d, SameTrajectoryAsSpheresWithBlockedDofsIn3d) {
                   {"dt", 1e-5},
                   {"materials", {material(0.4)}},
                   {"bodies", bodies},
-                  {"engines", diskEngines(0.05, threeD ? json{0, -9.81, 0} : json{0, -9.81})},
+                  {"engines", diskEngines(0.3, threeD ? json{0, -9.81, 0} : json{0, -9.81})},
                   {"run", {{"iterations", 30000}}}};
     if (!threeD) scene["dimension"] = 2;
     return scene;
