@@ -230,12 +230,10 @@ const std::string* SceneSchema::reservedType(const std::string& name) {
     std::map<std::string, std::string> t;
     t["Clump"] = "clumps are" + planned;
     t["VTKRecorder"] = "VTK output is" + planned + "; Recorder writes tables";
-    t["PolySuperellipsoid"] = "poly-superellipsoids are" + planned;
     // SudoDEM's one GJK shape class with a type switch is five types here.
     t["GJKParticle"] =
         "SudoDEM's GJKParticle is five shape types here: GJKSphere, GJKPolyhedron, GJKCone, GJKCylinder, GJKCuboid "
         "(plugin gjk; docs/shapes/gjk.md)";
-    t["Superellipse"] = "2D superellipses are" + planned;
     return t;
   }();
   auto it = types.find(name);
