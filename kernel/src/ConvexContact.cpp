@@ -256,7 +256,12 @@ class Epa {
     for (int m = 0; m < s.n; ++m) addVertex(Vertex{s.w[m], s.pa[m], s.pb[m]});
     if (!growToTetrahedron(iterations)) return Outcome::Degenerate;
     if (!initialFaces()) return Outcome::Degenerate;
-    const int cap = maxIterations < kMaxVerts - 5 ? maxIterations : kMaxVerts - 5;
+    return iterate(maxIterations, iterations);
+  }
+
+  Outcome iterate(int maxIterations, int& iterations) {
+    const int room = kMaxVerts - 1 - nv_;  // kMaxVerts - 5 from GJK's tetrahedron
+    const int cap = maxIterations < room ? maxIterations : room;
     for (int it = 0;; ++it) {
       best_ = closestFace();
       if (best_ < 0) return Outcome::Degenerate;
@@ -275,6 +280,55 @@ class Epa {
       if (upperH_ - f.d <= tolAbs_) return Outcome::Converged;
       if (!expand(s2)) return Outcome::Stuck;
     }
+  }
+
+  /// Place the cached polytope again (vertex pairs from the bodies' frames) and continue EPA
+  /// from it. Degenerate: the cache is not usable (a face lost the origin from its inner side
+  /// or turned over), nothing was evaluated.
+  Outcome resume(const EpaCache& c, int maxIterations, int& iterations) {
+    const int n = static_cast<int>(c.local1.size());
+    if (n < 4 || n > kMaxVerts - 8 || static_cast<int>(c.faces.size()) > kMaxFaces) return Outcome::Degenerate;
+    interior_ = Vector3r::Zero();
+    for (int k = 0; k < n; ++k) {
+      pa_[k] = a_.pos + a_.R * c.local1[k];
+      pb_[k] = b_.pos + b_.R * c.local2[k];
+      w_[k] = pb_[k] - pa_[k];
+      interior_ += w_[k];
+    }
+    nv_ = n;
+    interior_ /= n;
+    nf_ = 0;
+    for (const auto& t : c.faces) {
+      Face& f = faces_[nf_];
+      if (!makeFace(t[0], t[1], t[2], f) || !(f.d > tolAbs_)) return Outcome::Degenerate;
+      ++nf_;
+    }
+    return iterate(maxIterations, iterations);
+  }
+
+  /// The polytope into the cache (only the vertices the faces use, in the bodies' frames);
+  /// false when it has more than maxVertices of them.
+  bool save(EpaCache& c, int maxVertices) const {
+    int map[kMaxVerts];
+    for (int k = 0; k < nv_; ++k) map[k] = -1;
+    int used = 0;
+    for (int f = 0; f < nf_; ++f)
+      for (int m : faces_[f].v)
+        if (map[m] < 0) map[m] = used++;
+    if (used > maxVertices || used > 255) return false;
+    c.local1.resize(static_cast<std::size_t>(used));
+    c.local2.resize(static_cast<std::size_t>(used));
+    for (int k = 0; k < nv_; ++k) {
+      if (map[k] < 0) continue;
+      c.local1[static_cast<std::size_t>(map[k])] = a_.R.transpose() * (pa_[k] - a_.pos);
+      c.local2[static_cast<std::size_t>(map[k])] = b_.R.transpose() * (pb_[k] - b_.pos);
+    }
+    c.faces.resize(static_cast<std::size_t>(nf_));
+    for (int f = 0; f < nf_; ++f)
+      for (int m = 0; m < 3; ++m)
+        c.faces[static_cast<std::size_t>(f)][static_cast<std::size_t>(m)] =
+            static_cast<std::uint8_t>(map[faces_[f].v[m]]);
+    return true;
   }
 
   /// The face nearest the origin when run() stopped (not for Degenerate).
@@ -597,8 +651,10 @@ void supportFallback(const PlacedShape& a, const PlacedShape& b, const Vector3r*
 }
 
 void penetration(const PlacedShape& a, const PlacedShape& b, const Simplex& S, const Vector3r& start,
-                 const Tolerances& tol, Real tolAbs, int& h1, int& h2, Counters* counters, WarmStart& warm,
-                 Result& res);
+                 const Tolerances& tol, Real tolAbs, int& h1, int& h2, Counters* counters, WarmStart& warm, Result& res,
+                 EpaCache* store, int cacheVertices);
+bool resumePenetration(const PlacedShape& a, const PlacedShape& b, const Tolerances& tol, Real tolAbs, int& h1, int& h2,
+                       WarmStart& warm, Result& res, EpaCache& store, int cacheVertices);
 
 }  // namespace
 
@@ -610,12 +666,25 @@ bool separatedAlong(const PlacedShape& a, const PlacedShape& b, const Vector3r& 
   return d.dot(pb - pa) > (a.margin + b.margin) * len;
 }
 
-Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, const Tolerances& tol, Counters* counters) {
+Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, const Tolerances& tol, Counters* counters,
+               EpaCache* store, int cacheVertices) {
   Result res;
   const Real size = a.size > b.size ? a.size : b.size;
   const Real tolAbs = tol.relative * size;
   const Real marginSum = a.margin + b.margin;
   int h1 = warm.hint1, h2 = warm.hint2;
+  if (store != nullptr && !store->empty()) {
+    if (resumePenetration(a, b, tol, tolAbs, h1, h2, warm, res, *store, cacheVertices)) {
+      countIf(counters, &Counters::epa);
+      warm.hint1 = h1;
+      warm.hint2 = h2;
+      return res;
+    }
+    store->clear();
+    res = Result{};
+    h1 = warm.hint1;
+    h2 = warm.hint2;
+  }
 
   Vector3r v = warm.direction;
   if (!(v.squaredNorm() > 0) || !v.allFinite()) v = b.pos - a.pos;
@@ -711,6 +780,7 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     overlap = vv <= tolAbs * tolAbs;
   }
 
+  if (store != nullptr) store->clear();
   if (!overlap) {
     const Real dist = std::sqrt(vv);
     Vector3r pa, pb;
@@ -727,7 +797,7 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
   // The cores overlap (or touch to the tolerance): penetration by EPA.
   countIf(counters, &Counters::epa);
   res.usedEpa = true;
-  penetration(a, b, S, start, tol, tolAbs, h1, h2, counters, warm, res);
+  penetration(a, b, S, start, tol, tolAbs, h1, h2, counters, warm, res, store, cacheVertices);
   warm.hint1 = h1;
   warm.hint2 = h2;
   return res;
@@ -736,9 +806,32 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
 namespace {
 
 // Out of line: the polytope's arrays stay off the stack frame of the GJK path.
+[[gnu::noinline]] bool resumePenetration(const PlacedShape& a, const PlacedShape& b, const Tolerances& tol, Real tolAbs,
+                                         int& h1, int& h2, WarmStart& warm, Result& res, EpaCache& store,
+                                         int cacheVertices) {
+  Epa epa(a, b, h1, h2, tolAbs);
+  const Epa::Outcome o = epa.resume(store, tol.maxEpaIterations, res.iterations);
+  // Only a converged continuation is used: anything else starts over from GJK.
+  if (o != Epa::Outcome::Converged) return false;
+  Vector3r pa, pb;
+  const Face& carrier = epa.witnesses(pa, pb);
+  // The least support overlap seen: a real overlap along a real direction, within the
+  // tolerance of the polytope's bound (the nearest face's own normal can be farther off when
+  // the continued polytope's nearest faces are nearly coplanar).
+  const Vertex& s = epa.upperSupport();
+  finish(a, b, -epa.upperBound(), -epa.upperDirection(), s.pa, s.pb, res);
+  res.usedEpa = true;
+  res.resumed = true;
+  warm.simplexSize = 3;
+  for (int m = 0; m < 3; ++m) cache(a, b, epa.pa(carrier.v[m]), epa.pb(carrier.v[m]), m, warm);
+  warm.direction = res.normal;
+  if (!epa.save(store, cacheVertices)) store.clear();
+  return true;
+}
+
 [[gnu::noinline]] void penetration(const PlacedShape& a, const PlacedShape& b, const Simplex& S, const Vector3r& start,
                                    const Tolerances& tol, Real tolAbs, int& h1, int& h2, Counters* counters,
-                                   WarmStart& warm, Result& res) {
+                                   WarmStart& warm, Result& res, EpaCache* store, int cacheVertices) {
   Epa epa(a, b, h1, h2, tolAbs);
   const Epa::Outcome out = epa.run(S, tol.maxEpaIterations, res.iterations);
   if (out == Epa::Outcome::Degenerate) {
@@ -770,6 +863,7 @@ namespace {
     }
     warm.simplexSize = 3;
     for (int m = 0; m < 3; ++m) cache(a, b, epa.pa(carrier.v[m]), epa.pb(carrier.v[m]), m, warm);
+    if (store != nullptr && out == Epa::Outcome::Converged && !epa.save(*store, cacheVertices)) store->clear();
   }
   warm.direction = res.normal;
 }

@@ -17,6 +17,7 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, c
   Real depth;
   Vector3r p1, p2;
   int iterations = 0;
+  convex::EpaCache newTrack;
   if (s1.isSphere && s2.isSphere) {
     const Real dist = d.norm();
     depth = s1.rx + s2.rx - dist;
@@ -32,7 +33,9 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, c
     const SuperquadricBody B = SuperquadricBody::superquadric(s2, b.pos[i2], b.ori[i2]);
     if (!warm && separation_hint::provesSeparation(c, A, B, true)) return false;
     const Vector3r guess = warm ? predictedNormal(*geom) : d;
-    const CommonNormalResult r = solver.solve(A, B, guess, warm);
+    // EPA's polytope of box-like pairs; a new contact's is stored when its geometry is made.
+    convex::EpaCache& track = warm ? geom->track : newTrack;
+    const CommonNormalResult r = solver.solve(A, B, guess, warm, &track);
     if (!r.touching) separation_hint::store(c, r.normal);
     if (!r.touching || !(r.depth > 0)) return false;
     n = r.normal;
@@ -48,7 +51,10 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, c
   g.contactPoint = 0.5 * (p1 + p2);
   g.penetrationDepth = depth;
   g.solverIterations = iterations;
-  if (isNew) g.setReferenceRadii(scene, c.id1, c.id2, false);
+  if (isNew) {
+    g.setReferenceRadii(scene, c.id1, c.id2, false);
+    g.track = std::move(newTrack);
+  }
   g.precompute(scene, c.id1, c.id2, n, isNew);
   return true;
 }

@@ -4,7 +4,7 @@
 namespace sudodem {
 
 template CommonNormalResult CommonNormalSolver::solve<SuperquadricBody>(const SuperquadricBody&,
-                                                                        const SuperquadricBody&, const Vector3r&,
-                                                                        bool) const;
+                                                                        const SuperquadricBody&, const Vector3r&, bool,
+                                                                        convex::EpaCache*) const;
 
 }  // namespace sudodem

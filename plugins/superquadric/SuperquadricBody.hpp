@@ -99,6 +99,6 @@ struct SuperquadricBody : ConvexBody {
 /// The search for this body type, compiled once (SuperquadricBody.cpp).
 extern template CommonNormalResult CommonNormalSolver::solve<SuperquadricBody>(const SuperquadricBody&,
                                                                                const SuperquadricBody&, const Vector3r&,
-                                                                               bool) const;
+                                                                               bool, convex::EpaCache*) const;
 
 }  // namespace sudodem

@@ -7,13 +7,16 @@
 // - a contact followed step by step (warm-started) through overlapping poses is never
 //   dropped where GJK/EPA finds an overlap, and agrees with it there;
 // - the same input gives the same output, bit for bit;
-// - every GJK/EPA call is counted.
+// - every GJK/EPA call is counted;
+// - a search that resumes EPA from the last step's polytope (solve's track, as the
+//   functor passes it) agrees with a new GJK/EPA as closely, and deterministically.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <random>
 
 #include "SuperquadricBody.hpp"
@@ -196,6 +199,165 @@ TEST(BlockyGjkSafety, SameInputSameOutput) {
     const auto w1 = first.solve(A, B, a.normal, true), w2 = second.solve(A, B, a.normal, true);
     EXPECT_EQ(w1.depth, w2.depth);
     EXPECT_EQ(w1.normal, w2.normal);
+  }
+}
+
+// A pose near the given one: B turned by `turn` about a random axis and moved by `shift`.
+SuperquadricBody nearby(const SuperquadricBody& B, const Superquadrics& s, std::mt19937_64& rng, double turn,
+                        double shift) {
+  std::normal_distribution<double> n(0, 1);
+  const Vector3r axis = Vector3r(n(rng), n(rng), n(rng)).normalized();
+  const Vector3r dir = Vector3r(n(rng), n(rng), n(rng)).normalized();
+  SuperquadricBody C =
+      SuperquadricBody::superquadric(s, B.pos + shift * dir, Quaternionr(AngleAxisr(turn, axis)) * Quaternionr(B.R));
+  return C;
+}
+
+TEST(BlockyGjkSafety, ResumedPolytopeAgreesWithGjkEpa) {
+  // Random overlapping poses; each search resumes from the polytope of a search at a pose a
+  // step away (B turned by 2e-3 rad and moved by 1e-3 r, more than the benchmark's bodies
+  // move per step), as a followed contact does. Tolerances as above.
+  const auto s = cube();
+  const CommonNormalSolver solver;
+  std::mt19937_64 rng(202);
+  std::uniform_real_distribution<double> ud(1.2 * kR, 2.4 * kR);
+  std::normal_distribution<double> n(0, 1);
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kPoses = 60;
+#else
+  constexpr int kPoses = 300;
+#endif
+  int overlapping = 0, resumed = 0;
+  double maxDepthDiff = 0, maxAngle = 0, warmSeconds = 0, coldSeconds = 0;
+  for (int trial = 0; trial < kPoses; ++trial) {
+    const Vector3r u = Vector3r(n(rng), n(rng), n(rng)).normalized();
+    const auto A = SuperquadricBody::superquadric(s, Vector3r(0.3, -0.2, 0.5), randomRotation(rng));
+    const auto B = SuperquadricBody::superquadric(s, A.pos + ud(rng) * u, randomRotation(rng));
+    const auto before = nearby(B, s, rng, 2e-3, 1e-3 * kR);
+    convex::EpaCache track;
+    const auto r0 = solver.solve(A, before, before.pos - A.pos, false, &track);
+    convex::WarmStart ws;
+    const convex::Result g = convex::contact(placed(A), placed(B), ws);
+    const convex::EpaCache kept = track;
+    const auto r = solver.solve(A, B, r0.normal, r0.touching, &track);
+    {
+      // Per-contact cost, warm (resumed) and cold (new GJK/EPA), CPU time of 20 repetitions.
+      constexpr int kRep = 20;
+      const std::clock_t t0 = std::clock();
+      for (int k = 0; k < kRep; ++k) {
+        convex::EpaCache t = kept;
+        (void)solver.solve(A, B, r0.normal, r0.touching, &t);
+      }
+      const std::clock_t t1 = std::clock();
+      for (int k = 0; k < kRep; ++k) (void)solver.solve(A, B, r0.normal, r0.touching);
+      const std::clock_t t2 = std::clock();
+      warmSeconds += static_cast<double>(t1 - t0) / CLOCKS_PER_SEC / kRep;
+      coldSeconds += static_cast<double>(t2 - t1) / CLOCKS_PER_SEC / kRep;
+    }
+    SCOPED_TRACE(testing::Message() << "trial " << trial << " EPA depth " << g.depth << " depth " << r.depth
+                                    << " stage " << r.stage);
+    if (std::abs(g.depth) < 1e-9 * kR) continue;
+    ASSERT_EQ(r.touching, g.touching);
+    if (!g.touching) continue;
+    ++overlapping;
+    if (r.stage == 4) ++resumed;
+    EXPECT_NEAR(r.depth, overlapAlong(A, B, r.normal), 1e-12 * kR);
+    EXPECT_NEAR(r.depth, g.depth, kDepthTol);
+    const double angle = std::acos(std::clamp(r.normal.dot(g.normal), -1.0, 1.0));
+    EXPECT_LT(angle, kNormalTol);
+    maxDepthDiff = std::max(maxDepthDiff, std::abs(r.depth - g.depth));
+    maxAngle = std::max(maxAngle, angle);
+  }
+  std::printf(
+      "resumed EPA, eps 0.1 cubes: %d of %d poses overlapping, %d resumed from the nearby pose's polytope; "
+      "max |depth - EPA| %.3g m, max angle to EPA's normal %.3g rad\n",
+      overlapping, kPoses, resumed, maxDepthDiff, maxAngle);
+  std::printf("per contact (CPU, incl. the copy of the polytope): resumed %.3g us, new GJK/EPA %.3g us\n",
+              1e6 * warmSeconds / kPoses, 1e6 * coldSeconds / kPoses);
+  EXPECT_GE(overlapping, kPoses / 2);
+  // Most searches do resume (the rest start over, as counted).
+  EXPECT_GE(resumed, overlapping / 2);
+}
+
+TEST(BlockyGjkSafety, FollowedContactWithPolytopeAgrees) {
+  // The followed contact of FollowedContactIsNeverDropped, with the polytope kept between
+  // the steps as the functor keeps it.
+  const auto s = cube();
+  const CommonNormalSolver solver;
+  std::mt19937_64 rng(7);
+  const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
+  Quaternionr q2 = randomRotation(rng);
+  Vector3r u = Vector3r(0.2, -0.5, 0.8).normalized();
+  const Quaternionr dq(AngleAxisr(2e-3, Vector3r(0.3, 0.8, -0.5).normalized()));
+  const Quaternionr du(AngleAxisr(2e-3, Vector3r(-0.6, 0.2, 0.7).normalized()));
+  Vector3r normal = u;
+  bool haveNormal = false;
+  convex::EpaCache track;
+  int compared = 0, dropped = 0, resumed = 0;
+  double maxDepthDiff = 0, maxAngle = 0;
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kSteps = 300;
+#else
+  constexpr int kSteps = 1500;
+#endif
+  for (int k = 0; k < kSteps; ++k) {
+    q2 = (dq * q2).normalized();
+    u = du * u;
+    auto B = SuperquadricBody::superquadric(s, Vector3r::Zero(), q2);
+    B.pos = (overlapAlong(A, B, u) - 0.3 * kR) * u;
+    convex::WarmStart ws;
+    const convex::Result g = convex::contact(placed(A), placed(B), ws);
+    if (!haveNormal) track.clear();  // a new contact has no polytope
+    const auto r = haveNormal ? solver.solve(A, B, normal, true, &track) : solver.solve(A, B, B.pos, false, &track);
+    SCOPED_TRACE(testing::Message() << "step " << k << " EPA depth " << g.depth << " depth " << r.depth << " stage "
+                                    << r.stage);
+    if (g.touching && g.depth > 1e-9 * kR && !r.touching) ++dropped;
+    EXPECT_EQ(r.touching, g.touching);
+    if (!r.touching || !g.touching) {
+      haveNormal = false;
+      continue;
+    }
+    normal = r.normal;
+    haveNormal = true;
+    ++compared;
+    if (r.stage == 4) ++resumed;
+    EXPECT_NEAR(r.depth, g.depth, kDepthTol);
+    const double angle = std::acos(std::clamp(r.normal.dot(g.normal), -1.0, 1.0));
+    EXPECT_LT(angle, kNormalTol);
+    maxAngle = std::max(maxAngle, angle);
+    maxDepthDiff = std::max(maxDepthDiff, std::abs(r.depth - g.depth));
+  }
+  std::printf(
+      "followed eps 0.1 contact with its polytope: %d of %d steps touching, %d resumed, %d dropped; "
+      "max |depth - EPA| %.3g m, max angle %.3g rad\n",
+      compared, kSteps, resumed, dropped, maxDepthDiff, maxAngle);
+  EXPECT_EQ(dropped, 0);
+  EXPECT_GE(compared, kSteps / 2);
+  EXPECT_GE(resumed, compared / 2);
+}
+
+TEST(BlockyGjkSafety, ResumedSameInputSameOutput) {
+  const auto s = cube();
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n(0, 1);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Vector3r u = Vector3r(n(rng), n(rng), n(rng)).normalized();
+    const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
+    const auto B = SuperquadricBody::superquadric(s, 1.6 * kR * u, randomRotation(rng));
+    const auto B2 = nearby(B, s, rng, 1e-3, 1e-4 * kR);
+    const CommonNormalSolver first, second;
+    convex::EpaCache t1;
+    const auto a = first.solve(A, B, B.pos, false, &t1);
+    convex::EpaCache t2 = t1;
+    const auto w1 = first.solve(A, B2, a.normal, true, &t1);
+    const auto w2 = second.solve(A, B2, a.normal, true, &t2);
+    EXPECT_EQ(w1.touching, w2.touching);
+    EXPECT_EQ(w1.depth, w2.depth);
+    EXPECT_EQ(w1.normal, w2.normal);
+    EXPECT_EQ(w1.point1, w2.point1);
+    EXPECT_EQ(w1.stage, w2.stage);
+    EXPECT_EQ(t1.local1, t2.local1);
+    EXPECT_EQ(t1.faces, t2.faces);
   }
 }
 

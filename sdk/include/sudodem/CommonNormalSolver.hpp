@@ -31,7 +31,8 @@ struct CommonNormalResult {
   int evaluations = 0;                 ///< support-pair evaluations
   bool fallback = false;               ///< the robust path was needed
   /// Which stage found the result: 0 Newton from the guess, 1 Newton from the centre line,
-  /// 2 GJK/EPA refined by Newton, 3 GJK/EPA's normal as it is (Newton did not improve it).
+  /// 2 GJK/EPA refined by Newton, 3 GJK/EPA's normal as it is (Newton did not improve it),
+  /// 4 EPA resumed from last step's polytope, its normal as it is (box-like bodies, solve's track).
   int stage = 0;
 };
 
@@ -97,6 +98,9 @@ class CommonNormalSolver {
   /// minima of f, every step); false: Newton from the guess (then GJK/EPA where it fails),
   /// which follows one local minimum.
   bool gjkForBlocky = true;
+  /// Whether the normal of an EPA resumed from last step's polytope (solve's track) is
+  /// refined by Newton as a new EPA's is; false: EPA's normal as it is.
+  bool refineResumed = false;
   convex::Tolerances gjkTolerances;
   mutable CommonNormalCounters counters;
 
@@ -118,8 +122,12 @@ class CommonNormalSolver {
   /// Body: ConvexBody (any two ConvexShapes, through the virtual interface; compiled once,
   /// in the kernel) or a type derived from it that evaluates its own shapes without
   /// virtual calls (compiled where it is used).
+  /// track (optional, box-like bodies): EPA's polytope of the contact's last search, read
+  /// and updated: GJK/EPA resumes from it (convex::contact's cache), which needs a few
+  /// support pairs where a new polytope needs some thirty.
   template <class Body>
-  CommonNormalResult solve(const Body& A, const Body& B, const Vector3r& guess, bool warm) const;
+  CommonNormalResult solve(const Body& A, const Body& B, const Vector3r& guess, bool warm,
+                           convex::EpaCache* track = nullptr) const;
 };
 
 /// The warm start of the next search from the geometry of the last (ScGeom, or a type
@@ -378,7 +386,8 @@ convex::PlacedShape placed(const Body& b) {
 }  // namespace common_normal_detail
 
 template <class Body>
-CommonNormalResult CommonNormalSolver::solve(const Body& Ain, const Body& Bin, const Vector3r& guess, bool warm) const {
+CommonNormalResult CommonNormalSolver::solve(const Body& Ain, const Body& Bin, const Vector3r& guess, bool warm,
+                                             convex::EpaCache* track) const {
   using namespace common_normal_detail;
   // Work relative to A's centre.
   Body A = Ain, B = Bin;
@@ -411,12 +420,22 @@ CommonNormalResult CommonNormalSolver::solve(const Body& Ain, const Body& Bin, c
   auto byGjk = [&]() {
     convex::WarmStart ws;
     ws.direction = c0;
-    const convex::Result g = convex::contact(placed(A), placed(B), ws, gjkTolerances, &counters.convex);
+    // Box-like pairs keep EPA's polytope for the next step (its points are in the bodies'
+    // frames, which do not depend on the origin of this search).
+    convex::EpaCache* cache = track != nullptr && (A.blocky || B.blocky) ? track : nullptr;
+    const convex::Result g = convex::contact(placed(A), placed(B), ws, gjkTolerances, &counters.convex, cache);
     Eval e;
-    P.evaluate(g.normal, e, true);
+    const bool asItIs = g.resumed && !refineResumed;
+    P.evaluate(g.normal, e, !asItIs);  // the Hessian only for the refinement
     if (e.f < 0) {
       count(counters.gjkSeparated);
       return finish(e, false);
+    }
+    if (asItIs) {
+      // EPA resumed from last step's polytope: its normal as it is (the polytope proves the
+      // depth to EPA's tolerance).
+      r.stage = 4;
+      return finish(e, true);
     }
     if (!g.touching) {
       // GJK's gap is within its tolerance and its direction does not separate by the exact
@@ -476,6 +495,7 @@ CommonNormalResult CommonNormalSolver::solve(const Body& Ain, const Body& Bin, c
 
 /// The search on any two ConvexShapes, compiled once (kernel/src/CommonNormalSolver.cpp).
 extern template CommonNormalResult CommonNormalSolver::solve<ConvexBody>(const ConvexBody&, const ConvexBody&,
-                                                                         const Vector3r&, bool) const;
+                                                                         const Vector3r&, bool,
+                                                                         convex::EpaCache*) const;
 
 }  // namespace sudodem

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "sudodem/ConvexShape.hpp"
+#include "sudodem/EpaCache.hpp"
 #include "sudodem/Types.hpp"
 
 namespace sudodem {
@@ -82,6 +83,7 @@ struct Result {
   Vector3r point2 = Vector3r::Zero();   ///< deepest point of rounded body 2 (along -normal)
   int iterations = 0;                   ///< GJK + EPA iterations
   bool usedEpa = false;
+  bool resumed = false;   ///< EPA resumed from the cache's polytope (no GJK)
   bool fallback = false;  ///< a counted fallback gave this answer
 };
 
@@ -93,8 +95,16 @@ struct Result {
 /// that needs the exact distance of bodies apart passes margins larger than it).
 /// Deterministic: the result depends only on the arguments. No heap allocation; the EPA
 /// stage keeps its polytope on the stack (some 50 kB).
+///
+/// cache (optional): EPA's polytope of the last call on this pair. When it is given and not
+/// empty, its vertices are placed again with the bodies; if every face still has the origin
+/// strictly inside (the closed surface then surrounds the origin, and the nearest face plane
+/// bounds the penetration from below as before), EPA continues from it (result.resumed);
+/// otherwise, or when the continued EPA does not converge within maxEpaIterations, the call
+/// proceeds as without a cache. Updated to the final polytope when EPA converged with at
+/// most cacheVertices vertices, cleared otherwise.
 Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, const Tolerances& tol = {},
-               Counters* counters = nullptr);
+               Counters* counters = nullptr, EpaCache* cache = nullptr, int cacheVertices = 64);
 
 /// True when the direction d (from a to b, any nonzero length) separates the rounded bodies
 /// by the support values alone: the cheap test for the pairs the collider keeps that do
