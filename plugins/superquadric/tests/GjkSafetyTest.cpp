@@ -242,7 +242,11 @@ TEST(BlockyGjkSafety, ResumedPolytopeAgreesWithGjkEpa) {
     const auto r = solver.solve(A, B, r0.normal, r0.touching, &track);
     {
       // Per-contact cost, warm (resumed) and cold (new GJK/EPA), CPU time of 20 repetitions.
+#if defined(__SANITIZE_ADDRESS__)
+      constexpr int kRep = 1;
+#else
       constexpr int kRep = 20;
+#endif
       const std::clock_t t0 = std::clock();
       for (int k = 0; k < kRep; ++k) {
         convex::EpaCache t = kept;
