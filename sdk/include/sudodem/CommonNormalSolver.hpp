@@ -83,7 +83,8 @@ struct CommonNormalCounters {
 /// every search whose Newton attempts fail, are decided by GJK/EPA on the same support functions
 /// (sudodem/ConvexContact.hpp, margins 0): GJK proves separation or overlap, EPA's normal (the smallest overlap, i.e.
 /// the global minimum of f) starts a short Newton refinement, and the lower f wins. Every
-/// such call is counted (counters).
+/// such call is counted (counters). With solve's `track`, EPA resumes from the contact's
+/// polytope of the last step (convex::EpaCache) and its answer is taken as it is.
 class CommonNormalSolver {
  public:
   Real angleTolerance = 1e-10;  ///< stop when the Newton step is below this [rad]
