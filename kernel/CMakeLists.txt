@@ -4,7 +4,8 @@ add_library(sudodem_core SHARED
   src/Expression.cpp src/InteractionLoop.cpp src/JsonReader.cpp src/JsonSchemaExport.cpp src/Kernel.cpp src/Log.cpp
   src/OutputFile.cpp src/PluginLoader.cpp src/Registry.cpp src/SceneEstimate.cpp src/SceneLoader.cpp src/SceneSchema.cpp
   src/VariableResolver.cpp src/BodyBuilder.cpp src/StageParser.cpp src/Sha256.cpp src/Simulation.cpp
-  src/CriticalTimeStep.cpp src/ConvexContact.cpp src/CommonNormalSolver.cpp src/RuntimeInsertion.cpp)
+  src/CriticalTimeStep.cpp src/ConvexContact.cpp src/CommonNormalSolver.cpp src/RuntimeInsertion.cpp
+  src/SurfaceMesh.cpp)
 add_library(SudoDEM::core ALIAS sudodem_core)
 # Every plugin file is hashed when it is loaded (its identity in checkpoints and comparisons).
 # Unoptimised, as in the Debug sanitizer build, hashing the ~250 MB of plugins with debug

@@ -18,7 +18,7 @@ function(sudodem_plugin_objects name)
   endif()
 endfunction()
 
-foreach(plugin dem-basic collider-sap recorder generators superquadric triaxial gjk polysuperellipsoid)
+foreach(plugin dem-basic collider-sap recorder generators superquadric triaxial gjk polysuperellipsoid output-vtk)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt)
     add_subdirectory(${plugin})
     list(APPEND _sudodem_plugin_targets sudodem_plugin_${plugin})

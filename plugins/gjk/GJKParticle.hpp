@@ -32,6 +32,9 @@ class GJKParticle : public ConvexShape {
   /// Bounding radius of the rounded particle.
   Real boundingRadius() const override { return coreBoundingRadius() + margin; }
   bool aspherical() const override { return true; }
+  /// The rounded particle's surface: the core's support points pushed out by the margin
+  /// along each direction (the support of the core plus a ball).
+  SurfaceMesh surfaceMesh(int resolution) const override { return SurfaceMesh::fromSupport(*this, resolution, margin); }
   /// The core's vertices (body frame) when the core is a polytope, else empty: a wall
   /// contact spreads its point over the vertices that touch (a face resting on the wall
   /// pushes at its centre, not at one corner).

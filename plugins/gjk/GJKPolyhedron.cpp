@@ -301,4 +301,15 @@ std::vector<int> GJKPolyhedron::neighboursOf(int i) const {
   return {nb_.begin() + nbStart_[k], nb_.begin() + nbStart_[k + 1]};
 }
 
+SurfaceMesh GJKPolyhedron::surfaceMesh(int resolution) const {
+  if (margin > 0) return GJKParticle::surfaceMesh(resolution);
+  SurfaceMesh mesh;
+  mesh.vertices = verts_;
+  for (int f = 0; f < static_cast<int>(facets_.size()); ++f) {
+    const std::vector<int> v = facetVertices(f);
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) mesh.triangles.push_back({v[0], v[k], v[k + 1]});
+  }
+  return mesh;
+}
+
 }  // namespace sudodem

@@ -71,6 +71,9 @@ class GJKPolyhedron final : public GJKParticle {
   /// The facet whose normal is nearest n, the edge most nearly perpendicular to n at the
   /// support vertex, or that vertex.
   void contactFeature(const Vector3r& n, Feature& out) const override;
+  /// Without a margin: the hull's own faces (exact, at any resolution); with one, the
+  /// rounded surface sampled as for every GJK particle.
+  SurfaceMesh surfaceMesh(int resolution) const override;
   /// The hull's centroid in the frame the vertices were given in.
   const Vector3r& inputCentroid() const { return inputCentroid_; }
   /// The inertia tensor per unit density about the centroid, in the input frame.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "sudodem/Shape.hpp"
+#include "sudodem/SurfaceMesh.hpp"
 
 namespace sudodem {
 
@@ -37,6 +38,11 @@ class ConvexShape : public Shape {
   /// Inside-outside function of a point in the body frame: < 1 inside, 1 on the surface.
   virtual Real insideFunction(const Vector3r& x) const = 0;
   bool aspherical() const override { return true; }
+  /// The surface as triangles in the body frame, for pictures (VTK output): by default
+  /// sampled from the support mapping (SurfaceMesh::fromSupport); a shape with an exact
+  /// mesh (a polyhedron's faces) or a surface the support does not describe (a rounding
+  /// margin, a 2D shape's thickness) overrides it. `resolution`: as in fromSupport.
+  virtual SurfaceMesh surfaceMesh(int resolution) const { return SurfaceMesh::fromSupport(*this, resolution); }
 };
 
 }  // namespace sudodem
