@@ -16,7 +16,7 @@ target_compile_definitions(sudodem_test_support PUBLIC
 
 # Every plugin of the tree must be built before tests that load them run.
 set(SUDODEM_ALL_PLUGIN_TARGETS "")
-foreach(p dem-basic collider-sap recorder generators superquadric triaxial gjk polysuperellipsoid)
+foreach(p dem-basic collider-sap recorder generators superquadric triaxial gjk polysuperellipsoid output-vtk)
   if(TARGET sudodem_plugin_${p})
     list(APPEND SUDODEM_ALL_PLUGIN_TARGETS sudodem_plugin_${p})
   endif()
@@ -55,6 +55,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/CMakeLists.txt)
+  add_subdirectory(vtk)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
   add_subdirectory(conformance)
 endif()
@@ -63,7 +67,7 @@ endif()
 # not the scene tests, tools and fixtures that only the full suite runs.
 add_custom_target(sudodem-unit-tests)
 # The conformance tests are labelled `unit` too: the harness and its broken fixture plugin.
-foreach(_t unit_tests collider_sap_unit_tests test_generators test_recorder test_superquadric test_triaxial test_gjk test_polysuperellipsoid
+foreach(_t unit_tests collider_sap_unit_tests test_generators test_recorder test_superquadric test_triaxial test_gjk test_polysuperellipsoid test_output_vtk
         sudodem-conformance sudodem_plugin_conformance-broken test_convex_reference)
   if(TARGET ${_t})
     add_dependencies(sudodem-unit-tests ${_t})

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -245,6 +246,84 @@ void printTiming(const Simulation& sim, double wall) {
   }
 }
 
+constexpr const char* kVtkPlugin = "output-vtk";
+
+/// The engine --vtk runs once after the run: the output-vtk plugin's VTKRecorder, built
+/// through the registry by name (the kernel knows no plugin's headers).
+std::shared_ptr<Engine> finalStateWriter(const Kernel& kernel, const std::string& dir) {
+  if (kernel.registry().find(Kind::Engine, "VTKRecorder") == nullptr) {
+    throw InputError("--vtk", "",
+                     std::string("needs the VTKRecorder of the ") + kVtkPlugin +
+                         " plugin, which is not in the plugin path (sudodem-run --plugins lists what is)");
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw InputError("--vtk", "",
+                     "cannot create the directory '" + dir + "': " + (ec ? ec.message() : "not a directory"));
+  }
+  Diagnostics diag("--vtk");
+  Expression expr;
+  ComponentFactory factory(kernel.registry(), diag, expr);
+  const json spec = {{"type", "VTKRecorder"}, {"fileBase", (fs::absolute(dir) / "final").string()}};
+  auto built = factory.build(Kind::Engine, spec, "");
+  diag.throwIfAny();
+  auto engine = std::dynamic_pointer_cast<Engine>(built);
+  if (!engine) throw std::logic_error("VTKRecorder is not an engine");
+  return engine;
+}
+
+/// Formats seconds as 1h02m03s, 2m03s or 3.4s.
+std::string humanDuration(double s) {
+  char buf[48];
+  if (s >= 3600) {
+    const auto t = static_cast<long long>(s + 0.5);
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm%02llds", t / 3600, t / 60 % 60, t % 60);
+  } else if (s >= 60) {
+    const auto t = static_cast<long long>(s + 0.5);
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.1fs", s);
+  }
+  return buf;
+}
+
+/// The progress of a run whose stderr is not a terminal (nohup, a batch system): a log
+/// line every `period` seconds of wall time, so that a long run is not silent.
+class ProgressLog {
+ public:
+  ProgressLog(double period, bool lengthKnown)
+      : period_(period), lengthKnown_(lengthKnown), start_(std::chrono::steady_clock::now()), last_(start_) {}
+  void operator()(const Simulation& s, long long done, long long total) {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < period_) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double stepsPerSecond = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
+    const double particles = static_cast<double>(s.movableBodies());
+    std::string line = "step " + std::to_string(s.scene.iter);
+    const bool known = lengthKnown_ && total > 0 && total < LLONG_MAX && total >= done;
+    if (known) {
+      char pct[32];
+      std::snprintf(pct, sizeof pct, " (%.1f%%)", 100.0 * static_cast<double>(done) / static_cast<double>(total));
+      line += " of " + std::to_string(s.scene.iter - done + total) + pct;
+    }
+    char t[64];
+    std::snprintf(t, sizeof t, ", t = %.6g s", s.scene.time);
+    line += t;
+    line += ", " + humanRate(stepsPerSecond * particles) + " particle-steps/s";
+    if (known && stepsPerSecond > 0) {
+      line += ", ETA " + humanDuration(static_cast<double>(total - done) / stepsPerSecond);
+    }
+    spdlog::info("{}", line);
+  }
+
+ private:
+  double period_;
+  bool lengthKnown_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -253,7 +332,8 @@ int main(int argc, char** argv) {
                                         ", plugin ABI " + std::to_string(kernelAbiMajor()) + "." +
                                         std::to_string(kernelAbiMinor()) + ")");
   std::string sceneArg, outDir, dumpFile, describe, resumeArg, finalCheckpoint, observablesFile;
-  std::string docsDir, docsCheckDir, maxMemoryArg;
+  std::string docsDir, docsCheckDir, maxMemoryArg, vtkDir;
+  double progressSeconds = 30;
   long long observeEvery = 1;
   int observablesFd = -1;
   std::string listKind;
@@ -300,6 +380,13 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint-final", finalCheckpoint,
                  "write a checkpoint of the state at the end of the run (relative to the current directory)");
   app.add_option("--dump-final", dumpFile, "write the final state: id pos vel ori angVel per body, 17 digits");
+  app.add_option("--vtk", vtkDir,
+                 "write the final state as VTK files for ParaView into DIR (DIR/final-<kind>.pvd; relative to the "
+                 "current directory; the output-vtk plugin's VTKRecorder, the scene is not changed)");
+  app.add_option("--progress", progressSeconds,
+                 "when stderr is not a terminal, log a progress line (step, simulated time, particle-steps/s, ETA) "
+                 "every this many seconds of wall time (default 30; 0: never)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--dump-observables", observablesFile,
                  "write per-body state and forces, contact count, kinetic energy and contact stress as JSON "
                  "(what sudodem-compare compares)");
@@ -355,6 +442,8 @@ int main(int argc, char** argv) {
       for (const auto& p : doc["plugins"]) {
         if (p.is_string()) only.insert(p.get<std::string>());
       }
+      // --vtk is written by a plugin the scene need not name.
+      if (!vtkDir.empty() && !only.empty()) only.insert(kVtkPlugin);
     }
     const auto searchPath = Kernel::pluginSearchPath(explicitDirs);
     kernel.loadPlugins(searchPath, only);
@@ -458,6 +547,10 @@ int main(int argc, char** argv) {
     }
     if (!resuming) SceneEstimate::checkBodies(doc, kernel.registry(), sceneArg, limit);
     auto sim = resuming ? kernel.resume(ckpt, sceneArg) : kernel.loadScene(doc, sceneArg);
+    // Built before the run, so that a missing plugin or a bad directory is reported before
+    // hours of stepping rather than after.
+    std::shared_ptr<Engine> vtkWriter;
+    if (!vtkDir.empty() && !check && !dispatch) vtkWriter = finalStateWriter(kernel, vtkDir);
     SceneEstimate::checkPairs(*sim, sceneArg, limit);
     std::string savedOutputDir;
     if (resuming) {
@@ -556,6 +649,11 @@ int main(int argc, char** argv) {
     }
 
     const bool tty = !quiet && ::isatty(STDERR_FILENO);
+    // Known when every stage ends after a number of steps or an amount of time (an event
+    // may still end one sooner: the ETA is then an upper bound).
+    const bool lengthKnown = std::all_of(sim->stages.begin(), sim->stages.end(),
+                                         [](const Stage& st) { return st.iterations >= 0 || st.time >= 0; });
+    ProgressLog progressLog(progressSeconds, lengthKnown);
     const auto t0 = std::chrono::steady_clock::now();
     auto lastPrint = t0;
     Simulation::Progress progress;
@@ -572,6 +670,8 @@ int main(int argc, char** argv) {
                      humanRate(rate).c_str(), eta);
         if (done == total) std::fputc('\n', stderr);
       };
+    } else if (!quiet && progressSeconds > 0) {
+      progress = [&](const Simulation& s, long long done, long long total) { progressLog(s, done, total); };
     }
     long long steps = 0;
     try {
@@ -597,6 +697,12 @@ int main(int argc, char** argv) {
     if (!finalCheckpoint.empty()) CheckpointFile::write(finalCheckpoint, *sim);
     sim->finish();
     if (!dumpFile.empty()) writeFileAtomically(dumpFile, dumpFinal(sim->scene));
+    if (vtkWriter) {
+      vtkWriter->setup(sim->scene);
+      vtkWriter->run(sim->scene);
+      vtkWriter->finish(sim->scene);
+      spdlog::info("wrote the final state as VTK files to {}", vtkDir);
+    }
     for (auto& w : observed) w->end(steps);
     const auto particles = sim->movableBodies();
     if (!quiet) {

@@ -61,6 +61,11 @@ void AtomicFile::writeAt(const void* data, std::size_t n, std::uint64_t offset) 
 void AtomicFile::commit() {
   if (fd_ < 0) throw std::logic_error("AtomicFile::commit called twice");
   if (::fsync(fd_) != 0) fail("write", errno);
+  commitUnsynced();
+}
+
+void AtomicFile::commitUnsynced() {
+  if (fd_ < 0) throw std::logic_error("AtomicFile::commit called twice");
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) {
@@ -100,10 +105,15 @@ void AtomicFile::removeStaleTemporaries(const fs::path& target) {
   }
 }
 
-void writeFileAtomically(const fs::path& path, std::string_view content) {
+void writeFileAtomically(const fs::path& path, std::string_view content) { writeFileAtomically(path, content, true); }
+
+void writeFileAtomically(const fs::path& path, std::string_view content, bool synced) {
   AtomicFile f(path);
   f.write(content.data(), content.size());
-  f.commit();
+  if (synced)
+    f.commit();
+  else
+    f.commitUnsynced();
 }
 
 }  // namespace sudodem

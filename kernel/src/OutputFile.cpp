@@ -148,9 +148,11 @@ void OutputFile::close() {
   }
 }
 
-void OutputFile::replace(const fs::path& path, std::string_view content) const {
+void OutputFile::replace(const fs::path& path, std::string_view content) const { replace(path, content, true); }
+
+void OutputFile::replace(const fs::path& path, std::string_view content, bool synced) const {
   try {
-    writeFileAtomically(path, content);
+    writeFileAtomically(path, content, synced);
   } catch (const std::runtime_error& e) {
     if (owner_.empty()) throw;
     throw std::runtime_error(owner_ + ": " + e.what());

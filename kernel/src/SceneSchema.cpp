@@ -210,7 +210,6 @@ const std::string* SceneSchema::reservedType(const std::string& name) {
     const std::string planned = " not supported yet (planned; docs/user-guide.md, \"Not supported yet\")";
     std::map<std::string, std::string> t;
     t["Clump"] = "clumps are" + planned;
-    t["VTKRecorder"] = "VTK output is" + planned + "; Recorder writes tables";
     t["PolySuperellipsoid"] = "poly-superellipsoids are" + planned;
     // SudoDEM's one GJK shape class with a type switch is five types here.
     t["GJKParticle"] =

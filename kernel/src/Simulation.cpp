@@ -119,7 +119,7 @@ long long Simulation::run(const Progress& progress) {
     if (!stages.empty()) ++position.stageSteps;
     ++done;
     flushCheckpoints();
-    if (progress && (done & 255) == 1) progress(*this, done, total);
+    if (progress) progress(*this, done, total);
   };
   if (stages.empty()) {
     long long total = limit.iterations >= 0 ? limit.iterations - position.runSteps : -1;

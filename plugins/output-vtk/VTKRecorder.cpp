@@ -268,7 +268,8 @@ void VTKRecorder::run(Scene& scene) {
                                 : k == Surfaces ? surfaces(scene)
                                 : k == Walls    ? walls(scene)
                                                 : contacts(scene);
-    out_.replace(stepPath(k, scene.iter), content);
+    // Unsynced: a flush per file would cost more than writing it (docs/visualisation.md).
+    out_.replace(stepPath(k, scene.iter), content, false);
     ++files_;
   }
   entries_.push_back({scene.iter, scene.time});
@@ -290,7 +291,7 @@ void VTKRecorder::writeSeries(int kind) const {
          stepPath(kind, e.iter).filename().string() + "\"/>\n";
   }
   x += "</Collection>\n</VTKFile>\n";
-  out_.replace(seriesPath(kind), x);
+  out_.replace(seriesPath(kind), x, false);
 }
 
 void VTKRecorder::saveState(nlohmann::json& out) const {

@@ -54,6 +54,10 @@ class OutputFile {
   /// Replaces the whole file at `path` with `content` atomically (a temporary file and a
   /// rename): for files an engine rewrites, which a reader must never see half written.
   void replace(const std::filesystem::path& path, std::string_view content) const;
+  /// As replace(), but `synced` false does not wait for the disk: a reader still never sees
+  /// a half-written file, a crash of the machine may leave it empty (AtomicFile.hpp). For
+  /// large, frequent outputs that a resumed run writes again (VTK steps).
+  void replace(const std::filesystem::path& path, std::string_view content, bool synced) const;
 
  private:
   /// Throws std::runtime_error with `message` after the owner's name.

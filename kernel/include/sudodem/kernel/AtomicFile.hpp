@@ -24,6 +24,11 @@ class AtomicFile {
   void writeAt(const void* data, std::size_t n, std::uint64_t offset);
   /// Flushes to disk and renames the temporary onto the target.
   void commit();
+  /// Renames the temporary onto the target without waiting for the disk: readers still
+  /// see the old or the whole new file, but a crash of the machine (not of the process)
+  /// may leave the new one empty. For frequent outputs a resumed run writes again (VTK
+  /// steps), where a flush each time would cost more than writing them.
+  void commitUnsynced();
 
   /// Removes `<name>.tmp.<pid>` files next to `target` whose process no longer exists, for
   /// every `<name>` with the extension of `target` (so `ckpt-{iter}` checkpoints clean up
@@ -36,7 +41,8 @@ class AtomicFile {
   int fd_ = -1;
 };
 
-/// Writes `content` to `path` through an AtomicFile.
+/// Writes `content` to `path` through an AtomicFile (`synced`: commit(), else commitUnsynced()).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
+void writeFileAtomically(const std::filesystem::path& path, std::string_view content, bool synced);
 
 }  // namespace sudodem

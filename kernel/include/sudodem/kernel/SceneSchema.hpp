@@ -59,7 +59,7 @@ class SceneSchema {
   static const SceneSchema& start();
   static std::vector<const SceneSchema*> all();
   /// Why a component type name that is not registered is refused, when it names a feature
-  /// still to come (Clump, VTKRecorder, ...); nullptr for any other name.
+  /// still to come (Clump, ...); nullptr for any other name.
   static const std::string* reservedType(const std::string& name);
 };
 

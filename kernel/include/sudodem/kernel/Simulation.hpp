@@ -87,7 +87,8 @@ class Simulation {
   void step();
   using Progress = std::function<void(const Simulation&, long long done, long long total)>;
   /// Runs until the limit or the end of the last stage (or an engine asks to stop);
-  /// `progress` is called every step it chooses to, cheaply. Returns the number of steps run.
+  /// `progress` is called after every step (it decides itself when to print: keep it cheap)
+  /// and once at the end. Returns the number of steps run.
   long long run(const Progress& progress = {});
   /// Calls every engine's finish() (flushes outputs).
   void finish();
