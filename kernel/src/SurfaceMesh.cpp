@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <unordered_map>
@@ -100,6 +102,17 @@ struct Icosphere {
   }
 };
 
+/// The icosphere of a resolution, made once per process (every shape of a scene asks for
+/// the same one).
+const Icosphere& icosphere(int k) {
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<const Icosphere>> made;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = made[k];
+  if (!slot) slot = std::make_unique<const Icosphere>(k);
+  return *slot;
+}
+
 void checkResolution(int resolution) {
   if (resolution < 1 || resolution > 256) {
     throw std::invalid_argument("SurfaceMesh: resolution must be in 1..256, not " + std::to_string(resolution));
@@ -167,7 +180,7 @@ Vector3r radialPoint(const ConvexShape& shape, const Vector3r& u, Real inner) {
     const Real c = (a * fhi - b * flo) / (fhi - flo);
     const Real fc = std::log(shape.insideFunction(std::exp(c) * u));
     if (!std::isfinite(fc)) break;
-    if (fc == 0) return std::exp(c) * u;
+    if (std::abs(fc) < 1e-12) return std::exp(c) * u;  // F within 1e-12 of 1
     if (fc > 0) {
       b = c, fhi = fc;
       if (side == 1) flo /= 2;
@@ -198,7 +211,7 @@ SurfaceMesh SurfaceMesh::fromSupport(const ConvexShape& shape, int resolution, R
   const Real tol = 1e-9 * extent;
   if (zExtent <= 1e-12 * extent && dilation == 0) return flatOutline(shape, resolution, dilation, tol);
 
-  const Icosphere sphere(resolution);
+  const Icosphere& sphere = icosphere(resolution);
   std::vector<Vector3r> support;
   support.reserve(sphere.dirs.size());
   for (const auto& n : sphere.dirs) {

@@ -149,23 +149,38 @@ std::string VTKRecorder::particles(const Scene& s) {
 
 std::string VTKRecorder::surfaces(const Scene& s) {
   const BodyStore& b = s.bodies;
+  SurfaceCells& c = surfaceCells_;
+  if (c.shapes != b.shape || c.materials != b.material) {
+    std::vector<std::int32_t> tri, offsets, id, material;
+    std::int32_t first = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const SurfaceMesh& m = infoOf(b.shape[i]).mesh;
+      for (const auto& t : m.triangles) {
+        tri.insert(tri.end(), {first + t[0], first + t[1], first + t[2]});
+        offsets.push_back(static_cast<std::int32_t>(tri.size()));
+      }
+      first += static_cast<std::int32_t>(m.vertices.size());
+      id.insert(id.end(), m.triangles.size(), static_cast<std::int32_t>(i));
+      material.insert(material.end(), m.triangles.size(), b.material[i]);
+    }
+    c.count = offsets.size();
+    c.cells = VtuFile::compressCells(tri, offsets, std::vector<std::uint8_t>(c.count, VtuFile::Triangle), compression_);
+    c.id = VtuFile::compress(id.data(), id.size() * sizeof(std::int32_t), compression_);
+    c.material = VtuFile::compress(material.data(), material.size() * sizeof(std::int32_t), compression_);
+    c.shapes = b.shape;
+    c.materials = b.material;
+  }
   std::vector<Vector3r> pts;
-  std::vector<std::int32_t> tri, id, material;
   for (std::size_t i = 0; i < b.size(); ++i) {
     const SurfaceMesh& m = infoOf(b.shape[i]).mesh;
-    if (m.triangles.empty()) continue;
-    const auto first = static_cast<std::int32_t>(pts.size());
     const Matrix3r R = b.ori[i].toRotationMatrix();
     for (const auto& v : m.vertices) pts.push_back(b.pos[i] + R * v);
-    for (const auto& t : m.triangles) tri.insert(tri.end(), {first + t[0], first + t[1], first + t[2]});
-    id.insert(id.end(), m.triangles.size(), static_cast<std::int32_t>(i));
-    material.insert(material.end(), m.triangles.size(), b.material[i]);
   }
   VtuFile f(compression_, float64_);
-  f.cellData("id", id);
-  f.cellData("material", material);
-  f.setPoints(pts);
-  f.addCells(VtuFile::Triangle, 3, tri);
+  f.cellDataCompressed("id", c.id);
+  f.cellDataCompressed("material", c.material);
+  f.setPoints(pts, pointsLevel_);
+  f.setCompressedCells(c.count, c.cells);
   return f.str();
 }
 

@@ -11,6 +11,8 @@
 #include "sudodem/PeriodicEngine.hpp"
 #include "sudodem/SurfaceMesh.hpp"
 
+#include "VtuFile.hpp"
+
 namespace sudodem {
 
 class Shape;
@@ -70,12 +72,24 @@ class VTKRecorder final : public PeriodicEngine {
   std::vector<std::string> what_;
   int resolution_ = SurfaceMesh::kDefaultResolution;
   int compression_ = 1;
+  int pointsLevel_ = 0;  ///< the surfaces' points: zlib level (0 stored)
   bool float64_ = false;
   bool want_[KindCount] = {};
   std::filesystem::path base_;
   std::vector<Entry> entries_;
   OutputFile out_{"VTKRecorder"};
   std::map<std::shared_ptr<Shape>, ShapeInfo> shapes_;
+  /// The surfaces' cells and cell data, compressed once for the bodies' shapes and
+  /// materials they were made for: from step to step only the points move, and compressing
+  /// the rest again was most of the cost of an output.
+  struct SurfaceCells {
+    std::vector<std::shared_ptr<Shape>> shapes;  ///< per body (held: no address is reused)
+    std::vector<int> materials;
+    std::size_t count = 0;
+    VtuFile::CompressedCells cells;
+    std::string id, material;
+  };
+  SurfaceCells surfaceCells_;
   long long files_ = 0;
 };
 

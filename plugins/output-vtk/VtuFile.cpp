@@ -22,41 +22,71 @@ void putU64(std::string& out, std::uint64_t v) {
 
 }  // namespace
 
-std::size_t VtuFile::append(const void* bytes, std::size_t size) {
-  const std::size_t offset = appended_.size();
+std::string VtuFile::compress(const void* bytes, std::size_t size, int level) {
+  std::string out;
   const std::size_t blocks = (size + kBlock - 1) / kBlock;
   // Header: block count, block size, size of the last block if partial (0 if full), then
   // each compressed block's size (filled in below).
-  putU64(appended_, blocks);
-  putU64(appended_, kBlock);
-  putU64(appended_, size % kBlock);
-  const std::size_t sizesAt = appended_.size();
-  for (std::size_t b = 0; b < blocks; ++b) putU64(appended_, 0);
+  putU64(out, blocks);
+  putU64(out, kBlock);
+  putU64(out, size % kBlock);
+  const std::size_t sizesAt = out.size();
+  for (std::size_t b = 0; b < blocks; ++b) putU64(out, 0);
   const auto* p = static_cast<const Bytef*>(bytes);
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t n = std::min(kBlock, size - b * kBlock);
     uLongf bound = compressBound(static_cast<uLong>(n));
-    const std::size_t at = appended_.size();
-    appended_.resize(at + bound);
-    if (compress2(reinterpret_cast<Bytef*>(appended_.data() + at), &bound, p + b * kBlock, static_cast<uLong>(n),
-                  level_) != Z_OK) {
+    const std::size_t at = out.size();
+    out.resize(at + bound);
+    if (compress2(reinterpret_cast<Bytef*>(out.data() + at), &bound, p + b * kBlock, static_cast<uLong>(n), level) !=
+        Z_OK) {
       throw std::runtime_error("VTKRecorder: zlib failed to compress an array");
     }
-    appended_.resize(at + bound);
+    out.resize(at + bound);
     std::string sz;
     putU64(sz, bound);
-    appended_.replace(sizesAt + 8 * b, 8, sz);
+    out.replace(sizesAt + 8 * b, 8, sz);
   }
+  return out;
+}
+
+std::size_t VtuFile::append(const void* bytes, std::size_t size) {
+  return appendCompressed(compress(bytes, size, level_));
+}
+
+std::size_t VtuFile::appendCompressed(const std::string& blob) {
+  const std::size_t offset = appended_.size();
+  appended_ += blob;
   return offset;
 }
 
-void VtuFile::setPoints(const std::vector<Vector3r>& points) {
+void VtuFile::setCompressedCells(std::size_t count, const CompressedCells& cells) {
+  nCells_ = count;
+  compressedCells_ = &cells;
+}
+
+VtuFile::CompressedCells VtuFile::compressCells(const std::vector<std::int32_t>& connectivity,
+                                                const std::vector<std::int32_t>& offsets,
+                                                const std::vector<std::uint8_t>& types, int level) {
+  return {compress(connectivity.data(), connectivity.size() * sizeof(std::int32_t), level),
+          compress(offsets.data(), offsets.size() * sizeof(std::int32_t), level),
+          compress(types.data(), types.size(), level)};
+}
+
+void VtuFile::cellDataCompressed(const std::string& name, const std::string& blob) {
+  cell_.push_back({name, "Int32", 1, appendCompressed(blob)});
+}
+
+void VtuFile::setPoints(const std::vector<Vector3r>& points, int level) {
   nPoints_ = points.size();
+  const int keep = level_;
+  if (level >= 0) level_ = level;
   std::vector<Real> flat;
   flat.reserve(3 * points.size());
   for (const auto& p : points) flat.insert(flat.end(), {p.x(), p.y(), p.z()});
   std::vector<Array> tmp;
   addReal(tmp, "Points", flat, 3);
+  level_ = keep;
   points_ = tmp.front();
   havePoints_ = true;
 }
@@ -96,10 +126,16 @@ std::string VtuFile::str() {
   if (!havePoints_) throw std::logic_error("VtuFile::str() without points");
   // The cell arrays go last, once every cell is known.
   std::vector<Array> cells;
-  cells.push_back(
-      {"connectivity", "Int32", 1, append(connectivity_.data(), connectivity_.size() * sizeof(std::int32_t))});
-  cells.push_back({"offsets", "Int32", 1, append(offsets_.data(), offsets_.size() * sizeof(std::int32_t))});
-  cells.push_back({"types", "UInt8", 1, append(types_.data(), types_.size())});
+  if (compressedCells_ != nullptr) {
+    cells.push_back({"connectivity", "Int32", 1, appendCompressed(compressedCells_->connectivity)});
+    cells.push_back({"offsets", "Int32", 1, appendCompressed(compressedCells_->offsets)});
+    cells.push_back({"types", "UInt8", 1, appendCompressed(compressedCells_->types)});
+  } else {
+    cells.push_back(
+        {"connectivity", "Int32", 1, append(connectivity_.data(), connectivity_.size() * sizeof(std::int32_t))});
+    cells.push_back({"offsets", "Int32", 1, append(offsets_.data(), offsets_.size() * sizeof(std::int32_t))});
+    cells.push_back({"types", "UInt8", 1, append(types_.data(), types_.size())});
+  }
   std::string x =
       "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"" +

@@ -22,7 +22,9 @@ class VtuFile {
   /// (else Float32).
   VtuFile(int compressionLevel, bool float64) : level_(compressionLevel), float64_(float64) {}
 
-  void setPoints(const std::vector<Vector3r>& points);
+  /// `level`: the zlib level for this array if >= 0 (0: stored, for the many coordinates of
+  /// surfaces, which compress by a tenth at a cost greater than the rest of the output).
+  void setPoints(const std::vector<Vector3r>& points, int level = -1);
   /// Cells of one type with `nodes` points each, `connectivity` holding their point indices.
   void addCells(CellType type, int nodes, const std::vector<std::int32_t>& connectivity);
 
@@ -34,6 +36,20 @@ class VtuFile {
   void cellData(const std::string& name, const std::vector<Real>& values, int components = 1) {
     addReal(cell_, name, values, components);
   }
+
+  /// An array's bytes as the file holds them (the VTK zlib block layout): for arrays that do
+  /// not change between files, compressed once (a surface mesh's cells).
+  static std::string compress(const void* bytes, std::size_t size, int level);
+  struct CompressedCells {
+    std::string connectivity, offsets, types;
+  };
+  static CompressedCells compressCells(const std::vector<std::int32_t>& connectivity,
+                                       const std::vector<std::int32_t>& offsets, const std::vector<std::uint8_t>& types,
+                                       int level);
+  /// The cells as compressed before, instead of addCells(); `cells` must outlive str().
+  void setCompressedCells(std::size_t count, const CompressedCells& cells);
+  /// An Int32 cell array compressed before.
+  void cellDataCompressed(const std::string& name, const std::string& blob);
 
   /// The whole file (call once: it adds the cell arrays).
   std::string str();
@@ -48,6 +64,7 @@ class VtuFile {
   void addReal(std::vector<Array>& to, const std::string& name, const std::vector<Real>& values, int components);
   /// Compresses `bytes` into appended_ and returns its offset there.
   std::size_t append(const void* bytes, std::size_t size);
+  std::size_t appendCompressed(const std::string& blob);
   std::string arrayTag(const Array& a) const;
 
   int level_;
@@ -58,6 +75,7 @@ class VtuFile {
   bool havePoints_ = false;
   std::vector<std::int32_t> connectivity_, offsets_;
   std::vector<std::uint8_t> types_;
+  const CompressedCells* compressedCells_ = nullptr;
   std::string appended_;
 };
 
