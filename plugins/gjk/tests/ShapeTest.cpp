@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -460,4 +461,40 @@ TEST(GJKSupport, InscribedBallAndInsideFunction) {
     }
     EXPECT_GT(worst, 0.99) << s->typeName;  // the ball nearly touches the surface
   }
+}
+
+// The surfaces VTK output draws (ConvexShape::surfaceMesh): a polyhedron without a margin
+// is its own faces, closed and outward, enclosing exactly its volume; with a margin, the
+// rounded surface: every vertex at the margin from the core (its support point plus the
+// margin along the direction), and the mesh closed.
+TEST(GJKSurfaceMesh, PolyhedronFacesAndRoundedParticles) {
+  auto closedVolume = [](const SurfaceMesh& m, bool& closed) {
+    std::map<std::pair<int, int>, int> edges;
+    Real v = 0;
+    for (const auto& t : m.triangles) {
+      for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+      v += m.vertices[static_cast<std::size_t>(t[0])].dot(
+               m.vertices[static_cast<std::size_t>(t[1])].cross(m.vertices[static_cast<std::size_t>(t[2])])) /
+           6;
+    }
+    closed = !edges.empty();
+    for (const auto& [e, n] : edges) closed = closed && n == 1 && edges.count({e.second, e.first}) == 1;
+    return v;
+  };
+  auto poly = make<GJKPolyhedron>({{"extent", {1.0, 0.6, 0.8}}, {"seed", 7}});
+  const SurfaceMesh faces = poly->surfaceMesh(6);
+  bool closed = false;
+  EXPECT_NEAR(closedVolume(faces, closed), poly->volume(), 1e-9 * poly->volume());
+  EXPECT_TRUE(closed);
+  EXPECT_EQ(faces.vertices.size(), poly->hullVertices().size());
+
+  auto box = make<GJKCuboid>({{"extent", {0.3, 0.2, 0.1}}, {"margin", 0.02}});
+  const SurfaceMesh rounded = box->surfaceMesh(6);
+  EXPECT_EQ(rounded.vertices.size(), 362u);
+  for (const auto& v : rounded.vertices) {
+    const Vector3r outside = (v.cwiseAbs() - box->extent).cwiseMax(0.0);  // distance to the core box
+    EXPECT_NEAR(outside.norm(), 0.02, 1e-12);
+  }
+  closedVolume(rounded, closed);
+  EXPECT_TRUE(closed);
 }
