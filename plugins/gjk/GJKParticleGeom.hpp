@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "sudodem/ConvexContact.hpp"
-#include "sudodem/ScGeom.hpp"
+#include "sudodem/SurfacePointsGeom.hpp"
 
 namespace sudodem {
 
@@ -13,15 +13,14 @@ namespace sudodem {
 /// incremental contact frame (ScGeom: normal from body 1 to body 2, the step's kinematics,
 /// the frame's rotation) plus the deepest points of the two rounded bodies and what the
 /// next step's GJK/EPA search starts from (the last direction and support vertices).
-class GJKParticleGeom : public ScGeom {
+class GJKParticleGeom : public SurfacePointsGeom {
  public:
   static constexpr const char* kTypeName = "GJKParticleGeom";
-  using Super = ScGeom;
+  using Super = SurfacePointsGeom;
 
-  /// Deepest point of rounded body 1 (along +normal); for a contact patch (a face or an edge
-  /// on a face, ContactPatch.hpp) the patch's force point moved by half the depth along +normal.
-  Vector3r point1 = Vector3r::Zero();
-  Vector3r point2 = Vector3r::Zero();  ///< the same for body 2 (along -normal)
+  // point1, point2: the deepest points of the rounded bodies; for a contact patch (a face or
+  // an edge on a face, ContactPatch.hpp) the patch's force point moved by half the depth
+  // along +normal (body 1) and -normal (body 2).
   convex::WarmStart warm;
   int solverIterations = 0;  ///< GJK + EPA iterations of the last search (0: closed form)
 
@@ -29,22 +28,15 @@ class GJKParticleGeom : public ScGeom {
   /// (ScGeom::precompute at the midpoint of the two deepest points).
   void update(const Scene& scene, BodyId id1, BodyId id2, const Vector3r& n, const Vector3r& p1, const Vector3r& p2,
               Real depth, int iterations, bool isNew, bool wall1) {
-    point1 = p1;
-    point2 = p2;
-    contactPoint = 0.5 * (p1 + p2);
-    penetrationDepth = depth;
+    setSurfacePoints(scene, id1, id2, n, p1, p2, depth, isNew, wall1);
     solverIterations = iterations;
-    if (isNew) setReferenceRadii(scene, id1, id2, wall1);
-    precompute(scene, id1, id2, n, isNew);
   }
 
   static constexpr const char* kSimplexKeys1[3] = {"warmSimplex1a", "warmSimplex1b", "warmSimplex1c"};
   static constexpr const char* kSimplexKeys2[3] = {"warmSimplex2a", "warmSimplex2b", "warmSimplex2c"};
 
   void saveState(nlohmann::json& out) const override {
-    ScGeom::saveState(out);
-    state::put(out, "point1", point1);
-    state::put(out, "point2", point2);
+    SurfacePointsGeom::saveState(out);
     state::put(out, "warmDirection", warm.direction);
     state::put(out, "warmHint1", warm.hint1);
     state::put(out, "warmHint2", warm.hint2);
@@ -56,9 +48,7 @@ class GJKParticleGeom : public ScGeom {
     state::put(out, "solverIterations", solverIterations);
   }
   void loadState(const nlohmann::json& in) override {
-    ScGeom::loadState(in);
-    state::get(in, "point1", point1);
-    state::get(in, "point2", point2);
+    SurfacePointsGeom::loadState(in);
     state::get(in, "warmDirection", warm.direction);
     state::get(in, "warmHint1", warm.hint1);
     state::get(in, "warmHint2", warm.hint2);

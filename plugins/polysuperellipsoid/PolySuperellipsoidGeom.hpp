@@ -3,7 +3,7 @@
 
 #include <cstddef>
 
-#include "sudodem/ScGeom.hpp"
+#include "sudodem/SurfacePointsGeom.hpp"
 
 namespace sudodem {
 
@@ -11,13 +11,11 @@ namespace sudodem {
 /// SDK's incremental contact frame (ScGeom: normal from body 1 to body 2, the step's
 /// kinematics, the frame's rotation) plus the two surface points and what the next step's
 /// search starts from.
-class PolySuperellipsoidGeom : public ScGeom {
+class PolySuperellipsoidGeom : public SurfacePointsGeom {
  public:
   static constexpr const char* kTypeName = "PolySuperellipsoidGeom";
-  using Super = ScGeom;
+  using Super = SurfacePointsGeom;
 
-  Vector3r point1 = Vector3r::Zero();  ///< surface point of body 1 (support in +normal)
-  Vector3r point2 = Vector3r::Zero();  ///< surface point of body 2 (support in -normal)
   /// The direction the last search ended at (scene frame, unit; zero before any search): the
   /// warm start of the next one. It differs from `normal` only while no contact is made
   /// (ScGeom keeps the normal of the last touch).
@@ -28,27 +26,18 @@ class PolySuperellipsoidGeom : public ScGeom {
   /// (ScGeom::precompute at the midpoint of the two surface points).
   void update(const Scene& scene, BodyId id1, BodyId id2, const Vector3r& n, const Vector3r& p1, const Vector3r& p2,
               Real depth, int iterations, bool isNew, bool wall1) {
-    point1 = p1;
-    point2 = p2;
-    contactPoint = 0.5 * (p1 + p2);
-    penetrationDepth = depth;
+    setSurfacePoints(scene, id1, id2, n, p1, p2, depth, isNew, wall1);
     solverIterations = iterations;
     warmDirection = n;
-    if (isNew) setReferenceRadii(scene, id1, id2, wall1);
-    precompute(scene, id1, id2, n, isNew);
   }
 
   void saveState(nlohmann::json& out) const override {
-    ScGeom::saveState(out);
-    state::put(out, "point1", point1);
-    state::put(out, "point2", point2);
+    SurfacePointsGeom::saveState(out);
     state::put(out, "warmDirection", warmDirection);
     state::put(out, "solverIterations", solverIterations);
   }
   void loadState(const nlohmann::json& in) override {
-    ScGeom::loadState(in);
-    state::get(in, "point1", point1);
-    state::get(in, "point2", point2);
+    SurfacePointsGeom::loadState(in);
     state::get(in, "warmDirection", warmDirection);
     state::get(in, "solverIterations", solverIterations);
   }

@@ -24,13 +24,8 @@ bool Ig2_Sphere_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const Sp
   if (!res.touching || !(res.depth > 0)) return false;
   const bool isNew = !warm;
   SuperquadricsGeom& g = isNew ? create(c) : *geom;
-  g.point1 = res.point1;
-  g.point2 = res.point2;
-  g.contactPoint = 0.5 * (res.point1 + res.point2);
-  g.penetrationDepth = res.depth;
+  g.setSurfacePoints(scene, c.id1, c.id2, res.normal, res.point1, res.point2, res.depth, isNew, false);
   g.solverIterations = res.iterations;
-  if (isNew) g.setReferenceRadii(scene, c.id1, c.id2, false);
-  g.precompute(scene, c.id1, c.id2, res.normal, isNew);
   return true;
 }
 

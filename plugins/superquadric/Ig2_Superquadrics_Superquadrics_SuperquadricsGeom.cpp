@@ -46,16 +46,9 @@ bool Ig2_Superquadrics_Superquadrics_SuperquadricsGeom::go(const Scene& scene, c
   }
   const bool isNew = geom == nullptr;
   SuperquadricsGeom& g = isNew ? create(c) : *geom;
-  g.point1 = p1;
-  g.point2 = p2;
-  g.contactPoint = 0.5 * (p1 + p2);
-  g.penetrationDepth = depth;
+  g.setSurfacePoints(scene, c.id1, c.id2, n, p1, p2, depth, isNew, false);
   g.solverIterations = iterations;
-  if (isNew) {
-    g.setReferenceRadii(scene, c.id1, c.id2, false);
-    g.track = std::move(newTrack);
-  }
-  g.precompute(scene, c.id1, c.id2, n, isNew);
+  if (isNew) g.track = std::move(newTrack);
   return true;
 }
 

@@ -31,13 +31,8 @@ bool Ig2_Wall_Superquadrics_SuperquadricsGeom::go(const Scene& scene, const Plan
   SuperquadricsGeom& g = isNew ? create(c) : *geom;
   Vector3r p1 = p2;
   p1[ax] = b.pos[iw][ax];
-  g.point1 = p1;
-  g.point2 = p2;
-  g.contactPoint = 0.5 * (p1 + p2);
-  g.penetrationDepth = depth;
+  g.setSurfacePoints(scene, c.id1, c.id2, n, p1, p2, depth, isNew, true);
   g.solverIterations = 0;
-  if (isNew) g.setReferenceRadii(scene, c.id1, c.id2, true);
-  g.precompute(scene, c.id1, c.id2, n, isNew);
   return true;
 }
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "sudodem/EpaCache.hpp"
-#include "sudodem/ScGeom.hpp"
 #include "sudodem/StateIO.hpp"
+#include "sudodem/SurfacePointsGeom.hpp"
 
 namespace sudodem {
 
@@ -16,22 +16,18 @@ namespace sudodem {
 /// the SDK's incremental contact frame (ScGeom: normal from body 1 to body 2, kinematics of
 /// the step, rotation of the frame) plus the two support points. The normal is also the
 /// warm start of the next search.
-class SuperquadricsGeom : public ScGeom {
+class SuperquadricsGeom : public SurfacePointsGeom {
  public:
   static constexpr const char* kTypeName = "SuperquadricsGeom";
-  using Super = ScGeom;
+  using Super = SurfacePointsGeom;
 
-  Vector3r point1 = Vector3r::Zero();  ///< surface point of body 1 (support in +normal)
-  Vector3r point2 = Vector3r::Zero();  ///< surface point of body 2 (support in -normal)
   int solverIterations = 0;
   /// Box-like bodies: EPA's polytope of the last search (CommonNormalSolver::solve's track),
   /// from which the next step's search resumes; empty when there is none.
   convex::EpaCache track;
 
   void saveState(nlohmann::json& out) const override {
-    ScGeom::saveState(out);
-    state::put(out, "point1", point1);
-    state::put(out, "point2", point2);
+    SurfacePointsGeom::saveState(out);
     state::put(out, "solverIterations", solverIterations);
     // Only box-like contacts have a polytope (checkpoints of other contacts stay as they were).
     if (!track.empty()) {
@@ -43,9 +39,7 @@ class SuperquadricsGeom : public ScGeom {
     }
   }
   void loadState(const nlohmann::json& in) override {
-    ScGeom::loadState(in);
-    state::get(in, "point1", point1);
-    state::get(in, "point2", point2);
+    SurfacePointsGeom::loadState(in);
     state::get(in, "solverIterations", solverIterations);
     track.clear();
     if (!in.contains("trackVertices")) return;
