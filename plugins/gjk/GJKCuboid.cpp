@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "GJKCuboid.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace sudodem {
 
@@ -19,6 +21,7 @@ void GJKCuboid::configure() {
     }
   }
   checkMargin();
+  radius_ = extent.norm();
   corners_.clear();
   for (int i = 0; i < 8; ++i)
     corners_.emplace_back((i & 1) ? extent[0] : -extent[0], (i & 2) ? extent[1] : -extent[1],
@@ -35,8 +38,20 @@ MassProperties GJKCuboid::massProperties(Real density) const {
   return mp;
 }
 
+namespace {
+
+// +e where d >= 0, else -e (e > 0), without a branch: the signs of the directions GJK asks
+// for are as good as random, and the mispredicted branches of the plain selection took most
+// of the support's time in the 500-cuboid bench. Same values as the selection, -0 included.
+inline Real signedExtent(Real e, Real d) {
+  const std::uint64_t flip = static_cast<std::uint64_t>(!(d >= 0)) << 63;
+  return std::bit_cast<Real>(std::bit_cast<std::uint64_t>(e) ^ flip);
+}
+
+}  // namespace
+
 Vector3r GJKCuboid::support(const Vector3r& d) const {
-  return {d[0] >= 0 ? extent[0] : -extent[0], d[1] >= 0 ? extent[1] : -extent[1], d[2] >= 0 ? extent[2] : -extent[2]};
+  return {signedExtent(extent[0], d[0]), signedExtent(extent[1], d[1]), signedExtent(extent[2], d[2])};
 }
 
 Vector3r GJKCuboid::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const {

@@ -21,7 +21,8 @@ class GJKCuboid final : public GJKParticle {
   Real volume() const override;
   /// I_x = m (e_y^2 + e_z^2) / 3 etc. (e the half-sizes).
   MassProperties massProperties(Real density) const override;
-  Real coreBoundingRadius() const override { return extent.norm(); }
+  /// |extent|, kept by configure() (every contact test asks for it twice).
+  Real coreBoundingRadius() const override { return radius_; }
 
   /// Componentwise e_i sgn(n_i), with +e_i for n_i = 0 (SudoDEM takes 0 there, a point
   /// inside a face: GJK then sees a support point that is not a vertex and its simplex may
@@ -40,6 +41,7 @@ class GJKCuboid final : public GJKParticle {
 
  private:
   std::vector<Vector3r> corners_;
+  Real radius_ = 0;
   Vector3r support(const Vector3r& d) const;
 };
 
