@@ -48,20 +48,23 @@ inline Real signedExtent(Real e, Real d) {
   return std::bit_cast<Real>(std::bit_cast<std::uint64_t>(e) ^ flip);
 }
 
-}  // namespace
-
-Vector3r GJKCuboid::support(const Vector3r& d) const {
-  return {signedExtent(extent[0], d[0]), signedExtent(extent[1], d[1]), signedExtent(extent[2], d[2])};
+// The corner facing d (a free function: a call to the private member went through the PLT).
+inline Vector3r corner(const Vector3r& e, const Vector3r& d) {
+  return {signedExtent(e[0], d[0]), signedExtent(e[1], d[1]), signedExtent(e[2], d[2])};
 }
 
+}  // namespace
+
+Vector3r GJKCuboid::support(const Vector3r& d) const { return corner(extent, d); }
+
 Vector3r GJKCuboid::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const {
-  const Vector3r p = support(n);
+  const Vector3r p = corner(extent, n);
   h = n.dot(p);
   if (J) J->setZero();
   return p;
 }
 
-Vector3r GJKCuboid::supportPointFrom(const Vector3r& d, int& /*hint*/) const { return support(d); }
+Vector3r GJKCuboid::supportPointFrom(const Vector3r& d, int& /*hint*/) const { return corner(extent, d); }
 
 Real GJKCuboid::supportValue(const Vector3r& n) const { return n.cwiseAbs().dot(extent); }
 

@@ -10,13 +10,16 @@ bool touch(Contact& c, const GJKParticleGeom* geom, const convex::PlacedShape& a
   if (geom != nullptr) {
     warm = geom->warm;
   } else {
-    warm = convex::WarmStart{};
+    // The hint's test first: most of these pairs end there, and clearing the warm start
+    // (some 200 bytes) for them was a visible part of the step.
     const Vector3r hint = contact_hint::direction(c);
     const Real len = hint.norm();
-    if (len > 0) {
-      if (convex::separatedAlong(a, b, hint, warm.hint1, warm.hint2)) return false;
-      warm.direction = hint / len;
-    }
+    int h1 = -1, h2 = -1;
+    if (len > 0 && convex::separatedAlong(a, b, hint, h1, h2)) return false;
+    warm = convex::WarmStart{};
+    warm.hint1 = h1;
+    warm.hint2 = h2;
+    if (len > 0) warm.direction = hint / len;
   }
   r = convex::contact(a, b, warm, convex::Tolerances{}, &counters);
   if (r.touching && r.depth > 0) return true;
