@@ -702,19 +702,18 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     return res;
   };
 
-  // The first support pair along the warm direction: most kept pairs that do not touch
-  // are proven apart here.
+  // The last simplex, moved with the bodies, and its closest point first. With
+  // tol.simplexFirst the first support pair is taken along that point (along the warm
+  // direction when there is none): a polytope contact whose touching features did not change
+  // (a face resting on a face, however the bodies turned) has it in the plane of D's face
+  // through the moved simplex, so this one pair meets the distance to rounding and ends the
+  // search; the warm direction, last step's normal, meets it only if the bodies did not turn.
+  // Most kept pairs that do not touch are proven apart by the first pair either way.
   Simplex S;
   Real lowerBound = -kInf;
-  Real vv = 0;
+  Real vv = kInf;
   bool overlap = false;
   {
-    const Vertex s = supportD(a, b, -v, h1, h2);
-    res.iterations = 1;
-    lowerBound = v.dot(s.w) / v.norm();
-    if (lowerBound > marginSum) return separated(v, lowerBound, s);
-    // The last simplex, moved with the bodies: if its closest point meets the lower bound
-    // of the warm direction, the search is over; else the new point joins it.
     const int cached = warm.simplexSize < 0 ? 0 : (warm.simplexSize > 3 ? 3 : warm.simplexSize);
     for (int m = 0; m < cached; ++m) {
       Vertex c;
@@ -723,15 +722,22 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
       c.w = c.pb - c.pa;
       S.push(c);
     }
+    Vector3r dir = v;
     if (cached > 0) {
       Closest c;
       closestSimplex(S.w, S.n, c);
       S.reduceTo(c);
-      v = c.v;
       vv = c.vv;
-    } else {
-      vv = kInf;
+      if (tol.simplexFirst && vv > tolAbs * tolAbs && c.v.allFinite()) dir = c.v;
+      v = c.v;
     }
+    const Vertex s = supportD(a, b, -dir, h1, h2);
+    res.iterations = 1;
+    lowerBound = dir.dot(s.w) / dir.norm();
+    if (lowerBound > marginSum) return separated(dir, lowerBound, s);
+    if (cached == 0) v = dir;
+    // If the closest point meets the lower bound, the search is over; else the new point
+    // joins the simplex.
     if (vv > tolAbs * tolAbs && std::sqrt(vv) - lowerBound > tolAbs) {
       S.push(s);
       Closest c;

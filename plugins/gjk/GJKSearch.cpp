@@ -6,7 +6,7 @@
 namespace sudodem::gjk_search {
 
 bool touch(Contact& c, const GJKParticleGeom* geom, const convex::PlacedShape& a, const convex::PlacedShape& b,
-           convex::Counters& counters, convex::Result& r, convex::WarmStart& warm) {
+           convex::Counters& counters, convex::Result& r, convex::WarmStart& warm, bool polytopes) {
   if (geom != nullptr) {
     warm = geom->warm;
   } else {
@@ -21,7 +21,9 @@ bool touch(Contact& c, const GJKParticleGeom* geom, const convex::PlacedShape& a
     warm.hint2 = h2;
     if (len > 0) warm.direction = hint / len;
   }
-  r = convex::contact(a, b, warm, convex::Tolerances{}, &counters);
+  convex::Tolerances tol;
+  tol.simplexFirst = polytopes;
+  r = convex::contact(a, b, warm, tol, &counters);
   if (r.touching && r.depth > 0) return true;
   contact_hint::storeDirection(c, r.normal);
   return false;

@@ -12,8 +12,9 @@ namespace sudodem::gjk_search {
 /// direction kept in Contact::narrowPhaseHint (which, if it still separates the bodies by
 /// their support values, ends the test without a search). A pair found apart keeps its
 /// separating direction in the hint. True: the rounded bodies overlap (r.depth > 0), and
-/// `warm` is what the geometry keeps for the next step.
+/// `warm` is what the geometry keeps for the next step. `polytopes`: both cores are polytopes
+/// (the search then starts from the warm simplex's closest point, convex::Tolerances::simplexFirst).
 bool touch(Contact& c, const GJKParticleGeom* geom, const convex::PlacedShape& a, const convex::PlacedShape& b,
-           convex::Counters& counters, convex::Result& r, convex::WarmStart& warm);
+           convex::Counters& counters, convex::Result& r, convex::WarmStart& warm, bool polytopes = false);
 
 }  // namespace sudodem::gjk_search

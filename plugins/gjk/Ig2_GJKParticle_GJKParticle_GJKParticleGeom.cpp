@@ -38,7 +38,8 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   const convex::PlacedShape B{&s2, b.pos[i2], b.ori[i2].toRotationMatrix(), s2.margin, reach2};
   convex::Result r;
   convex::WarmStart warm;
-  if (!gjk_search::touch(c, geom, A, B, counters, r, warm)) return false;
+  const bool polytopes = !s1.coreVertices().empty() && !s2.coreVertices().empty();
+  if (!gjk_search::touch(c, geom, A, B, counters, r, warm, polytopes)) return false;
   GJKParticleGeom& g = isNew ? create(c) : *geom;
   g.warm = warm;
   // Features lying on each other (face on face, edge on face, parallel edges) are pushed at

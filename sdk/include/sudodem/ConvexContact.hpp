@@ -53,6 +53,14 @@ struct Tolerances {
   Real relative = 1e-9;
   int maxGjkIterations = 64;
   int maxEpaIterations = 96;
+  /// Take the first support pair along the closest point of the warm start's simplex (moved
+  /// with the bodies) instead of along the warm direction. For polytope cores whose touching
+  /// features did not change, that pair meets the distance to rounding (the moved simplex
+  /// spans the same face of the cores' difference however the bodies turned), and the search
+  /// ends after one pair. Curved cores gain nothing from it; their answers move within the
+  /// search's tolerance, which shifts the closest points tangentially by about
+  /// sqrt(tolerance x radius of curvature), so they keep the warm direction by default.
+  bool simplexFirst = false;
 };
 
 /// Counters of the routine, summed over all calls of one functor; relaxed atomics, so that
