@@ -32,6 +32,9 @@ class GJKParticle : public ConvexShape {
   /// Bounding radius of the rounded particle.
   Real boundingRadius() const override { return coreBoundingRadius() + margin; }
   bool aspherical() const override { return true; }
+  /// True for a ball core (GJKSphere): the pair functor's closed form. A flag, not a type
+  /// test: comparing the type_info of two different types ends in a strcmp of their names.
+  bool ballCore() const { return ballCore_; }
   /// The rounded particle's surface: the core's support points pushed out by the margin
   /// along each direction (the support of the core plus a ball).
   SurfaceMesh surfaceMesh(int resolution) const override { return SurfaceMesh::fromSupport(*this, resolution, margin); }
@@ -76,6 +79,7 @@ class GJKParticle : public ConvexShape {
   }
 
  protected:
+  bool ballCore_ = false;
   /// For configure(): the schema checks the margin, this guards construction without the
   /// kernel's validation (make() in tests and tools).
   void checkMargin() const {

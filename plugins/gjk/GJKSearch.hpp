@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <optional>
+
 #include "GJKParticleGeom.hpp"
 #include "sudodem/Contact.hpp"
 #include "sudodem/ConvexContact.hpp"
@@ -16,5 +18,14 @@ namespace sudodem::gjk_search {
 /// (the search then starts from the warm simplex's closest point, convex::Tolerances::simplexFirst).
 bool touch(Contact& c, const GJKParticleGeom* geom, const convex::PlacedShape& a, const convex::PlacedShape& b,
            convex::Counters& counters, convex::Result& r, convex::WarmStart& warm, bool polytopes = false);
+
+/// The same search in place: `kept` is the running geometry's warm start, updated by the
+/// search (a geometry whose bodies are found apart is reset by the interaction loop, so its
+/// warm start may change), or null for a pair without geometry, whose warm start is then
+/// made in `fresh` (set whenever the search ran). Saves the two copies of the warm start
+/// (some 200 bytes each) that `touch` makes for every contact.
+bool touchInPlace(Contact& c, convex::WarmStart* kept, const convex::PlacedShape& a, const convex::PlacedShape& b,
+                  convex::Counters& counters, convex::Result& r, std::optional<convex::WarmStart>& fresh,
+                  bool polytopes);
 
 }  // namespace sudodem::gjk_search

@@ -13,6 +13,7 @@ class GJKSphere final : public GJKParticle {
       "GJK sphere: a ball core of radius `radius` rounded by `margin`; mass and inertia of the core "
       "(2/5 m r^2).";
   using Super = GJKParticle;
+  GJKSphere() { ballCore_ = true; }
   static void declare(Declaration<GJKSphere>& d);
   void configure() override;
 

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_GJKParticle_GJKParticle_GJKParticleGeom.hpp"
 
-#include <typeinfo>
+#include <optional>
 
 #include "ContactPatch.hpp"
 #include "CounterAttributes.hpp"
 #include "GJKSearch.hpp"
-#include "GJKSphere.hpp"
 
 namespace sudodem {
 
@@ -22,8 +21,7 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   const Real reach1 = s1.boundingRadius(), reach2 = s2.boundingRadius();
   if (d.squaredNorm() > (reach1 + reach2) * (reach1 + reach2)) return false;
   const bool isNew = geom == nullptr;
-  // GJKSphere is final: the type test is a comparison of type_info, cheaper than a cast.
-  if (typeid(s1) == typeid(GJKSphere) && typeid(s2) == typeid(GJKSphere)) {
+  if (s1.ballCore() && s2.ballCore()) {
     // The rounded spheres have radius + margin (within reach1 + reach2 of each other here).
     const Real dist = d.norm();
     const Real depth = reach1 + reach2 - dist;
@@ -37,11 +35,11 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   const convex::PlacedShape A{&s1, b.pos[i1], b.ori[i1].toRotationMatrix(), s1.margin, reach1};
   const convex::PlacedShape B{&s2, b.pos[i2], b.ori[i2].toRotationMatrix(), s2.margin, reach2};
   convex::Result r;
-  convex::WarmStart warm;
+  std::optional<convex::WarmStart> fresh;
   const bool polytopes = !s1.coreVertices().empty() && !s2.coreVertices().empty();
-  if (!gjk_search::touch(c, geom, A, B, counters, r, warm, polytopes)) return false;
+  if (!gjk_search::touchInPlace(c, isNew ? nullptr : &geom->warm, A, B, counters, r, fresh, polytopes)) return false;
   GJKParticleGeom& g = isNew ? create(c) : *geom;
-  g.warm = warm;
+  if (isNew) g.warm = *fresh;
   // Features lying on each other (face on face, edge on face, parallel edges) are pushed at
   // the overlap-weighted centroid of their patch rather than at GJK's closest points, one
   // point of the patch that jumps across it when the tilt changes sign (ContactPatch.hpp).
