@@ -707,6 +707,61 @@ std::pair<double, double> nsPerCall(int n, F&& f) {
   return {std::chrono::duration<double, std::nano>(t1 - t0).count() / n, (c1 - c0) / n};
 }
 
+// Tolerances::simplexFirst on a face resting on a face while the upper box turns (1e-4 rad a
+// call about the vertical, a slow wobble about x): the same contact as the search started
+// along the warm direction, within twice the search's tolerance (each answer is within
+// Tolerances::relative x size of the distance; normals within 1e-8 rad, as the wobble tilts the
+// faces and the closest points move within the tolerance), with
+// fewer support pairs: the moved simplex spans the same face of D, so one pair confirms it.
+TEST(ConvexContact, SimplexFirstAgreesOnTurningFaceContact) {
+  BoxCore A(Vector3r(0.5, 0.4, 0.3)), B(Vector3r(0.3, 0.5, 0.4));
+  const Real size = 0.7, tolAbs = Tolerances{}.relative * size;
+  const PlacedShape a = placed(A, Vector3r::Zero(), 0.05, Matrix3r::Identity(), size);
+  Tolerances first;
+  first.simplexFirst = true;
+  WarmStart wOld, wNew;
+  int pairsOld = 0, pairsNew = 0;
+  Real worstDist = 0, worstAngle = 0;
+  const int steps = 400;
+  for (int k = 0; k < steps; ++k) {
+    const Matrix3r R =
+        (AngleAxisr(1e-4 * k, Vector3r::UnitZ()) * AngleAxisr(1e-5 * std::sin(0.05 * k), Vector3r::UnitX()))
+            .toRotationMatrix();
+    const PlacedShape b = placed(B, Vector3r(0.1, -0.05, 0.3 + 0.4 + 0.05), 0.05, R, size);
+    const Result o = contact(a, b, wOld);
+    const Result n = contact(a, b, wNew, first);
+    ASSERT_TRUE(o.touching);
+    ASSERT_TRUE(n.touching);
+    pairsOld += o.iterations;
+    pairsNew += n.iterations;
+    worstDist = std::max(worstDist, std::abs(o.coreDistance - n.coreDistance));
+    worstAngle = std::max(worstAngle, o.normal.cross(n.normal).norm());  // acos is blind below ~1e-8
+  }
+  std::printf(
+      "[ConvexContact] turning face contact, %d calls: support pairs %d (warm direction) / %d (simplex first); "
+      "worst distance difference %.3g, normal %.3g rad\n",
+      steps, pairsOld, pairsNew, worstDist, worstAngle);
+  // The cost of each (printed, not asserted): the same turning sequence again, timed.
+  const auto timed = [&](const Tolerances& tol) {
+    WarmStart w;
+    volatile Real sink = 0;
+    return nsPerCall(steps,
+                     [&](int k) {
+                       const Matrix3r R = (AngleAxisr(1e-4 * k, Vector3r::UnitZ()) *
+                                           AngleAxisr(1e-5 * std::sin(0.05 * k), Vector3r::UnitX()))
+                                              .toRotationMatrix();
+                       sink = sink + contact(a, placed(B, Vector3r(0.1, -0.05, 0.75), 0.05, R, size), w, tol).depth;
+                     })
+        .second;
+  };
+  const double nsOld = timed(Tolerances{}), nsNew = timed(first);
+  std::printf("[ConvexContact] turning face contact: %.1f ns/call cpu (warm direction), %.1f (simplex first)\n", nsOld,
+              nsNew);
+  EXPECT_LE(worstDist, 2 * tolAbs);
+  EXPECT_LE(worstAngle, 1e-8);  // measured 4.5e-9: the wobble tilts the faces, the closest points move within tol
+  EXPECT_LT(pairsNew, pairsOld);
+}
+
 TEST(ConvexContact, TimingCuboids) {
   BoxCore A(Vector3r(0.5, 0.4, 0.3)), B(Vector3r(0.3, 0.5, 0.4));
   const Matrix3r Ra = AngleAxisr(0.3, Vector3r(1, 2, 3).normalized()).matrix();
