@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "GJKCuboid.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace sudodem {
 
@@ -19,6 +21,7 @@ void GJKCuboid::configure() {
     }
   }
   checkMargin();
+  radius_ = extent.norm();
   corners_.clear();
   for (int i = 0; i < 8; ++i)
     corners_.emplace_back((i & 1) ? extent[0] : -extent[0], (i & 2) ? extent[1] : -extent[1],
@@ -35,18 +38,33 @@ MassProperties GJKCuboid::massProperties(Real density) const {
   return mp;
 }
 
-Vector3r GJKCuboid::support(const Vector3r& d) const {
-  return {d[0] >= 0 ? extent[0] : -extent[0], d[1] >= 0 ? extent[1] : -extent[1], d[2] >= 0 ? extent[2] : -extent[2]};
+namespace {
+
+// +e where d >= 0, else -e (e > 0), without a branch: the signs of the directions GJK asks
+// for are as good as random, and the mispredicted branches of the plain selection took most
+// of the support's time in the 500-cuboid bench. Same values as the selection, -0 included.
+inline Real signedExtent(Real e, Real d) {
+  const std::uint64_t flip = static_cast<std::uint64_t>(!(d >= 0)) << 63;
+  return std::bit_cast<Real>(std::bit_cast<std::uint64_t>(e) ^ flip);
 }
 
+// The corner facing d (a free function: a call to the private member went through the PLT).
+inline Vector3r corner(const Vector3r& e, const Vector3r& d) {
+  return {signedExtent(e[0], d[0]), signedExtent(e[1], d[1]), signedExtent(e[2], d[2])};
+}
+
+}  // namespace
+
+Vector3r GJKCuboid::support(const Vector3r& d) const { return corner(extent, d); }
+
 Vector3r GJKCuboid::supportPoint(const Vector3r& n, Real& h, Matrix3r* J) const {
-  const Vector3r p = support(n);
+  const Vector3r p = corner(extent, n);
   h = n.dot(p);
   if (J) J->setZero();
   return p;
 }
 
-Vector3r GJKCuboid::supportPointFrom(const Vector3r& d, int& /*hint*/) const { return support(d); }
+Vector3r GJKCuboid::supportPointFrom(const Vector3r& d, int& /*hint*/) const { return corner(extent, d); }
 
 Real GJKCuboid::supportValue(const Vector3r& n) const { return n.cwiseAbs().dot(extent); }
 
