@@ -14,16 +14,28 @@ DEBIAN_PACKAGES = cmake g++ make pkg-config git libeigen3-dev libboost-dev libbo
   nlohmann-json3-dev libspdlog-dev libcli11-dev libmuparser-dev zlib1g-dev libgtest-dev python3-jsonschema \
   libcgal-dev python3-meshio
 
+# Packages only the `slow` tests need (make test-all): ParaView's pvpython and an X server
+# for its off-screen pictures (Debian's ParaView renders through X only). Large (~1 GB with
+# dependencies), so neither `make test` nor CI installs them.
+SLOW_PACKAGES = paraview xvfb xauth
+
 ifeq ($(CI),true)
   CMAKE_ARGS += -DSUDODEM_WERROR=ON
 endif
 
-.PHONY: all deps configure build run test test-all test-sanitize bench clean format regression-update docs-update
+.PHONY: all deps deps-slow install-packages configure build run test test-all test-sanitize bench clean format regression-update docs-update
 
 all: build
 
 deps:
-	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	@$(MAKE) --no-print-directory install-packages PACKAGES="$(DEBIAN_PACKAGES)"
+
+deps-slow:
+	@$(MAKE) --no-print-directory install-packages PACKAGES="$(SLOW_PACKAGES)"
+
+# The missing ones of $(PACKAGES): installed as root, listed with the command otherwise.
+install-packages:
+	@missing=""; for p in $(PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -55,7 +67,7 @@ run: deps $(BUILD)/CMakeCache.txt
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE slow $(CTEST_ARGS)
 
-test-all: build
+test-all: deps-slow build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) $(CTEST_ARGS)
 
 # Regenerate the regression references (tests/regression/references) on purpose: they are

@@ -1,7 +1,7 @@
 # 2D superellipses and disks: shapes, bounds, planar contacts (the SDK's PlanarContact),
 # material, linear law.
 set(SUPERELLIPSE2D_SOURCES
-  Bo1_Superellipse_Aabb.cpp Ig2_Sphere_Superellipse_SuperellipseGeom.cpp
+  Bo1_Superellipse_Aabb.cpp ExtrudedOutline.cpp Ig2_Sphere_Superellipse_SuperellipseGeom.cpp
   Ig2_Superellipse_Superellipse_SuperellipseGeom.cpp Ig2_Wall_Superellipse_SuperellipseGeom.cpp
   Ip2_SuperellipseMat_SuperellipseMat_SuperellipsePhys.cpp Superellipse.cpp SuperellipseLaw.cpp)
 sudodem_plugin_objects(superellipse2d SOURCES ${SUPERELLIPSE2D_SOURCES})
@@ -12,7 +12,7 @@ if(SUDODEM_BUILD_TESTS)
   include(GoogleTest)
   enable_testing()
   # The plugin's objects are linked into the test itself: no module is loaded.
-  add_executable(test_superellipse2d tests/ShapeTest.cpp tests/ContactTest.cpp)
+  add_executable(test_superellipse2d tests/ShapeTest.cpp tests/ContactTest.cpp tests/SurfaceMeshTest.cpp)
   target_include_directories(test_superellipse2d PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_superellipse2d PRIVATE sudodem_superellipse2d_objects GTest::gtest_main sudodem_core
     sudodem_warnings)

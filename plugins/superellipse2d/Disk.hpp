@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <vector>
 
+#include "ExtrudedOutline.hpp"
 #include "sudodem/Declaration.hpp"
 #include "sudodem/SphereShape.hpp"
 
@@ -38,6 +42,20 @@ class Disk final : public SphereShape {
     return mp;
   }
   bool fitsDimension(int dimension) const override { return dimension == 2; }
+  /// For pictures (VTK output): the cylinder of length `thickness` along z, its ends the
+  /// regular 12 k-gon inscribed in the circle (k = resolution; radial gap 1 - cos(pi / 12 k),
+  /// 0.095 % at k = 6), not the sphere the SDK would sample from the sphere's support.
+  SurfaceMesh surfaceMesh(int resolution) const override {
+    if (resolution < 1) throw std::invalid_argument("Disk::surfaceMesh: resolution must be at least 1");
+    const int m = 12 * resolution;
+    std::vector<Vector3r> outline;
+    outline.reserve(m);
+    for (int i = 0; i < m; ++i) {
+      const Real a = 2 * std::numbers::pi * i / m;
+      outline.emplace_back(radius * std::cos(a), radius * std::sin(a), 0);
+    }
+    return extrudedOutline(outline, thickness);
+  }
 };
 
 }  // namespace sudodem

@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "ExtrudedOutline.hpp"
 #include "sudodem/FastMath.hpp"
 #include "sudodem/ParamError.hpp"
 
@@ -167,6 +171,15 @@ Real Superellipse::insideFunction(const Vector3r& x) const {
 
 Vector3r Superellipse::surfacePoint(Real phi) const {
   return {rx * signedPow(std::cos(phi), eps), ry * signedPow(std::sin(phi), eps), 0};
+}
+
+SurfaceMesh Superellipse::surfaceMesh(int resolution) const {
+  if (resolution < 1) throw std::invalid_argument("Superellipse::surfaceMesh: resolution must be at least 1");
+  const int m = 12 * resolution;
+  std::vector<Vector3r> outline;
+  outline.reserve(m);
+  for (int i = 0; i < m; ++i) outline.push_back(surfacePoint(2 * std::numbers::pi * i / m));
+  return extrudedOutline(outline, thickness);
 }
 
 }  // namespace sudodem

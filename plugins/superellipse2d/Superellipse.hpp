@@ -60,6 +60,15 @@ class Superellipse final : public ConvexShape {
   Real insideFunction(const Vector3r& x) const override;
   /// The surface point at parameter phi: (rx spow(cos phi, eps), ry spow(sin phi, eps)).
   Vector3r surfacePoint(Real phi) const;
+  /// For pictures (VTK output): the prism of length `thickness` along z whose ends are the
+  /// polygon of the 12 k outline points surfacePoint(2 pi i / 12 k), k = resolution (exactly
+  /// on the curve; the parameter crowds them where the curve bends most: a boxy shape's
+  /// corners, a pointed one's tips). Every vertex satisfies |x/rx|^(2/eps) + |y/ry|^(2/eps)
+  /// = 1 to rounding and z = +-thickness/2; the polygon lies inside the curve, its largest
+  /// radial gap is 0.1 % at k = 6 (ellipses: 1 - cos(pi / 12 k), as for a circle; eps 0.3
+  /// to 1.7 measured below that; a quarter at 2 k), the prism's volume within 0.15 % of
+  /// area x thickness (plugins/superellipse2d/tests/SurfaceMeshTest.cpp).
+  SurfaceMesh surfaceMesh(int resolution) const override;
 
  private:
   Real q_ = 2;  ///< dual exponent 2 / (2 - eps)
