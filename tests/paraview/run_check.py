@@ -82,7 +82,7 @@ def main():
         # display while it probes the OpenGL capabilities ("bad X server connection",
         # abort) even though the server is up; a new process succeeds. Only that failure
         # is retried.
-        for attempt in range(1, 4):
+        for attempt in range(1, 6):
             p = subprocess.run(check, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
             print(p.stdout, flush=True)
             if p.returncode == 0 or "bad X server connection" not in p.stdout:
