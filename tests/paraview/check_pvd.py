@@ -8,6 +8,7 @@ Checks (tolerances and where they come from are in the messages):
   - at every step and in the final state: 500 bodies (distinct cell values of `id`), each
     with the cells of one superellipsoid mesh (20 k^2 triangles, 10 k^2 + 2 points);
   - the grains have fallen and turned between the first and the last step;
+  - the final particles: centres, orientations and halfExtents (rx ry rz) = the checkpoint's;
   - the final surfaces: each body's points, taken into its frame with the centre and
     orientation of the checkpoint, satisfy that body's own inside-outside function
     ((|x/rx|^(2/e1) + |y/ry|^(2/e1))^(e1/e2) + |z/rz|^(2/e2) = 1, docs/shapes/superquadrics.md)
@@ -149,8 +150,12 @@ def main():
     dq = max(min(np.max(np.abs(q[j] - bodies["ori"][b])), np.max(np.abs(q[j] + bodies["ori"][b])))
              for j, b in enumerate(pid))
     dx = max(np.max(np.abs(ppos[j] - bodies["pos"][b])) for j, b in enumerate(pid))
-    check(sorted(pid.tolist()) == grains and dq < 1e-6 and dx < 1e-6,
-          f"final particles = checkpoint: orientation within {dq:.1e}, centre within {dx:.1e} m (float32)")
+    he = vtk_to_numpy(g.GetPointData().GetArray("halfExtents")).astype(np.float64)
+    dh = max(np.max(np.abs(he[j] - [shapes[bodies["shape"][b]][k] for k in ("rx", "ry", "rz")]))
+             for j, b in enumerate(pid))
+    check(sorted(pid.tolist()) == grains and dq < 1e-6 and dx < 1e-6 and dh < 1e-7,
+          f"final particles = checkpoint: orientation within {dq:.1e}, centre within {dx:.1e} m, halfExtents = "
+          f"rx ry rz within {dh:.1e} m (float32)")
     final = pv.PVDReader(FileName=os.path.join(a.final, "final-surfaces.pvd"))
     final.UpdatePipelineInformation()
     pts, tris, ids = cells_of(dataset(final, float(final.TimestepValues[-1]) if len(final.TimestepValues) else None))
