@@ -52,5 +52,17 @@ set_target_properties(sudodem-compare PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 add_dependencies(sudodem-compare sudodem-run)
 set_target_properties(sudodem_core PROPERTIES INSTALL_RPATH "$ORIGIN")
 
+# Pictures through POV-Ray (docs/tools/sudodem-render.md); not part of sudodem-runtime, which
+# builds only what `make run` needs.
+add_executable(sudodem-render app/sudodem-render.cpp app/RenderState.cpp app/PovScene.cpp app/VtuReader.cpp)
+target_link_libraries(sudodem-render PRIVATE sudodem_kernel_internal spdlog::spdlog CLI11::CLI11 ZLIB::ZLIB
+  sudodem_warnings)
+set_target_properties(sudodem-render PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+
+# Plots of recorder files through matplotlib (docs/tools/sudodem-plot.md): a script, staged
+# into bin/ so that build/bin/sudodem-plot works like the other tools.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/app/sudodem-plot ${CMAKE_BINARY_DIR}/bin/sudodem-plot COPYONLY)
+
 install(TARGETS sudodem_core EXPORT SudoDEMTargets LIBRARY DESTINATION lib)
-install(TARGETS sudodem-run sudodem-compare RUNTIME DESTINATION bin)
+install(TARGETS sudodem-run sudodem-compare sudodem-render RUNTIME DESTINATION bin)
+install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/app/sudodem-plot DESTINATION bin)
