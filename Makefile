@@ -12,7 +12,7 @@ APT_LOCK_TIMEOUT ?= 900
 # Debian 12 packages the build and the tests need.
 DEBIAN_PACKAGES = cmake g++ make pkg-config git libeigen3-dev libboost-dev libboost-filesystem-dev \
   nlohmann-json3-dev libspdlog-dev libcli11-dev libmuparser-dev zlib1g-dev libgtest-dev python3-jsonschema \
-  libcgal-dev python3-meshio
+  libcgal-dev python3-meshio povray python3-matplotlib
 
 ifeq ($(CI),true)
   CMAKE_ARGS += -DSUDODEM_WERROR=ON

@@ -60,6 +60,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vtk/CMakeLists.txt)
   add_subdirectory(vtk)
 endif()
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
   add_subdirectory(conformance)
 endif()
