@@ -202,11 +202,15 @@ std::string PovScene::str() const {
 
   // Walls: those behind the packing as panels (the floor opaque, side walls see-through),
   // those seen edge-on as thin lines, those in front (they would hide the particles) not at all.
-  const Real pad = 0.04 * size, thick = 0.004 * size;
+  // Along an axis that walls close, a panel ends near them; along an open one it reaches
+  // well past the particles (a floor under a lone sphere holds its shadow).
+  Vector3r pad = Vector3r::Constant(0.25 * size);
+  for (const auto& w : st.walls) pad[w.axis] = 0.02 * size;
+  const Real thick = 0.004 * size;
   for (const auto& w : st.walls) {
     const int a = w.axis, u = (a + 1) % 3, v = (a + 2) % 3;
     Vector3r wlo = boxLo, whi = boxHi;
-    wlo[u] -= pad, whi[u] += pad, wlo[v] -= pad, whi[v] += pad;
+    wlo[u] -= pad[u], whi[u] += pad[u], wlo[v] -= pad[v], whi[v] += pad[v];
     const double facing = toCamera[a] * (w.position - centre[a]);
     const bool edgeOn = std::abs(toCamera[a]) < 0.05;
     if (!edgeOn && facing > 0) continue;
