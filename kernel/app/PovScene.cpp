@@ -216,6 +216,13 @@ std::string PovScene::str() const {
     if (!edgeOn && facing > 0) continue;
     // The slab lies behind the plane, seen from the packing.
     const double back = w.position <= centre[a] ? -1 : 1;
+    if (edgeOn) {
+      // A line, not a slab reaching towards the camera: along the axis the camera looks down,
+      // only as deep as the packing.
+      for (int k : {u, v}) {
+        if (std::abs(toCamera[k]) > 0.7) wlo[k] = boxLo[k] - thick, whi[k] = boxHi[k] + thick;
+      }
+    }
     wlo[a] = w.position + (back < 0 ? -thick : 0);
     whi[a] = w.position + (back < 0 ? 0 : thick);
     if (edgeOn) {
