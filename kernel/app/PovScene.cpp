@@ -36,7 +36,7 @@ std::string matrix(const Matrix3r& R, const Vector3r& t) {
 
 std::string label(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
+  std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
 }
 
@@ -150,7 +150,7 @@ std::string PovScene::str() const {
   std::set<int> usedMaterials;
   for (const auto& b : st.bodies) usedMaterials.insert(b.material);
   const bool legend = opt_.legend && (fieldColours || usedMaterials.size() > 1);
-  const double frameRight = legend ? 0.62 : 1.0;  // screen x of the frame's right edge
+  const double frameRight = legend ? 0.56 : 1.0;  // screen x of the frame's right edge
   const double frameHalf = (1.0 + frameRight) / 2, frameMid = frameRight - frameHalf;
   const double margin = 1.06;
 
@@ -301,7 +301,7 @@ std::string PovScene::str() const {
     const double th = 0.065;  // text height, in half-heights
     if (fieldColours) {
       const int segments = 48;
-      const double x0 = 0.70, x1 = 0.76, y0 = -0.62, y1 = 0.62;
+      const double x0 = 0.64, x1 = 0.70, y0 = -0.62, y1 = 0.62;
       for (int i = 0; i < segments; ++i) {
         const double t0 = static_cast<double>(i) / segments, t1 = static_cast<double>(i + 1) / segments;
         const Vector3r c = ramp((t0 + t1) / 2);
@@ -321,9 +321,9 @@ std::string PovScene::str() const {
       for (int m : usedMaterials) {
         const std::string name =
             m >= 0 && static_cast<std::size_t>(m) < st.materialLabels.size() ? st.materialLabels[m] : std::to_string(m);
-        s += "sphere { " + vec(at(0.72, y + th * 0.35)) + ", " + num(0.035 * halfH) + " pigment { rgb " +
+        s += "sphere { " + vec(at(0.64, y + th * 0.35)) + ", " + num(0.035 * halfH) + " pigment { rgb " +
              vec(materialColor(m)) + " }" + flat + " }\n";
-        s += text(name, 0.76, y, th);
+        s += text(name, 0.68, y, th);
         y -= 1.6 * th;
       }
     }
