@@ -276,7 +276,6 @@ int main(int argc, char** argv) {
         if (n != "material") names.push_back(n);
       throw InputError("--color", "", unknownNameMessage("unknown field", colorArg, " of this state", names, "fields"));
     }
-    if (colorArg == "material" && !opt.legend) opt.legend = false;
     Vector3r lo, hi;
     st.bounds(lo, hi);
     const Real extent = (hi - lo).maxCoeff();
