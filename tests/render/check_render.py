@@ -170,8 +170,8 @@ def case_legend(a):
     counts = {}
     for name, extra in (("field", ["--color", "z"]), ("nolegend", ["--color", "z", "--no-legend"])):
         out = os.path.join(a.work, f"legend-{name}.png")
-        run([a.render, os.path.join(a.work, "tiny.sdck"), "--png", out, "--size", "240x180"] + extra)
-        rows = check_picture(out, 240, 180)
+        run([a.render, os.path.join(a.work, "tiny.sdck"), "--png", out, "--size", "320x240"] + extra)
+        rows = check_picture(out, 320, 240)
         counts[name] = (count_near(rows, low, 12, 0.75), count_near(rows, high, 12, 0.75))
     print("legend ends (low, high) in the right quarter:", counts)
     if min(counts["field"]) < 6:
