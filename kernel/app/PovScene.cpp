@@ -181,7 +181,7 @@ std::string PovScene::str() const {
     distance = zMax + size;
   }
   // The frame's centre sits at screen x = frameMid: move the camera the other way.
-  const double shift = opt_.orthographic ? -frameMid * orthoHalfH * aspect : -frameMid * tanH * (distance - 0.0);
+  const double shift = opt_.orthographic ? -frameMid * orthoHalfH * aspect : -frameMid * tanH * distance;
   const Vector3r lookCentre = centre + (xc + shift) * right + yc * up;
   const Vector3r location = lookCentre + distance * toCamera;
 
