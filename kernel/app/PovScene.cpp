@@ -36,7 +36,11 @@ std::string matrix(const Matrix3r& R, const Vector3r& t) {
 
 std::string label(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
+  // Counts and ids as integers (2102, not 2.1e+03).
+  if (std::abs(v) < 1e7 && v == std::round(v))
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
 }
 
