@@ -64,3 +64,7 @@ add_subdirectory(sdk)
 if(SUDODEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# After every target exists: the shared precompiled headers (cmake/SudoDEMPch.cmake).
+include(SudoDEMPch)
+sudodem_apply_pch(${CMAKE_CURRENT_SOURCE_DIR})
