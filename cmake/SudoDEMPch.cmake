@@ -14,7 +14,7 @@
 #
 # gcc uses a .gch only when the flags that define macros or change code generation match the ones
 # it was built with: -fPIC (libraries) against -fPIE (executables), -Wpedantic, -pthread and
-# GTEST_HAS_PTHREAD (gtest). Hence three hosts, and a target gets a PCH only when it links
+# GTEST_HAS_PTHREAD (gtest). Hence three hosts (the tools' one also holds CLI11), and a target gets a PCH only when it links
 # sudodem_warnings and the SudoDEM core like the hosts do. A mismatch is never silent: CMake adds
 # -Winvalid-pch, an error under SUDODEM_WERROR.
 #
@@ -104,8 +104,9 @@ function(sudodem_apply_pch dir)
   if(NOT TARGET sudodem_pch_pic)
     _sudodem_pch_host(sudodem_pch_pic ON)
     target_precompile_headers(sudodem_pch_pic PRIVATE ${SUDODEM_PCH_HEADERS})
-    _sudodem_pch_host(sudodem_pch_pie OFF)
-    target_precompile_headers(sudodem_pch_pie PRIVATE ${SUDODEM_PCH_HEADERS})
+    # The tools parse CLI11 (7 s of each of their main files at -O3).
+    _sudodem_pch_host(sudodem_pch_pie OFF CLI11::CLI11)
+    target_precompile_headers(sudodem_pch_pie PRIVATE ${SUDODEM_PCH_HEADERS} <CLI/CLI.hpp>)
     if(TARGET GTest::gtest)
       _sudodem_pch_host(sudodem_pch_test OFF GTest::gtest)
       target_precompile_headers(sudodem_pch_test PRIVATE ${SUDODEM_PCH_TEST_HEADERS})

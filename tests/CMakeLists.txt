@@ -69,6 +69,7 @@ endif()
 add_custom_target(sudodem-unit-tests)
 # The conformance tests are labelled `unit` too: the harness and its broken fixture plugin.
 foreach(_t unit_tests collider_sap_unit_tests test_generators test_recorder test_superquadric test_triaxial test_gjk test_polysuperellipsoid test_output_vtk
+        test_superellipse2d
         sudodem-conformance sudodem_plugin_conformance-broken test_convex_reference)
   if(TARGET ${_t})
     add_dependencies(sudodem-unit-tests ${_t})

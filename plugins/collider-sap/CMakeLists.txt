@@ -1,6 +1,7 @@
 # collider-sap: the sweep-and-prune broad phase (SudoDEM's InsertionSortCollider).
+sudodem_plugin_objects(collider-sap SOURCES InsertionSortCollider.cpp)
 sudodem_add_plugin(collider-sap VERSION 1.0.0
-  SOURCES InsertionSortCollider.cpp Plugin.cpp)
+  SOURCES $<TARGET_OBJECTS:sudodem_collider-sap_objects> Plugin.cpp)
 
 if(SUDODEM_BUILD_TESTS)
   # The top level calls enable_testing() only after add_subdirectory(plugins); without this
@@ -9,10 +10,10 @@ if(SUDODEM_BUILD_TESTS)
   if(NOT TARGET GTest::gtest_main)
     find_package(GTest REQUIRED)
   endif()
-  # The plugin's sources are compiled into the test; the MODULE library is not linked.
-  add_executable(collider_sap_unit_tests tests/InsertionSortColliderTest.cpp InsertionSortCollider.cpp)
+  # The plugin's objects are linked into the test; the MODULE library is not linked.
+  add_executable(collider_sap_unit_tests tests/InsertionSortColliderTest.cpp)
   target_include_directories(collider_sap_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(collider_sap_unit_tests PRIVATE GTest::gtest_main sudodem_core)
+  target_link_libraries(collider_sap_unit_tests PRIVATE sudodem_collider-sap_objects GTest::gtest_main sudodem_core)
   if(TARGET sudodem_warnings)
     target_link_libraries(collider_sap_unit_tests PRIVATE sudodem_warnings)
   endif()
