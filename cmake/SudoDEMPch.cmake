@@ -14,9 +14,9 @@
 #
 # gcc uses a .gch only when the flags that define macros or change code generation match the ones
 # it was built with: -fPIC (libraries) against -fPIE (executables), -Wpedantic, -pthread and
-# GTEST_HAS_PTHREAD (gtest). Hence three hosts (the tools' one also holds CLI11), and a target gets a PCH only when it links
-# sudodem_warnings and the SudoDEM core like the hosts do. A mismatch is never silent: CMake adds
-# -Winvalid-pch, an error under SUDODEM_WERROR.
+# GTEST_HAS_PTHREAD (gtest). Hence three hosts (the tools' one also holds CLI11), and a target gets
+# a PCH only when it links sudodem_warnings and the SudoDEM core like the hosts do. A mismatch is
+# never silent: CMake adds -Winvalid-pch, an error under SUDODEM_WERROR.
 #
 # ccache: reusing a PCH needs `sloppiness = pch_defines,time_macros` in ccache.conf (without it
 # ccache compiles every file uncached); -fpch-preprocess is added when the launcher is ccache.
