@@ -10,7 +10,8 @@ add_library(SudoDEM::core ALIAS sudodem_core)
 # Every plugin file is hashed when it is loaded (its identity in checkpoints and comparisons).
 # Unoptimised, as in the Debug sanitizer build, hashing the ~250 MB of plugins with debug
 # information took 24 s of each test process that loads them: the hash is always optimised.
-set_source_files_properties(src/Sha256.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+# Its -O2 differs from the Debug PCH's -O0 (__NO_INLINE__): gcc would refuse the PCH.
+set_source_files_properties(src/Sha256.cpp PROPERTIES COMPILE_OPTIONS "-O2" SKIP_PRECOMPILE_HEADERS ON)
 # The soname follows the plugin ABI major (read from sdk/include/sudodem/Abi.hpp); installed
 # as SudoDEM::core (lib/cmake/SudoDEM/SudoDEMTargets.cmake).
 set_target_properties(sudodem_core PROPERTIES
