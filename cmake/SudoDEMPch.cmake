@@ -14,9 +14,9 @@
 #
 # gcc uses a .gch only when the flags that define macros or change code generation match the ones
 # it was built with: -fPIC (libraries) against -fPIE (executables), -Wpedantic, -pthread and
-# GTEST_HAS_PTHREAD (gtest). Hence three hosts (the tools' one also holds CLI11), and a target gets
-# a PCH only when it links sudodem_warnings and the SudoDEM core like the hosts do. A mismatch is
-# never silent: CMake adds -Winvalid-pch, an error under SUDODEM_WERROR.
+# GTEST_HAS_PTHREAD (gtest). Hence three hosts, and a target gets a PCH only when it links
+# sudodem_warnings and the SudoDEM core like the hosts do. A mismatch is never silent: CMake adds
+# -Winvalid-pch, an error under SUDODEM_WERROR.
 #
 # ccache: reusing a PCH needs `sloppiness = pch_defines,time_macros` in ccache.conf (without it
 # ccache compiles every file uncached); -fpch-preprocess is added when the launcher is ccache.
@@ -104,9 +104,10 @@ function(sudodem_apply_pch dir)
   if(NOT TARGET sudodem_pch_pic)
     _sudodem_pch_host(sudodem_pch_pic ON)
     target_precompile_headers(sudodem_pch_pic PRIVATE ${SUDODEM_PCH_HEADERS})
-    # The tools parse CLI11 (7 s of each of their main files at -O3).
-    _sudodem_pch_host(sudodem_pch_pie OFF CLI11::CLI11)
-    target_precompile_headers(sudodem_pch_pie PRIVATE ${SUDODEM_PCH_HEADERS} <CLI/CLI.hpp>)
+    # Not CLI11, though it costs 7 s of each tool's main file: its .gch took 4 s more to load in
+    # every file of the tools (sudodem-run.cpp 30.2 -> 25.1 s, ComponentDocs.cpp 8.5 -> 11.3 s).
+    _sudodem_pch_host(sudodem_pch_pie OFF)
+    target_precompile_headers(sudodem_pch_pie PRIVATE ${SUDODEM_PCH_HEADERS})
     if(TARGET GTest::gtest)
       _sudodem_pch_host(sudodem_pch_test OFF GTest::gtest)
       target_precompile_headers(sudodem_pch_test PRIVATE ${SUDODEM_PCH_TEST_HEADERS})
