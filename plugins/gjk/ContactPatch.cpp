@@ -95,23 +95,24 @@ int clip(const Vector2r* in, int n, const Linear& l, Vector2r* out) {
   return m;
 }
 
-/// The depth that the law turns into the force (kn times it): over a patch in full contact
-/// (`inContact` = 1, the share of the features' common area or length where the overlap is
-/// positive) the mean overlap, the force of a uniform bed of springs over the common area,
-/// whose moment follows from the same energy: the contact is conservative and a body
-/// resting on a face stops rocking. As the patch lifts off towards one edge or vertex it
-/// tends to the deepest overlap, the depth of an edge or a vertex contact, so that the force
-/// does not jump where the touching feature changes (a face tilted beyond the feature
-/// angle becomes its edge, an edge becomes its vertex).
-Real blendedDepth(Real mean, Real deepest, Real inContact) {
+/// The contact's energy measure E (the potential is kn E / 2; a length squared) from the
+/// spring bed over the features' common area or length, E_bed = the mean of w+^2 there (a
+/// uniform bed: its force is kn times the mean overlap, its moment that of the
+/// overlap-weighted centroid), and the deepest overlap: while the whole common area touches
+/// (`inContact` = 1, the touching share) E is the bed's; as the patch lifts off towards one
+/// edge or vertex it tends to the deepest overlap squared, the energy of an edge or a vertex
+/// contact, so that E does not jump where the touching feature changes (a face tilted beyond
+/// the feature angle becomes its edge, an edge its vertex). Force and moment are E's
+/// gradient (ContactPatch::centre), so the blend stays conservative.
+Real blendedEnergy(Real bed, Real deepest, Real inContact) {
   const Real lifted = 1 - std::clamp<Real>(inContact, 0, 1);
-  return mean + lifted * lifted * (deepest - mean);
+  return bed + lifted * lifted * (deepest * deepest - bed);
 }
 
 /// The force point of a polygon with the linear density w (given at its vertices), clamped
 /// to the polygon's box (a sliver's centroids are all round-off).
-bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2r& c, Real& depth) {
-  Real area = 0, mass = 0, maxW = 0;
+bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2r& c, Real& energy, Real& deepest) {
+  Real area = 0, mass = 0, maxW = 0, square = 0;
   Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
   for (int i = 0; i < n; ++i) maxW = std::max(maxW, w[i]);
   for (int i = 1; i + 1 < n; ++i) {
@@ -121,12 +122,16 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2
     area += t;
     first += t / 3 * (a + b);
     mass += t * s / 3;
+    // The integral of w^2 over the triangle: t/6 (w0^2 + wi^2 + wj^2 + w0 wi + wi wj + wj w0).
+    square +=
+        t / 6 * (w[0] * w[0] + w[i] * w[i] + w[i + 1] * w[i + 1] + w[0] * w[i] + w[i] * w[i + 1] + w[i + 1] * w[0]);
     // The integral of w q over the triangle, q relative to q[0]: t/12 (s (a + b) + w_i a + w_{i+1} b).
     moment += t / 12 * (s * (a + b) + w[i] * a + w[i + 1] * b);
   }
   if (!(mass > 0) || !(area > 0) || !(maxW > 0)) return false;
   c = q[0] + moment / mass;
-  depth = blendedDepth(mass / refArea, maxW, area / refArea);
+  energy = blendedEnergy(square / refArea, maxW, area / refArea);
+  deepest = maxW;
   Vector2r lo = q[0], hi = q[0];
   for (int i = 1; i < n; ++i) lo = lo.cwiseMin(q[i]), hi = hi.cwiseMax(q[i]);
   c = c.cwiseMax(lo).cwiseMin(hi);
@@ -135,7 +140,8 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2
 
 /// A piece of a segment q(t) = a + t (b - a), t in [t0, t1], where the overlap is linear in
 /// t, w(t) = w0 + t (w1 - w0): the force point of its part where w > 0.
-bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w0, Real w1, Vector2r& c, Real& depth) {
+bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w0, Real w1, Vector2r& c, Real& energy,
+                  Real& deepest) {
   const Real wa = w0 + t0 * (w1 - w0), wb = w0 + t1 * (w1 - w0);
   if (!(t1 > t0) || !(wa > 0 || wb > 0)) return false;
   Real ta = t0, tb = t1, va = wa, vb = wb;
@@ -144,17 +150,15 @@ bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w
   // A linear density on [ta, tb] has its centroid at (va + 2 vb) / (3 (va + vb)) of the way.
   const Real f = (va + 2 * vb) / (3 * (va + vb));
   c = a + (ta + f * (tb - ta)) * (b - a);
-  depth = blendedDepth(0.5 * (va + vb) * (tb - ta) / (t1 - t0), std::max(va, vb), (tb - ta) / (t1 - t0));
+  deepest = std::max(va, vb);
+  energy = blendedEnergy((va * va + va * vb + vb * vb) / 3 * (tb - ta) / (t1 - t0), deepest, (tb - ta) / (t1 - t0));
   return true;
 }
 
-}  // namespace
-
-bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin,
-                          const Vector3r& n, Real marginSum, Vector3r& centre, Real& depth) {
-  if (n1 < 2 || n2 < 2) return false;
-  const Frame f(origin, n);
-  Vector2r c;
+/// The patch of the features p1 (body 1) and p2 (body 2) in the frame f: its
+/// overlap-weighted centroid c, energy measure E and deepest overlap; false if there is none.
+bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Frame& f, Real marginSum, Vector2r& c,
+              Real& energy, Real& deepest) {
   if (n1 >= 3 && n2 >= 3) {
     // Face on face: body 1's face clipped by each edge of body 2's, then to w >= 0.
     Linear h1, h2;
@@ -176,7 +180,7 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
     if (m < 3) return false;
     Real wv[kMax];
     for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
-    if (!polygonPoint(out, wv, m, area, c, depth)) return false;
+    if (!polygonPoint(out, wv, m, area, c, energy, deepest)) return false;
   } else if (n1 == 2 && n2 == 2) {
     // Parallel edges (two cylinders side by side): the common stretch of the two lines.
     const Vector2r a = f.plane(p1[0]), b = f.plane(p1[1]), d = f.plane(p2[0]), e = f.plane(p2[1]);
@@ -192,7 +196,7 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
     const Real sd = f.height(p2[0]), se = f.height(p2[1]);
     const Real ua = (a - d).dot(de) / lde, ub = (b - d).dot(de) / lde;
     const Real s2a = sd + ua * (se - sd), s2b = sd + ub * (se - sd);
-    if (!segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c, depth)) return false;
+    return segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c, energy, deepest);
   } else {
     // An edge on a face: the part of the edge over the face.
     const bool edge1 = n1 == 2;
@@ -214,9 +218,55 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
     // The local core gap: body 2's height minus body 1's.
     const Real ga = edge1 ? hf.at(a) - f.height(edge[0]) : f.height(edge[0]) - hf.at(a);
     const Real gb = edge1 ? hf.at(b) - f.height(edge[1]) : f.height(edge[1]) - hf.at(b);
-    if (!segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c, depth)) return false;
+    return segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c, energy, deepest);
   }
-  centre = f.o + c.x() * f.t1 + c.y() * f.t2;
+  return true;
+}
+
+}  // namespace
+
+bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin,
+                          const Vector3r& n, Real marginSum, Vector3r& centre, Real& depth) {
+  if (n1 < 2 || n2 < 2) return false;
+  const Frame f(origin, n);
+  Vector2r c;
+  Real energy = 0, deepest = 0;
+  if (!evaluate(p1, n1, p2, n2, f, marginSum, c, energy, deepest)) return false;
+  // The force and its point are the gradient of the potential kn E / 2 (so the contact
+  // neither makes nor loses energy as bodies rock, lift off or change feature), taken by
+  // forward differences: body 2's feature moved along n and turned about t1 and t2 through
+  // the frame's origin. A normal force kn D at the point o + u t1 + v t2 of the plane has the
+  // generalised forces kn D, kn D v and -kn D u on these three motions (right-handed t1, t2,
+  // n), which fixes D = -E_s / 2, u = -E_t2 / E_s and v = E_t1 / E_s. The steps are small
+  // against the deepest overlap (E varies on that scale: the error of a forward difference
+  // is about half the step, 1e-5 of it; round-off stays far below); the turn moves the farthest
+  // corner by the same amount.
+  Real reach = 0;
+  for (int i = 0; i < n2; ++i) reach = std::max(reach, (p2[i] - f.o).norm());
+  const Real step = 1e-5 * deepest;
+  Vector3r moved[GJKParticle::Feature::kMaxPoints];
+  Vector2r unused;
+  Real e[3] = {0, 0, 0}, dummy = 0;
+  bool ok = reach > 0 && step > 0;
+  for (int k = 0; k < 3 && ok; ++k) {
+    const Real angle = step / reach;
+    const Eigen::AngleAxis<Real> turn(angle, k == 1 ? f.t1 : f.t2);
+    for (int i = 0; i < n2; ++i)
+      moved[i] = k == 0 ? Vector3r(p2[i] + step * f.n) : Vector3r(f.o + turn * (p2[i] - f.o));
+    ok = evaluate(p1, n1, moved, n2, f, marginSum, unused, e[k], dummy);
+    e[k] = (e[k] - energy) / (k == 0 ? step : angle);
+  }
+  Vector2r point = c;
+  depth = std::sqrt(energy);
+  if (ok && e[0] < 0) {
+    const Vector2r uv(-e[2] / e[0], e[1] / e[0]);
+    // A point outside the features' reach is no gradient but a difference across a kink.
+    if (uv.allFinite() && uv.norm() <= reach) {
+      point = uv;
+      depth = -0.5 * e[0];
+    }
+  }
+  centre = f.o + point.x() * f.t1 + point.y() * f.t2;
   return true;
 }
 

@@ -190,33 +190,40 @@ PatchPoints stackedCubePoint(Real dx, Real dy, Real tilt, Real turn, Real gap) {
 TEST(GJKContactPatch, FaceOnFaceIsPushedAtThePatchCentroid) {
   // Parallel faces, the upper cube shifted by (0.05, 0.02): the patch is the rectangle
   // [-0.05, 0.1] x [-0.08, 0.1] with a uniform overlap, pushed at its centre (0.025, 0.01),
-  // midway between the surfaces (z = 0.1 + gap / 2). Exact up to round-off (1e-12).
+  // midway between the surfaces (z = 0.1 + gap / 2). Force and point are the gradient of
+  // the patch's energy by forward differences of 1e-5 of the overlap (ContactPatch.cpp):
+  // depth to half a step (3e-8 m), the point to 1e-5 of the face (2e-6 m).
   const auto p = stackedCubePoint(0.05, 0.02, 0, 0, 0.004);
-  EXPECT_NEAR(p.depth, 0.006, 1e-12);
-  EXPECT_NEAR((p.ab - Vector3r(0.025, 0.01, 0.102)).norm(), 0, 1e-12) << p.ab.transpose();
-  EXPECT_NEAR((p.ba - p.ab).norm(), 0, 1e-12);
+  EXPECT_NEAR(p.depth, 0.006, 1e-7);
+  EXPECT_NEAR((p.ab - Vector3r(0.025, 0.01, 0.102)).norm(), 0, 2e-6) << p.ab.transpose();
+  EXPECT_NEAR((p.ba - p.ab).norm(), 0, 2e-6);
   // Turned by 45 degrees about the normal (an octagon of overlap, symmetric about the
   // centre line of the shift along x): on that line, and the same in both body orders.
   const auto t = stackedCubePoint(0.03, 0, 0, std::numbers::pi / 4, 0.004);
-  EXPECT_NEAR(t.ab.y(), 0, 1e-12);
+  EXPECT_NEAR(t.ab.y(), 0, 2e-6);
   EXPECT_GT(t.ab.x(), 0);
   EXPECT_LT(t.ab.x(), 0.03);
-  EXPECT_NEAR((t.ba - t.ab).norm(), 0, 1e-12);
+  EXPECT_NEAR((t.ba - t.ab).norm(), 0, 2e-6);
 }
 
 TEST(GJKContactPatch, TiltMovesThePointContinuouslyTowardsTheDeeperSide) {
   // The upper cube tilted about y by -2e-5 .. 2e-5 rad (its lowest edge 0.004 above the lower
   // core: the overlap, 0.006 at that edge, falls by `tilt` per unit length across the face):
   // GJK's closest point jumps from x = +0.1 to x = -0.1 where the tilt changes sign; the
-  // patch centroid moves smoothly (steps of at most 0.1 % of the face per sample, 1e-6 rad
-  // apart) and lies on the deeper side.
+  // patch's force point moves smoothly (steps of at most 0.1 % of the face per sample, 1e-6
+  // rad apart) and lies on the deeper side: x = tilt (0.2^2 / 12) / 0.006 for the weighted
+  // centroid of a uniform bed, 5.6e-7 m per 1e-6 rad, found to the forward differences'
+  // 2e-6 m (the test above).
   Real last = 0;
   for (int k = -20; k <= 20; ++k) {
     const Real tilt = 1e-6 * k;
     const auto p = stackedCubePoint(0, 0, tilt, 0, 0.004);
-    EXPECT_NEAR((p.ba - p.ab).norm(), 0, 1e-12) << "tilt " << tilt;
+    EXPECT_NEAR((p.ba - p.ab).norm(), 0, 2e-6) << "tilt " << tilt;
+    EXPECT_NEAR(p.ab.x(), tilt / 1e-6 * 5.56e-7, 2e-6) << "tilt " << tilt;
     // Turned about +y by tilt > 0, the upper cube's bottom face is lower at +x: x * tilt >= 0.
-    EXPECT_GE(p.ab.x() * tilt, 0) << "tilt " << tilt;
+    if (std::abs(tilt) >= 5e-6) {
+      EXPECT_GT(p.ab.x() * tilt, 0) << "tilt " << tilt;
+    }
     if (k > -20) {
       EXPECT_LT(std::abs(p.ab.x() - last), 2e-4) << "tilt " << tilt;
     }
