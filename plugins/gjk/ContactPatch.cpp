@@ -111,8 +111,9 @@ Real blendedEnergy(Real bed, Real deepest, Real inContact) {
 
 /// The force point of a polygon with the linear density w (given at its vertices), clamped
 /// to the polygon's box (a sliver's centroids are all round-off).
-bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2r& c, Real& energy, Real& deepest) {
-  Real area = 0, mass = 0, maxW = 0, square = 0;
+bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2r& c, Real& energy, Real& deepest,
+                  Real& twist) {
+  Real area = 0, mass = 0, maxW = 0, square = 0, polar = 0;
   Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
   for (int i = 0; i < n; ++i) maxW = std::max(maxW, w[i]);
   for (int i = 1; i + 1 < n; ++i) {
@@ -121,6 +122,7 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2
     const Real s = w[0] + w[i] + w[i + 1];
     area += t;
     first += t / 3 * (a + b);
+    polar += t / 6 * (a.squaredNorm() + b.squaredNorm() + a.dot(b));
     mass += t * s / 3;
     // The integral of w^2 over the triangle: t/6 (w0^2 + wi^2 + wj^2 + w0 wi + wi wj + wj w0).
     square +=
@@ -132,6 +134,9 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2
   c = q[0] + moment / mass;
   energy = blendedEnergy(square / refArea, maxW, area / refArea);
   deepest = maxW;
+  // The polar moment of the touching area about the force point, per unit area.
+  const Vector2r r = c - q[0];
+  twist = std::sqrt(std::max<Real>(0, (polar - 2 * r.dot(first) + r.squaredNorm() * area) / area));
   Vector2r lo = q[0], hi = q[0];
   for (int i = 1; i < n; ++i) lo = lo.cwiseMin(q[i]), hi = hi.cwiseMax(q[i]);
   c = c.cwiseMax(lo).cwiseMin(hi);
@@ -141,7 +146,7 @@ bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2
 /// A piece of a segment q(t) = a + t (b - a), t in [t0, t1], where the overlap is linear in
 /// t, w(t) = w0 + t (w1 - w0): the force point of its part where w > 0.
 bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w0, Real w1, Vector2r& c, Real& energy,
-                  Real& deepest) {
+                  Real& deepest, Real& twist) {
   const Real wa = w0 + t0 * (w1 - w0), wb = w0 + t1 * (w1 - w0);
   if (!(t1 > t0) || !(wa > 0 || wb > 0)) return false;
   Real ta = t0, tb = t1, va = wa, vb = wb;
@@ -151,6 +156,7 @@ bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w
   const Real f = (va + 2 * vb) / (3 * (va + vb));
   c = a + (ta + f * (tb - ta)) * (b - a);
   deepest = std::max(va, vb);
+  twist = (tb - ta) * (b - a).norm() / std::sqrt(Real(12));  // r.m.s. distance from the middle
   energy = blendedEnergy((va * va + va * vb + vb * vb) / 3 * (tb - ta) / (t1 - t0), deepest, (tb - ta) / (t1 - t0));
   return true;
 }
@@ -158,7 +164,7 @@ bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w
 /// The patch of the features p1 (body 1) and p2 (body 2) in the frame f: its
 /// overlap-weighted centroid c, energy measure E and deepest overlap; false if there is none.
 bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Frame& f, Real marginSum, Vector2r& c,
-              Real& energy, Real& deepest) {
+              Real& energy, Real& deepest, Real& twist) {
   if (n1 >= 3 && n2 >= 3) {
     // Face on face: body 1's face clipped by each edge of body 2's, then to w >= 0.
     Linear h1, h2;
@@ -180,7 +186,7 @@ bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Fram
     if (m < 3) return false;
     Real wv[kMax];
     for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
-    if (!polygonPoint(out, wv, m, area, c, energy, deepest)) return false;
+    if (!polygonPoint(out, wv, m, area, c, energy, deepest, twist)) return false;
   } else if (n1 == 2 && n2 == 2) {
     // Parallel edges (two cylinders side by side): the common stretch of the two lines.
     const Vector2r a = f.plane(p1[0]), b = f.plane(p1[1]), d = f.plane(p2[0]), e = f.plane(p2[1]);
@@ -196,7 +202,7 @@ bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Fram
     const Real sd = f.height(p2[0]), se = f.height(p2[1]);
     const Real ua = (a - d).dot(de) / lde, ub = (b - d).dot(de) / lde;
     const Real s2a = sd + ua * (se - sd), s2b = sd + ub * (se - sd);
-    return segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c, energy, deepest);
+    return segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c, energy, deepest, twist);
   } else {
     // An edge on a face: the part of the edge over the face.
     const bool edge1 = n1 == 2;
@@ -218,7 +224,7 @@ bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Fram
     // The local core gap: body 2's height minus body 1's.
     const Real ga = edge1 ? hf.at(a) - f.height(edge[0]) : f.height(edge[0]) - hf.at(a);
     const Real gb = edge1 ? hf.at(b) - f.height(edge[1]) : f.height(edge[1]) - hf.at(b);
-    return segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c, energy, deepest);
+    return segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c, energy, deepest, twist);
   }
   return true;
 }
@@ -226,12 +232,12 @@ bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Fram
 }  // namespace
 
 bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin,
-                          const Vector3r& n, Real marginSum, Vector3r& centre, Real& depth) {
+                          const Vector3r& n, Real marginSum, Vector3r& centre, Real& depth, Real& twistRadius) {
   if (n1 < 2 || n2 < 2) return false;
   const Frame f(origin, n);
   Vector2r c;
   Real energy = 0, deepest = 0;
-  if (!evaluate(p1, n1, p2, n2, f, marginSum, c, energy, deepest)) return false;
+  if (!evaluate(p1, n1, p2, n2, f, marginSum, c, energy, deepest, twistRadius)) return false;
   // The force and its point are the gradient of the potential kn E / 2 (so the contact
   // neither makes nor loses energy as bodies rock, lift off or change feature), taken by
   // forward differences: body 2's feature moved along n and turned about t1 and t2 through
@@ -246,14 +252,14 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
   const Real step = 1e-5 * deepest;
   Vector3r moved[GJKParticle::Feature::kMaxPoints];
   Vector2r unused;
-  Real e[3] = {0, 0, 0}, dummy = 0;
+  Real e[3] = {0, 0, 0}, dummy = 0, unusedTwist = 0;
   bool ok = reach > 0 && step > 0;
   for (int k = 0; k < 3 && ok; ++k) {
     const Real angle = step / reach;
     const Eigen::AngleAxis<Real> turn(angle, k == 1 ? f.t1 : f.t2);
     for (int i = 0; i < n2; ++i)
       moved[i] = k == 0 ? Vector3r(p2[i] + step * f.n) : Vector3r(f.o + turn * (p2[i] - f.o));
-    ok = evaluate(p1, n1, moved, n2, f, marginSum, unused, e[k], dummy);
+    ok = evaluate(p1, n1, moved, n2, f, marginSum, unused, e[k], dummy, unusedTwist);
     e[k] = (e[k] - energy) / (k == 0 ? step : angle);
   }
   Vector2r point = c;

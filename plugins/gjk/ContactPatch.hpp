@@ -20,20 +20,26 @@ namespace sudodem {
 /// is positive (w is linear on it: both features are flat), and the force point is the
 /// centroid of the patch with density w. It moves continuously with the poses, and a tilt
 /// shifts it towards the deeper side: a restoring torque that grows with the tilt, as a
-/// distributed contact pressure gives. The depth handed to the law is the mean overlap
-/// over the features' common area while all of it touches (a uniform bed of springs: force
-/// and moment derive from one energy), blended into the deepest overlap as the patch lifts
-/// off (see blendedDepth in ContactPatch.cpp). No heap allocation (fixed buffers on the stack).
+/// distributed contact pressure gives. Force and point derive from one energy, kn E / 2: E
+/// is the mean of w+^2 over the features' common area (a uniform bed of springs) while all
+/// of it touches, blended into the deepest overlap squared (an edge's or a vertex's contact)
+/// as the patch lifts off, and the force and its point are E's gradient with respect to the
+/// normal approach and the two tilts (see ContactPatch.cpp). A force put anywhere else (the
+/// blended depth at the weighted centroid, or GJK's point) does work on a rocking body that
+/// no potential stores and pumps energy into a pile at rest. No heap allocation (fixed
+/// buffers on the stack).
 class ContactPatch {
  public:
   /// Features of body 1 (facing +n) and body 2 (facing -n) in global coordinates, the contact
   /// plane through `origin` with unit normal n (from body 1 to body 2) and the sum of the
-  /// margins. True with `centre` (a point of that plane) and `depth` (what the law turns
-  /// into the normal force) set when the features overlap
-  /// over a segment or an area with positive local overlap; false (keep GJK's point) for a
-  /// vertex, crossing edges, or a patch with no overlap.
+  /// margins. True with `centre` (a point of that plane, the force point) and `depth` (what
+  /// the law turns into the normal force, kn depth) and `twistRadius` (the r.m.s. distance
+  /// of the touching area or stretch from its centre: the arm of the friction against a turn
+  /// about the normal) set when the features overlap over a segment or an area with positive
+  /// local overlap; false (keep GJK's point) for a vertex, crossing edges, or a patch with no
+  /// overlap.
   static bool centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin, const Vector3r& n,
-                     Real marginSum, Vector3r& centre, Real& depth);
+                     Real marginSum, Vector3r& centre, Real& depth, Real& twistRadius);
 
   /// The most vertices a clipped patch can have: two features' corners plus the overlap cut.
   static constexpr int kMaxVertices = 2 * GJKParticle::Feature::kMaxPoints + 2;

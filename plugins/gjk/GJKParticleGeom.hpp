@@ -23,6 +23,10 @@ class GJKParticleGeom : public SurfacePointsGeom {
   // along +normal (body 1) and -normal (body 2).
   convex::WarmStart warm;
   int solverIterations = 0;  ///< GJK + EPA iterations of the last search (0: closed form)
+  /// The r.m.s. distance of the touching area from the force point (a face on a face or a
+  /// wall, an edge on a face), the arm of the friction against a turn about the normal
+  /// (GJKParticleLaw); 0 for a point contact. Set by the functor every step (not state).
+  Real twistRadius = 0;
 
   /// The step's update from a search's answer: points, depth, normal and kinematics
   /// (ScGeom::precompute at the midpoint of the two deepest points).
@@ -30,6 +34,7 @@ class GJKParticleGeom : public SurfacePointsGeom {
               Real depth, int iterations, bool isNew, bool wall1) {
     setSurfacePoints(scene, id1, id2, n, p1, p2, depth, isNew, wall1);
     solverIterations = iterations;
+    twistRadius = 0;
   }
 
   static constexpr const char* kSimplexKeys1[3] = {"warmSimplex1a", "warmSimplex1b", "warmSimplex1c"};

@@ -51,11 +51,13 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
     for (int k = 0; k < f1.count; ++k) f1.p[k] = A.pos + A.R * f1.p[k];
     for (int k = 0; k < f2.count; ++k) f2.p[k] = B.pos + B.R * f2.p[k];
     Vector3r centre;
-    Real depth = 0;
+    Real depth = 0, twist = 0;
     const Vector3r mid = 0.5 * (r.point1 + r.point2);
-    if (ContactPatch::centre(f1.p, f1.count, f2.p, f2.count, mid, r.normal, s1.margin + s2.margin, centre, depth)) {
+    if (ContactPatch::centre(f1.p, f1.count, f2.p, f2.count, mid, r.normal, s1.margin + s2.margin, centre, depth,
+                             twist)) {
       const Vector3r half = 0.5 * depth * r.normal;
       g.update(scene, c.id1, c.id2, r.normal, centre + half, centre - half, depth, r.iterations, isNew, false);
+      g.twistRadius = twist;
       return true;
     }
   }

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_Wall_GJKParticle_GJKParticleGeom.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "ContactHint.hpp"
 
 namespace sudodem {
@@ -39,10 +42,11 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
   // point from corner to corner), and the point moves continuously as the body rocks. The
   // depth (the force) is the deepest vertex's.
   Vector3r point = p2;
+  Real twist = 0;
   const auto& verts = s.coreVertices();
   if (!verts.empty()) {
     Vector3r sum = Vector3r::Zero();
-    Real weights = 0;
+    Real weights = 0, second = 0;
     const Real plane = b.pos[iw][ax] + side * s.margin;  // a core point at this height just touches
     for (const auto& v : verts) {
       const Vector3r x = b.pos[ip] + R * v;
@@ -50,9 +54,19 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
       if (w > 0) {
         sum += w * x;
         weights += w;
+        Vector3r inPlane = x;
+        inPlane[ax] = 0;
+        second += w * inPlane.squaredNorm();
       }
     }
-    if (weights > 0) point = sum / weights - s.margin * n;
+    if (weights > 0) {
+      point = sum / weights - s.margin * n;
+      // The touching vertices' weighted r.m.s. distance in the plane from the force point:
+      // the arm of the friction against a turn about the normal (0 for one vertex).
+      Vector3r mean = sum / weights;
+      mean[ax] = 0;
+      twist = std::sqrt(std::max<Real>(0, second / weights - mean.squaredNorm()));
+    }
   }
   GJKParticleGeom& g = isNew ? create(c) : *geom;
   g.warm.direction = n;
@@ -61,6 +75,7 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
   Vector3r p1 = p2Spread;
   p1[ax] = b.pos[iw][ax];
   g.update(scene, c.id1, c.id2, n, p1, p2Spread, depth, 0, isNew, true);
+  g.twistRadius = twist;
   return true;
 }
 
