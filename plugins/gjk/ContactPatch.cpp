@@ -161,12 +161,25 @@ bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w
   return true;
 }
 
-/// The patch of the features p1 (body 1) and p2 (body 2) in the frame f: its
-/// overlap-weighted centroid c, energy measure E and deepest overlap; false if there is none.
-bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Frame& f, Real marginSum, Vector2r& c,
-              Real& energy, Real& deepest, Real& twist) {
+/// Where two features lie on each other, seen along n: a polygon of the common area (before
+/// the cut to w >= 0) or a stretch t in [t0, t1] of the segment a + t (b - a), with the local
+/// overlap w, linear on it.
+struct Support {
+  bool polygon = false;
+  int m = 0;
+  Vector2r q[kMax];
+  Real area = 0;
+  Linear w;
+  Vector2r a, b;
+  Real t0 = 0, t1 = 0;
+  Real wa = 0, wb = 0;  ///< the segment's overlap at a and b
+};
+
+/// The common support of the features p1 (body 1) and p2 (body 2) in the frame f; false if
+/// they do not lie on each other.
+bool commonSupport(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Frame& f, Real marginSum, Support& s) {
   if (n1 >= 3 && n2 >= 3) {
-    // Face on face: body 1's face clipped by each edge of body 2's, then to w >= 0.
+    // Face on face: body 1's face clipped by each edge of body 2's.
     Linear h1, h2;
     Vector2r bufA[kMax], bufB[kMax], q2[kMax];
     if (!faceHeight(p1, n1, f, h1) || !faceHeight(p2, n2, f, h2)) return false;
@@ -180,14 +193,15 @@ bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Fram
       std::swap(in, out);
     }
     if (m < 3) return false;
-    const Linear w{marginSum - (h2.c - h1.c), -(h2.g - h1.g)};
-    const Real area = polygonArea(in, m);
-    m = clip(in, m, w, out);
-    if (m < 3) return false;
-    Real wv[kMax];
-    for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
-    if (!polygonPoint(out, wv, m, area, c, energy, deepest, twist)) return false;
-  } else if (n1 == 2 && n2 == 2) {
+    s.polygon = true;
+    s.m = m;
+    std::copy(in, in + m, s.q);
+    s.area = polygonArea(in, m);
+    s.w = Linear{marginSum - (h2.c - h1.c), -(h2.g - h1.g)};
+    return s.area > 0;
+  }
+  s.polygon = false;
+  if (n1 == 2 && n2 == 2) {
     // Parallel edges (two cylinders side by side): the common stretch of the two lines.
     const Vector2r a = f.plane(p1[0]), b = f.plane(p1[1]), d = f.plane(p2[0]), e = f.plane(p2[1]);
     const Vector2r ab = b - a, de = e - d;
@@ -195,36 +209,133 @@ bool evaluate(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Fram
     if (!(lab > 0) || !(lde > 0)) return false;
     if (std::abs(cross2(ab, de)) > GJKParticle::kFeatureSin * std::sqrt(lab * lde)) return false;
     const Real td = (d - a).dot(ab) / lab, te = (e - a).dot(ab) / lab;
-    const Real t0 = std::max<Real>(0, std::min(td, te)), t1 = std::min<Real>(1, std::max(td, te));
-    if (!(t1 > t0)) return false;
+    s.t0 = std::max<Real>(0, std::min(td, te));
+    s.t1 = std::min<Real>(1, std::max(td, te));
     // Heights along body 1's line at t = 0 and 1; body 2's at the points of its line there.
     const Real s1a = f.height(p1[0]), s1b = f.height(p1[1]);
     const Real sd = f.height(p2[0]), se = f.height(p2[1]);
     const Real ua = (a - d).dot(de) / lde, ub = (b - d).dot(de) / lde;
     const Real s2a = sd + ua * (se - sd), s2b = sd + ub * (se - sd);
-    return segmentPoint(a, b, t0, t1, marginSum - (s2a - s1a), marginSum - (s2b - s1b), c, energy, deepest, twist);
-  } else {
-    // An edge on a face: the part of the edge over the face.
-    const bool edge1 = n1 == 2;
-    const Vector3r* edge = edge1 ? p1 : p2;
-    const Vector3r* face = edge1 ? p2 : p1;
-    const int nf = edge1 ? n2 : n1;
-    Linear hf;
-    Vector2r q[kMax];
-    if (!faceHeight(face, nf, f, hf) || !projectFace(face, nf, f, q)) return false;
-    const Vector2r a = f.plane(edge[0]), b = f.plane(edge[1]);
-    Real t0 = 0, t1 = 1;
-    for (int i = 0; i < nf && t0 < t1; ++i) {
-      const Linear l = leftOf(q[i], q[(i + 1) % nf]);
-      const Real la = l.at(a), lb = l.at(b);
-      if (la < 0 && lb < 0) return false;
-      if (la < 0) t0 = std::max(t0, la / (la - lb));
-      if (lb < 0) t1 = std::min(t1, la / (la - lb));
-    }
-    // The local core gap: body 2's height minus body 1's.
-    const Real ga = edge1 ? hf.at(a) - f.height(edge[0]) : f.height(edge[0]) - hf.at(a);
-    const Real gb = edge1 ? hf.at(b) - f.height(edge[1]) : f.height(edge[1]) - hf.at(b);
-    return segmentPoint(a, b, t0, t1, marginSum - ga, marginSum - gb, c, energy, deepest, twist);
+    s.a = a;
+    s.b = b;
+    s.wa = marginSum - (s2a - s1a);
+    s.wb = marginSum - (s2b - s1b);
+    return s.t1 > s.t0;
+  }
+  // An edge on a face: the part of the edge over the face.
+  const bool edge1 = n1 == 2;
+  const Vector3r* edge = edge1 ? p1 : p2;
+  const Vector3r* face = edge1 ? p2 : p1;
+  const int nf = edge1 ? n2 : n1;
+  Linear hf;
+  Vector2r q[kMax];
+  if (!faceHeight(face, nf, f, hf) || !projectFace(face, nf, f, q)) return false;
+  const Vector2r a = f.plane(edge[0]), b = f.plane(edge[1]);
+  Real t0 = 0, t1 = 1;
+  for (int i = 0; i < nf && t0 < t1; ++i) {
+    const Linear l = leftOf(q[i], q[(i + 1) % nf]);
+    const Real la = l.at(a), lb = l.at(b);
+    if (la < 0 && lb < 0) return false;
+    if (la < 0) t0 = std::max(t0, la / (la - lb));
+    if (lb < 0) t1 = std::min(t1, la / (la - lb));
+  }
+  // The local core gap: body 2's height minus body 1's.
+  const Real ga = edge1 ? hf.at(a) - f.height(edge[0]) : f.height(edge[0]) - hf.at(a);
+  const Real gb = edge1 ? hf.at(b) - f.height(edge[1]) : f.height(edge[1]) - hf.at(b);
+  s.a = a;
+  s.b = b;
+  s.t0 = t0;
+  s.t1 = t1;
+  s.wa = marginSum - ga;
+  s.wb = marginSum - gb;
+  return t1 > t0;
+}
+
+/// The patch on a support with its overlap changed by the linear `delta` (body 2 moved): the
+/// overlap-weighted centroid c, the energy measure E, the deepest overlap and the twist arm;
+/// false if nothing touches.
+bool patchOf(const Support& s, const Linear& delta, Vector2r& c, Real& energy, Real& deepest, Real& twist) {
+  if (s.polygon) {
+    const Linear w{s.w.c + delta.c, s.w.g + delta.g};
+    Vector2r out[kMax];
+    const int m = clip(s.q, s.m, w, out);
+    if (m < 3) return false;
+    Real wv[kMax];
+    for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
+    return polygonPoint(out, wv, m, s.area, c, energy, deepest, twist);
+  }
+  return segmentPoint(s.a, s.b, s.t0, s.t1, s.wa + delta.at(s.a), s.wb + delta.at(s.b), c, energy, deepest, twist);
+}
+
+/// The gradient of E on a polygon support with respect to a change `delta` of the overlap
+/// (linear), in closed form: the bed's (2 / A) integral of w delta over the touching part
+/// (w = 0 on the cut, so the moving cut adds nothing), the deepest overlap's delta at the
+/// deepest corner, and the touching share's (cut length / |grad w|) delta at the cut's middle
+/// over A.
+struct PolygonGradient {
+  Real area = 0, mass = 0, energy = 0, bed = 0, share = 0, deepest = 0, cutLength = 0;
+  Vector2r moment = Vector2r::Zero(), deepestAt = Vector2r::Zero(), cutMiddle = Vector2r::Zero();
+  Real derivative(const Linear& delta) const {
+    const Real lifted = 1 - share;
+    const Real blend = lifted * lifted;
+    const Real dBed = 2 / area * (delta.c * mass + delta.g.dot(moment));
+    const Real dDeepest = delta.at(deepestAt);
+    const Real dShare = cutLength > 0 ? cutLength * delta.at(cutMiddle) / area : 0;
+    return (1 - blend) * dBed + blend * 2 * deepest * dDeepest - 2 * lifted * dShare * (deepest * deepest - bed);
+  }
+};
+
+/// The touching part of a polygon support: integrals, share, deepest corner and cut.
+bool polygonGradient(const Support& s, PolygonGradient& pg, Vector2r& c, Real& twist) {
+  Vector2r out[kMax];
+  const int m = clip(s.q, s.m, s.w, out);
+  if (m < 3) return false;
+  Real wv[kMax];
+  int deepest = 0;
+  for (int i = 0; i < m; ++i) {
+    wv[i] = std::max<Real>(0, s.w.at(out[i]));
+    if (wv[i] > wv[deepest]) deepest = i;
+  }
+  Real area = 0, mass = 0, square = 0, polar = 0;
+  Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
+  for (int i = 1; i + 1 < m; ++i) {
+    const Vector2r a = out[i] - out[0], b = out[i + 1] - out[0];
+    const Real t = 0.5 * cross2(a, b);
+    const Real sum = wv[0] + wv[i] + wv[i + 1];
+    area += t;
+    first += t / 3 * (a + b);
+    mass += t * sum / 3;
+    moment += t / 12 * (sum * (a + b) + wv[i] * a + wv[i + 1] * b);
+    square +=
+        t / 6 *
+        (wv[0] * wv[0] + wv[i] * wv[i] + wv[i + 1] * wv[i + 1] + wv[0] * wv[i] + wv[i] * wv[i + 1] + wv[i + 1] * wv[0]);
+    polar += t / 6 * (a.squaredNorm() + b.squaredNorm() + a.dot(b));
+  }
+  if (!(mass > 0) || !(area > 0) || !(wv[deepest] > 0)) return false;
+  c = out[0] + moment / mass;
+  const Vector2r r = c - out[0];
+  twist = std::sqrt(std::max<Real>(0, (polar - 2 * r.dot(first) + r.squaredNorm() * area) / area));
+  pg.area = s.area;
+  pg.mass = mass;
+  pg.moment = moment + mass * out[0];  // about the frame's origin
+  pg.share = std::clamp<Real>(area / s.area, 0, 1);
+  pg.bed = square / s.area;
+  pg.deepest = wv[deepest];
+  pg.deepestAt = out[deepest];
+  pg.energy = blendedEnergy(pg.bed, pg.deepest, pg.share);
+  // The cut w = 0 across the support: where the support's edges change sign.
+  Vector2r cut[2];
+  int cuts = 0;
+  for (int i = 0; i < s.m && cuts < 2; ++i) {
+    const Vector2r& a = s.q[i];
+    const Vector2r& b = s.q[(i + 1) % s.m];
+    const Real fa = s.w.at(a), fb = s.w.at(b);
+    if ((fa >= 0) != (fb >= 0)) cut[cuts++] = a + fa / (fa - fb) * (b - a);
+  }
+  const Real slope = s.w.g.norm();
+  if (cuts == 2 && slope > 0) {
+    pg.cutLength = (cut[1] - cut[0]).norm() / slope;
+    pg.cutMiddle = 0.5 * (cut[0] + cut[1]);
   }
   return true;
 }
@@ -235,31 +346,62 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
                           const Vector3r& n, Real marginSum, Vector3r& centre, Real& depth, Real& twistRadius) {
   if (n1 < 2 || n2 < 2) return false;
   const Frame f(origin, n);
+  Support sup;
+  if (!commonSupport(p1, n1, p2, n2, f, marginSum, sup)) return false;
   Vector2r c;
   Real energy = 0, deepest = 0;
-  if (!evaluate(p1, n1, p2, n2, f, marginSum, c, energy, deepest, twistRadius)) return false;
+  if (sup.polygon) {
+    // Face on face: the gradient in closed form (PolygonGradient), the same motions as the
+    // differences below take for a stretch.
+    PolygonGradient pg;
+    if (!polygonGradient(sup, pg, c, twistRadius)) return false;
+    Linear along, turn1, turn2;
+    along.c = -1;
+    turn1.g = Vector2r(0, -1);
+    turn2.g = Vector2r(1, 0);
+    const Real es = pg.derivative(along), e1 = pg.derivative(turn1), e2 = pg.derivative(turn2);
+    Vector2r point = c;
+    depth = std::sqrt(pg.energy);
+    Real reach = 0;
+    for (int i = 0; i < sup.m; ++i) reach = std::max(reach, sup.q[i].norm());
+    if (es < 0) {
+      const Vector2r uv(-e2 / es, e1 / es);
+      if (uv.allFinite() && uv.norm() <= reach) {
+        point = uv;
+        depth = -0.5 * es;
+      }
+    }
+    centre = f.o + point.x() * f.t1 + point.y() * f.t2;
+    return true;
+  }
+  if (!patchOf(sup, Linear{}, c, energy, deepest, twistRadius)) return false;
   // The force and its point are the gradient of the potential kn E / 2 (so the contact
   // neither makes nor loses energy as bodies rock, lift off or change feature), taken by
-  // forward differences: body 2's feature moved along n and turned about t1 and t2 through
-  // the frame's origin. A normal force kn D at the point o + u t1 + v t2 of the plane has the
-  // generalised forces kn D, kn D v and -kn D u on these three motions (right-handed t1, t2,
-  // n), which fixes D = -E_s / 2, u = -E_t2 / E_s and v = E_t1 / E_s. The steps are small
-  // against the deepest overlap (E varies on that scale: the error of a forward difference
-  // is about half the step, 1e-5 of it; round-off stays far below); the turn moves the farthest
-  // corner by the same amount.
+  // forward differences: body 2's feature moved along n by a step s and turned about t1 and
+  // t2 through the frame's origin by an angle a, which change the overlap by -s, -a q.t2 and
+  // +a q.t1 (to first order; the common support seen along n is kept). A normal force kn D at
+  // the point o + u t1 + v t2 of the plane has the generalised forces kn D, kn D v and -kn D u
+  // on these three motions (right-handed t1, t2, n), which fixes D = -E_s / 2,
+  // u = -E_t2 / E_s and v = E_t1 / E_s. The steps are small against the deepest overlap (E
+  // varies on that scale: the error of a forward difference is about half the step, 1e-5 of
+  // it; round-off stays far below); the turn moves the farthest corner by the same amount.
   Real reach = 0;
-  for (int i = 0; i < n2; ++i) reach = std::max(reach, (p2[i] - f.o).norm());
+  if (sup.polygon) {
+    for (int i = 0; i < sup.m; ++i) reach = std::max(reach, sup.q[i].norm());
+  } else {
+    reach = std::max(sup.a.norm(), sup.b.norm());
+  }
   const Real step = 1e-5 * deepest;
-  Vector3r moved[GJKParticle::Feature::kMaxPoints];
+  const Real angle = reach > 0 ? step / reach : 0;
   Vector2r unused;
   Real e[3] = {0, 0, 0}, dummy = 0, unusedTwist = 0;
   bool ok = reach > 0 && step > 0;
   for (int k = 0; k < 3 && ok; ++k) {
-    const Real angle = step / reach;
-    const Eigen::AngleAxis<Real> turn(angle, k == 1 ? f.t1 : f.t2);
-    for (int i = 0; i < n2; ++i)
-      moved[i] = k == 0 ? Vector3r(p2[i] + step * f.n) : Vector3r(f.o + turn * (p2[i] - f.o));
-    ok = evaluate(p1, n1, moved, n2, f, marginSum, unused, e[k], dummy, unusedTwist);
+    Linear delta;
+    if (k == 0) delta.c = -step;
+    if (k == 1) delta.g = Vector2r(0, -angle);
+    if (k == 2) delta.g = Vector2r(angle, 0);
+    ok = patchOf(sup, delta, unused, e[k], dummy, unusedTwist);
     e[k] = (e[k] - energy) / (k == 0 ? step : angle);
   }
   Vector2r point = c;

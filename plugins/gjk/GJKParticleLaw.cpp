@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 #include "GJKParticleGeom.hpp"
 #include "sudodem/LinearLaw.hpp"
@@ -23,8 +24,9 @@ bool GJKParticleLaw::go(const Scene& scene, ScGeom& g, GJKParticlePhys& p, Conta
   // twisting spring of the shear stiffness over the area's polar moment, ks r^2, capped by
   // Coulomb at mu |Fn| r (r: twistRadius, the r.m.s. arm of the touching area). A point
   // contact (r = 0) has none.
-  const auto* gg = dynamic_cast<const GJKParticleGeom*>(&g);
-  const Real r = gg != nullptr ? gg->twistRadius : 0;
+  // A comparison of type_info, cheaper than a dynamic cast on every contact and step; other
+  // families' geometries (mixed pairs) carry no twist arm.
+  const Real r = typeid(g) == typeid(GJKParticleGeom) ? static_cast<const GJKParticleGeom&>(g).twistRadius : 0;
   if (!(r > 0) || g.isShearNew) {
     p.twistTorque = 0;
     if (!(r > 0)) return true;

@@ -192,14 +192,16 @@ TEST(GjkStack, StackedCubesStopRocking) {
   // Faces lying on faces are pushed inside their contact patch (docs/shapes/gjk.md). At
   // GJK's closest point, which jumps across the patch as the tilt changes sign, the torque
   // is bang-bang and the cubes keep rocking at (torque / inertia) dt: 0.05-0.1 rad/s after
-  // 1 s, speeds 1e-5 m/s. Bound: 20 times below that rocking, speeds 1e-6 m/s (measured:
-  // 3e-4 and 1e-5 rad/s, 1e-8 m/s). A spin about the vertical is not bounded: one contact
-  // point has no torsional resistance, and a cube spins on in whatever spin it landed with.
+  // 1 s, speeds 1e-5 m/s. A single force point has no resistance to a turn about the normal
+  // either: without the patch's twisting friction the cubes spin on at whatever they landed
+  // with (0.01-0.09 rad/s). Bounds: rocking 20 times below the chatter, spin 100 times below
+  // that, speeds 1e-6 m/s (measured, 3 cubes: 4e-10 rad/s, 4e-11 rad/s, 6e-12 m/s).
   for (const int n : {2, 3}) {
     const auto s = stackMotion(n, 1.0);
     std::printf("column of %d cubes after 1 s: rocking %.3g rad/s, spin %.3g rad/s, speed %.3g m/s\n", n, s.rocking,
                 s.spin, s.speed);
     EXPECT_LT(s.rocking, 2.5e-3) << "column of " << n;
+    EXPECT_LT(s.spin, 1e-4) << "column of " << n;
     EXPECT_LT(s.speed, 1e-6) << "column of " << n;
   }
 }

@@ -191,8 +191,9 @@ TEST(GJKContactPatch, FaceOnFaceIsPushedAtThePatchCentroid) {
   // Parallel faces, the upper cube shifted by (0.05, 0.02): the patch is the rectangle
   // [-0.05, 0.1] x [-0.08, 0.1] with a uniform overlap, pushed at its centre (0.025, 0.01),
   // midway between the surfaces (z = 0.1 + gap / 2). Force and point are the gradient of
-  // the patch's energy by forward differences of 1e-5 of the overlap (ContactPatch.cpp):
-  // depth to half a step (3e-8 m), the point to 1e-5 of the face (2e-6 m).
+  // the patch's energy (ContactPatch.cpp; in closed form for faces, by forward differences
+  // of 1e-5 of the overlap for stretches): bounds of those differences, depth 1e-7 m
+  // (half a step is 3e-8 m), the point 2e-6 m (1e-5 of the face).
   const auto p = stackedCubePoint(0.05, 0.02, 0, 0, 0.004);
   EXPECT_NEAR(p.depth, 0.006, 1e-7);
   EXPECT_NEAR((p.ab - Vector3r(0.025, 0.01, 0.102)).norm(), 0, 2e-6) << p.ab.transpose();
@@ -212,8 +213,7 @@ TEST(GJKContactPatch, TiltMovesThePointContinuouslyTowardsTheDeeperSide) {
   // GJK's closest point jumps from x = +0.1 to x = -0.1 where the tilt changes sign; the
   // patch's force point moves smoothly (steps of at most 0.1 % of the face per sample, 1e-6
   // rad apart) and lies on the deeper side: x = tilt (0.2^2 / 12) / 0.006 for the weighted
-  // centroid of a uniform bed, 5.6e-7 m per 1e-6 rad, found to the forward differences'
-  // 2e-6 m (the test above).
+  // centroid of a uniform bed, 5.6e-7 m per 1e-6 rad, to 2e-6 m (the test above).
   Real last = 0;
   for (int k = -20; k <= 20; ++k) {
     const Real tilt = 1e-6 * k;
