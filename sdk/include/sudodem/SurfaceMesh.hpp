@@ -33,8 +33,9 @@ struct SurfaceMesh {
   ///    thickness overrides ConvexShape::surfaceMesh to extrude it).
   /// Every vertex lies on the surface and every triangle inside the shape (convexity).
   /// Tolerance: a sphere's mesh is within relativeTolerance(k) of its radius (0.78 % at
-  /// k = 6); superellipsoids within a radial gap of 1 % (ellipsoids) to 3 % (example 1's
-  /// range, eps 0.7 .. 1.6, aspect 2.5) and 4 % (eps 0.5 and 1.4) at k = 6, less than half
+  /// k = 6); superellipsoids within a radial gap of 1 % (ellipsoids) to 4.1 % (example 1's
+  /// shapes, eps 0.7 .. 1.6, aspect up to 2.5: 4.01 % measured by tests/paraview) and 4 %
+  /// (eps 0.5 and 1.4) at k = 6, less than half
   /// that at k = 12 (measured in plugins/output-vtk/tests/SurfaceMeshTest.cpp).
   static SurfaceMesh fromSupport(const ConvexShape& shape, int resolution, Real dilation = 0);
 
