@@ -109,40 +109,6 @@ Real blendedEnergy(Real bed, Real deepest, Real inContact) {
   return bed + lifted * lifted * (deepest * deepest - bed);
 }
 
-/// The force point of a polygon with the linear density w (given at its vertices), clamped
-/// to the polygon's box (a sliver's centroids are all round-off).
-bool polygonPoint(const Vector2r* q, const Real* w, int n, Real refArea, Vector2r& c, Real& energy, Real& deepest,
-                  Real& twist) {
-  Real area = 0, mass = 0, maxW = 0, square = 0, polar = 0;
-  Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
-  for (int i = 0; i < n; ++i) maxW = std::max(maxW, w[i]);
-  for (int i = 1; i + 1 < n; ++i) {
-    const Vector2r a = q[i] - q[0], b = q[i + 1] - q[0];
-    const Real t = 0.5 * cross2(a, b);
-    const Real s = w[0] + w[i] + w[i + 1];
-    area += t;
-    first += t / 3 * (a + b);
-    polar += t / 6 * (a.squaredNorm() + b.squaredNorm() + a.dot(b));
-    mass += t * s / 3;
-    // The integral of w^2 over the triangle: t/6 (w0^2 + wi^2 + wj^2 + w0 wi + wi wj + wj w0).
-    square +=
-        t / 6 * (w[0] * w[0] + w[i] * w[i] + w[i + 1] * w[i + 1] + w[0] * w[i] + w[i] * w[i + 1] + w[i + 1] * w[0]);
-    // The integral of w q over the triangle, q relative to q[0]: t/12 (s (a + b) + w_i a + w_{i+1} b).
-    moment += t / 12 * (s * (a + b) + w[i] * a + w[i + 1] * b);
-  }
-  if (!(mass > 0) || !(area > 0) || !(maxW > 0)) return false;
-  c = q[0] + moment / mass;
-  energy = blendedEnergy(square / refArea, maxW, area / refArea);
-  deepest = maxW;
-  // The polar moment of the touching area about the force point, per unit area.
-  const Vector2r r = c - q[0];
-  twist = std::sqrt(std::max<Real>(0, (polar - 2 * r.dot(first) + r.squaredNorm() * area) / area));
-  Vector2r lo = q[0], hi = q[0];
-  for (int i = 1; i < n; ++i) lo = lo.cwiseMin(q[i]), hi = hi.cwiseMax(q[i]);
-  c = c.cwiseMax(lo).cwiseMin(hi);
-  return true;
-}
-
 /// A piece of a segment q(t) = a + t (b - a), t in [t0, t1], where the overlap is linear in
 /// t, w(t) = w0 + t (w1 - w0): the force point of its part where w > 0.
 bool segmentPoint(const Vector2r& a, const Vector2r& b, Real t0, Real t1, Real w0, Real w1, Vector2r& c, Real& energy,
@@ -251,19 +217,11 @@ bool commonSupport(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const
   return t1 > t0;
 }
 
-/// The patch on a support with its overlap changed by the linear `delta` (body 2 moved): the
-/// overlap-weighted centroid c, the energy measure E, the deepest overlap and the twist arm;
-/// false if nothing touches.
+/// The patch on a stretch support (an edge on a face, parallel edges) with its overlap changed
+/// by the linear `delta` (body 2 moved): the overlap-weighted centroid c, the energy measure
+/// E, the deepest overlap and the twist arm; false if nothing touches. Polygon supports take
+/// the closed-form gradient (PolygonGradient) instead.
 bool patchOf(const Support& s, const Linear& delta, Vector2r& c, Real& energy, Real& deepest, Real& twist) {
-  if (s.polygon) {
-    const Linear w{s.w.c + delta.c, s.w.g + delta.g};
-    Vector2r out[kMax];
-    const int m = clip(s.q, s.m, w, out);
-    if (m < 3) return false;
-    Real wv[kMax];
-    for (int i = 0; i < m; ++i) wv[i] = std::max<Real>(0, w.at(out[i]));
-    return polygonPoint(out, wv, m, s.area, c, energy, deepest, twist);
-  }
   return segmentPoint(s.a, s.b, s.t0, s.t1, s.wa + delta.at(s.a), s.wb + delta.at(s.b), c, energy, deepest, twist);
 }
 
@@ -385,12 +343,7 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2
   // u = -E_t2 / E_s and v = E_t1 / E_s. The steps are small against the deepest overlap (E
   // varies on that scale: the error of a forward difference is about half the step, 1e-5 of
   // it; round-off stays far below); the turn moves the farthest corner by the same amount.
-  Real reach = 0;
-  if (sup.polygon) {
-    for (int i = 0; i < sup.m; ++i) reach = std::max(reach, sup.q[i].norm());
-  } else {
-    reach = std::max(sup.a.norm(), sup.b.norm());
-  }
+  const Real reach = std::max(sup.a.norm(), sup.b.norm());
   const Real step = 1e-5 * deepest;
   const Real angle = reach > 0 ? step / reach : 0;
   Vector2r unused;
