@@ -29,58 +29,26 @@ std::size_t typeSize(const std::string& t) {
   return 0;
 }
 
+/// One value of type T from unaligned bytes.
+template <class T>
+T load(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
 double valueAt(const char* p, const std::string& t) {
   // Little endian files on a little endian machine (the writer's byte_order).
-  if (t == "Float64")
-    return [&] {
-      double v;
-      std::memcpy(&v, p, 8);
-      return v;
-    }();
-  if (t == "Float32")
-    return [&] {
-      float v;
-      std::memcpy(&v, p, 4);
-      return static_cast<double>(v);
-    }();
-  if (t == "Int64")
-    return [&] {
-      std::int64_t v;
-      std::memcpy(&v, p, 8);
-      return static_cast<double>(v);
-    }();
-  if (t == "UInt64")
-    return [&] {
-      std::uint64_t v;
-      std::memcpy(&v, p, 8);
-      return static_cast<double>(v);
-    }();
-  if (t == "Int32")
-    return [&] {
-      std::int32_t v;
-      std::memcpy(&v, p, 4);
-      return static_cast<double>(v);
-    }();
-  if (t == "UInt32")
-    return [&] {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return static_cast<double>(v);
-    }();
-  if (t == "Int16")
-    return [&] {
-      std::int16_t v;
-      std::memcpy(&v, p, 2);
-      return static_cast<double>(v);
-    }();
-  if (t == "UInt16")
-    return [&] {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return static_cast<double>(v);
-    }();
-  if (t == "Int8") return static_cast<double>(static_cast<std::int8_t>(*p));
-  return static_cast<double>(static_cast<std::uint8_t>(*p));
+  if (t == "Float64") return load<double>(p);
+  if (t == "Float32") return static_cast<double>(load<float>(p));
+  if (t == "Int64") return static_cast<double>(load<std::int64_t>(p));
+  if (t == "UInt64") return static_cast<double>(load<std::uint64_t>(p));
+  if (t == "Int32") return load<std::int32_t>(p);
+  if (t == "UInt32") return load<std::uint32_t>(p);
+  if (t == "Int16") return load<std::int16_t>(p);
+  if (t == "UInt16") return load<std::uint16_t>(p);
+  if (t == "Int8") return load<std::int8_t>(p);
+  return load<std::uint8_t>(p);
 }
 
 struct Layout {
@@ -93,14 +61,7 @@ std::string arrayBytes(const std::string& data, std::size_t offset, const Layout
   auto bad = [&](const std::string& why) { return InputError(file, "", "not a readable VTK file: " + why); };
   auto header = [&](std::size_t at) -> std::uint64_t {
     if (at + lay.headerBytes > data.size()) throw bad("an array runs past the end of the file");
-    if (lay.headerBytes == 8) {
-      std::uint64_t v;
-      std::memcpy(&v, data.data() + at, 8);
-      return v;
-    }
-    std::uint32_t v;
-    std::memcpy(&v, data.data() + at, 4);
-    return v;
+    return lay.headerBytes == 8 ? load<std::uint64_t>(data.data() + at) : load<std::uint32_t>(data.data() + at);
   };
   if (!lay.compressed) {
     const std::uint64_t n = header(offset);
