@@ -1,5 +1,5 @@
 # collider-sap: the sweep-and-prune broad phase (SudoDEM's InsertionSortCollider).
-sudodem_plugin_objects(collider-sap SOURCES InsertionSortCollider.cpp)
+sudodem_plugin_objects(collider-sap SOURCES InsertionSortCollider.cpp CellGrid.cpp)
 sudodem_add_plugin(collider-sap VERSION 1.0.0
   SOURCES $<TARGET_OBJECTS:sudodem_collider-sap_objects> Plugin.cpp)
 

@@ -2,6 +2,7 @@
 #include "InsertionSortCollider.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -25,6 +26,13 @@ constexpr std::size_t kParallelSweep = 2048;
 // constant (not a function of the thread count) so the concatenated result is the same
 // for any number of threads.
 constexpr std::size_t kBlock = 256;
+// The grid is used only when it needs at most this many cells per body (plus a constant):
+// beyond, the bodies are spread thin (a few flew far away) and the sweep is the better tool.
+constexpr std::size_t kCellsPerBody = 4;
+// Auto: every this many runs, the method not chosen runs once to refresh its measured
+// cost, unless its predicted time is more than kExploreRatio times the chosen one's.
+constexpr int kExploreEvery = 16;
+constexpr double kExploreRatio = 4;
 
 Real maxNorm(const Vector3r& d) { return std::max(std::abs(d[0]), std::max(std::abs(d[1]), std::abs(d[2]))); }
 
@@ -43,8 +51,18 @@ void InsertionSortCollider::declare(Declaration<InsertionSortCollider>& d) {
   d.integer("sortAxis", &InsertionSortCollider::sortAxis_, 0,
             "axis (0 = x, 1 = y, 2 = z) along which the bounds are sorted and swept")
       .range(0, 2);
+  d.choice("method", &InsertionSortCollider::method_,
+           std::vector<std::pair<std::string, Method>>{
+               {"auto", Method::Auto}, {"sweep", Method::Sweep}, {"grid", Method::Grid}},
+           "auto",
+           "how a run finds the overlapping boxes: 'sweep' along sortAxis (each body against every body of its "
+           "slab; fast for sparse or thin scenes), 'grid' (uniform cells one box wide, each body against the 27 "
+           "cells around its own; for dense scenes; falls back to the sweep where the bodies are spread over much "
+           "more space than they fill), or 'auto': whichever the runs so far measured faster. All three give the "
+           "same pairs in the same order, hence the same results");
   d.attribute("verletDist", &InsertionSortCollider::verletDist_, "the Verlet distance in use (resolved at setup)");
   d.attribute("numRuns", &InsertionSortCollider::numRuns_, "how many times the broad phase ran");
+  d.attribute("gridRuns", &InsertionSortCollider::gridRuns_, "how many of those runs used the cell grid");
   d.attribute(
       "memoryBytes", [](const InsertionSortCollider& c) { return static_cast<double>(c.memoryBytes()); },
       "bytes held by the collider's arrays (from their capacities; sudodem-run --timing reports it)");
@@ -149,7 +167,25 @@ void InsertionSortCollider::run(Scene& scene) {
   if (!built_ || scene.bodiesVersion != bodiesVersion_ || scene.bodies.size() != order_.size()) rebuild(scene);
   updateBounds(scene);
   sortEntries();
-  sweep();
+  const std::size_t n = order_.size();
+  const Method m = choose(n);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (m == Method::Grid) {
+    gridSweep();
+    ++gridRuns_;
+  } else {
+    sweep();
+  }
+  if (method_ == Method::Auto) {
+    // Seconds per tested pair and body: the model by which the next runs choose.
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (m == Method::Grid) {
+      gridCost_ =
+          (secs + buildSecs_) / (grid_.candidatePairs() + static_cast<double>(grid_.large().size() + 1) * n + n + 1);
+    } else {
+      sweepCost_ = secs / (sweepCandidates() + n + 1);
+    }
+  }
   erasePairs(scene);
   insertPairs(scene);
   ++numRuns_;
@@ -158,7 +194,7 @@ void InsertionSortCollider::run(Scene& scene) {
 void InsertionSortCollider::finish(Scene& scene) {
   std::ostringstream msg;
   msg << "InsertionSortCollider: the broad phase ran " << numRuns_ << " times in " << scene.iter
-      << " steps (verletDist = " << verletDist_ << " m)";
+      << " steps (verletDist = " << verletDist_ << " m), " << gridRuns_ << " of them through the cell grid";
   log::debug(msg.str());
 }
 
@@ -228,6 +264,7 @@ void InsertionSortCollider::rebuild(const Scene& scene) {
   cMin_.resize(n);
   cMax_.resize(n);
   sId_.resize(n);
+  rank_.resize(n);
   sFixed_.resize(n);
   reach_.resize(n);
   blockPairs_.resize((n + kBlock - 1) / kBlock);
@@ -311,6 +348,7 @@ void InsertionSortCollider::sortEntries() {
   for (std::size_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(order_[k].id);
     sId_[k] = order_[k].id;
+    rank_[i] = static_cast<std::uint32_t>(k);
     sMin_[k] = order_[k].key;
     sMax_[k] = hi_[i][axis];
     bMin_[k] = lo_[i][b];
@@ -321,7 +359,46 @@ void InsertionSortCollider::sortEntries() {
   }
 }
 
+void InsertionSortCollider::sweepEntry(std::size_t k, std::vector<std::pair<BodyId, BodyId>>& out) const {
+  const std::size_t n = sId_.size();
+  const Real* sMin = sMin_.data();
+  const Real* bMin = bMin_.data();
+  const Real* bMax = bMax_.data();
+  const Real* cMin = cMin_.data();
+  const Real* cMax = cMax_.data();
+  const BodyId* ids = sId_.data();
+  const std::uint8_t* fixed = sFixed_.data();
+  const Real hi = sMax_[k];
+  const Real b0 = bMin[k], b1 = bMax[k], c0 = cMin[k], c1 = cMax[k];
+  const bool fk = fixed[k] != 0;
+  // Every later entry has min >= this min; it overlaps on the sort axis iff min <= hi.
+  for (std::size_t m = k + 1; m < n && sMin[m] <= hi; ++m) {
+    if (bMin[m] > b1 || b0 > bMax[m] || cMin[m] > c1 || c0 > cMax[m]) continue;
+    if (fk && fixed[m] != 0) continue;  // two fixed bodies never interact
+    if (!spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(ids[m]))) continue;
+    out.emplace_back(ids[k], ids[m]);
+  }
+}
+
 void InsertionSortCollider::sweep() {
+  const std::size_t n = sId_.size();
+  const auto nBlocks = static_cast<long long>(blockPairs_.size());
+  auto sweepBlock = [&](long long blk) {
+    auto& out = blockPairs_[static_cast<std::size_t>(blk)];
+    out.clear();
+    const std::size_t begin = static_cast<std::size_t>(blk) * kBlock;
+    const std::size_t end = std::min(n, begin + kBlock);
+    for (std::size_t k = begin; k < end; ++k) sweepEntry(k, out);
+  };
+  if (n >= kParallelSweep) {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long long blk = 0; blk < nBlocks; ++blk) sweepBlock(blk);
+  } else {
+    for (long long blk = 0; blk < nBlocks; ++blk) sweepBlock(blk);
+  }
+}
+
+void InsertionSortCollider::gridSweep() {
   const std::size_t n = sId_.size();
   const auto nBlocks = static_cast<long long>(blockPairs_.size());
   const Real* sMin = sMin_.data();
@@ -332,30 +409,89 @@ void InsertionSortCollider::sweep() {
   const Real* cMax = cMax_.data();
   const BodyId* ids = sId_.data();
   const std::uint8_t* fixed = sFixed_.data();
-  auto sweepBlock = [&](long long blk) {
+  const std::uint32_t* rank = rank_.data();
+  const std::vector<BodyId>& large = grid_.large();
+  // The sweep's tests for the entries at positions k < m of the sorted array: min_m >=
+  // min_k holds by the order, the rest is tested exactly as the sweep does.
+  auto pairs = [&](std::size_t k, std::size_t m) {
+    if (sMin[m] > sMax[k]) return false;
+    if (bMin[m] > bMax[k] || bMin[k] > bMax[m] || cMin[m] > cMax[k] || cMin[k] > cMax[m]) return false;
+    if (fixed[k] != 0 && fixed[m] != 0) return false;
+    return spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(ids[m]));
+  };
+  auto gridBlock = [&](long long blk) {
     auto& out = blockPairs_[static_cast<std::size_t>(blk)];
     out.clear();
+    // Positions of the partners found for one entry, sorted before they are emitted so that
+    // the pairs come out in the sweep's order.
+    thread_local std::vector<std::uint32_t> found;
     const std::size_t begin = static_cast<std::size_t>(blk) * kBlock;
     const std::size_t end = std::min(n, begin + kBlock);
     for (std::size_t k = begin; k < end; ++k) {
-      const Real hi = sMax[k];
-      const Real b0 = bMin[k], b1 = bMax[k], c0 = cMin[k], c1 = cMax[k];
-      const bool fk = fixed[k] != 0;
-      // Every later entry has min >= this min; it overlaps on the sort axis iff min <= hi.
-      for (std::size_t m = k + 1; m < n && sMin[m] <= hi; ++m) {
-        if (bMin[m] > b1 || b0 > bMax[m] || cMin[m] > c1 || c0 > cMax[m]) continue;
-        if (fk && fixed[m] != 0) continue;  // two fixed bodies never interact
-        if (!spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(ids[m]))) continue;
-        out.emplace_back(ids[k], ids[m]);
+      const auto i = static_cast<std::size_t>(ids[k]);
+      if (!grid_.binned(i)) {
+        // A large body: its slab is searched as the sweep does.
+        sweepEntry(k, out);
+        continue;
       }
+      found.clear();
+      grid_.forNeighbours(i, [&](std::size_t j) {
+        const std::uint32_t m = rank[j];
+        if (m > k && pairs(k, m)) found.push_back(m);
+      });
+      for (const BodyId j : large) {
+        const std::uint32_t m = rank[static_cast<std::size_t>(j)];
+        if (m > k && pairs(k, m)) found.push_back(m);
+      }
+      std::sort(found.begin(), found.end());
+      for (const std::uint32_t m : found) out.emplace_back(ids[k], ids[m]);
     }
   };
   if (n >= kParallelSweep) {
 #pragma omp parallel for schedule(dynamic, 1)
-    for (long long blk = 0; blk < nBlocks; ++blk) sweepBlock(blk);
+    for (long long blk = 0; blk < nBlocks; ++blk) gridBlock(blk);
   } else {
-    for (long long blk = 0; blk < nBlocks; ++blk) sweepBlock(blk);
+    for (long long blk = 0; blk < nBlocks; ++blk) gridBlock(blk);
   }
+}
+
+double InsertionSortCollider::sweepCandidates() const {
+  const std::size_t n = sMin_.size();
+  double sum = 0;
+  constexpr std::size_t kStride = 16;
+  for (std::size_t k = 0; k < n; k += kStride) {
+    const auto last = std::upper_bound(sMin_.begin() + static_cast<std::ptrdiff_t>(k), sMin_.end(), sMax_[k]);
+    sum += static_cast<double>(last - sMin_.begin()) - static_cast<double>(k) - 1;
+  }
+  return sum * static_cast<double>(kStride);
+}
+
+InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
+  if (method_ == Method::Sweep || n < 2) return Method::Sweep;
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool built = grid_.build(lo_, hi_, kCellsPerBody * n + 1024);
+  buildSecs_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!built) return Method::Sweep;
+  if (method_ == Method::Grid) return Method::Grid;
+  // Predicted seconds of each method: measured cost per tested pair and body times this
+  // run's counts. An unmeasured method is tried first (the grid before the sweep).
+  const double nn = static_cast<double>(n);
+  const double gridWork = grid_.candidatePairs() + static_cast<double>(grid_.large().size() + 1) * nn + nn + 1;
+  if (gridCost_ == 0) return Method::Grid;
+  const double sweepWork = sweepCandidates() + nn + 1;
+  const double tGrid = gridCost_ * gridWork;
+  if (sweepCost_ == 0) {
+    // The sweep is tried once unless it would test far more pairs than the grid.
+    return sweepWork < kExploreRatio * gridWork ? Method::Sweep : Method::Grid;
+  }
+  const double tSweep = sweepCost_ * sweepWork;
+  const Method best = tGrid <= tSweep ? Method::Grid : Method::Sweep;
+  const double ratio = best == Method::Grid ? tSweep / tGrid : tGrid / tSweep;
+  if (++sinceOther_ >= kExploreEvery && ratio < kExploreRatio) {
+    sinceOther_ = 0;
+    return best == Method::Grid ? Method::Sweep : Method::Grid;
+  }
+  return best;
 }
 
 bool InsertionSortCollider::overlap(std::size_t a, std::size_t b) const {
@@ -389,7 +525,7 @@ std::size_t InsertionSortCollider::memoryBytes() const {
   std::size_t sum = bytes(lo_) + bytes(hi_) + bytes(refPos_) + bytes(refOri_) + bytes(aspherical_) +
                     bytes(asphRadius_) + bytes(fixed_) + bytes(reach_) + bytes(order_) + bytes(sMin_) + bytes(sMax_) +
                     bytes(bMin_) + bytes(bMax_) + bytes(cMin_) + bytes(cMax_) + bytes(sId_) + bytes(sFixed_) +
-                    bytes(blockPairs_);
+                    bytes(blockPairs_) + bytes(rank_) + grid_.memoryBytes();
   for (const auto& b : blockPairs_) sum += bytes(b);
   return sum;
 }

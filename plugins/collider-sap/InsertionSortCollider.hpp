@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "CellGrid.hpp"
 #include "sudodem/Engine.hpp"
 #include "sudodem/Functors.hpp"
 #include "sudodem/Params.hpp"
@@ -23,7 +24,10 @@ namespace sudodem {
 ///
 /// Each run computes the exact bounds of every body with its Bo1 functor, enlarges them by
 /// the Verlet distance, re-sorts a persistent array of the lower bounds along `sortAxis`
-/// with insertion sort and sweeps it to find every pair of overlapping enlarged boxes.
+/// with insertion sort and finds every pair of overlapping enlarged boxes, either by
+/// sweeping that array or through a cell grid (CellGrid), whichever the last runs measured
+/// faster. Both emit the same pairs in the same order (the sweep's), so the choice never
+/// changes a result.
 /// Between runs the collider only checks, in O(N), whether some body moved (or, if it is
 /// aspherical, turned) far enough to leave its enlarged box; until then every pair that can
 /// touch is already in the contact container.
@@ -54,6 +58,12 @@ class InsertionSortCollider final : public Engine {
   Real effectiveVerletDist() const { return verletDist_; }
   /// How many times the broad phase ran.
   long long numRuns() const { return numRuns_; }
+  /// How many of those runs found the pairs through the cell grid.
+  long long gridRuns() const { return gridRuns_; }
+
+  /// How the pairs are found: the sweep along sortAxis, the cell grid, or whichever of the
+  /// two the runs so far measured faster (the grid where it applies).
+  enum class Method { Auto, Sweep, Grid };
 
   /// The Bo1 functors listed in the scene (the dispatcher builds its table from them).
   std::vector<std::shared_ptr<BoundFunctor>> bounders;
@@ -75,6 +85,14 @@ class InsertionSortCollider final : public Engine {
   void updateBounds(Scene& scene);
   void sortEntries();
   void sweep();
+  /// The pairs through the cell grid (built by the caller), in the sweep's order.
+  void gridSweep();
+  /// Which method this run uses (builds the grid when it may be used).
+  Method choose(std::size_t n);
+  /// About how many pairs the sweep would test (sampled every 16th entry).
+  double sweepCandidates() const;
+  /// The sweep's pairs of the entry at position k of the sorted array, appended to out.
+  void sweepEntry(std::size_t k, std::vector<std::pair<BodyId, BodyId>>& out) const;
   void erasePairs(Scene& scene) const;
   void insertPairs(Scene& scene) const;
   bool overlap(std::size_t a, std::size_t b) const;
@@ -88,10 +106,17 @@ class InsertionSortCollider final : public Engine {
   // Parameters.
   Real verletDistParam_ = -0.5;
   int sortAxis_ = 0;
+  Method method_ = Method::Auto;
 
   // State.
   Real verletDist_ = 0;
   long long numRuns_ = 0;
+  long long gridRuns_ = 0;
+  // Measured seconds per tested pair (plus one per body) of each method, 0 until measured;
+  // runs since the method not chosen was last measured.
+  double sweepCost_ = 0, gridCost_ = 0;
+  int sinceOther_ = 0;
+  double buildSecs_ = 0;  ///< seconds the last grid build took
   bool built_ = false;
   bool warnedNoRadius_ = false;
   bool fullSort_ = true;  ///< sort the next run with std::sort (fresh array)
@@ -115,6 +140,8 @@ class InsertionSortCollider final : public Engine {
   std::vector<Real> sMin_, sMax_;                ///< sort axis
   std::vector<Real> bMin_, bMax_, cMin_, cMax_;  ///< the two other axes
   std::vector<BodyId> sId_;
+  std::vector<std::uint32_t> rank_;  ///< by body id: its position in the sorted array
+  CellGrid grid_;
   std::vector<std::uint8_t> sFixed_;
 
   /// Candidate pairs found in each fixed block of the sorted array, concatenated in block

@@ -11,9 +11,11 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "CellGrid.hpp"
 #include "InsertionSortCollider.hpp"
 #include "sudodem/Functors.hpp"
 #include "sudodem/ParamError.hpp"
@@ -110,8 +112,9 @@ struct World {
   }
 };
 
-InsertionSortCollider makeCollider(Real verletDist, int sortAxis = 0) {
-  nlohmann::json j = {{"verletDist", verletDist}, {"sortAxis", sortAxis}, {"label", "collider"}, {"dead", false}};
+InsertionSortCollider makeCollider(Real verletDist, int sortAxis = 0, const char* method = "auto") {
+  nlohmann::json j = {
+      {"verletDist", verletDist}, {"sortAxis", sortAxis}, {"method", method}, {"label", "collider"}, {"dead", false}};
   return *make<InsertionSortCollider>(j);
 }
 
@@ -129,7 +132,7 @@ void randomScene(World& w, int n, unsigned seed) {
 
 TEST(InsertionSortCollider, SchemaDeclaresParameters) {
   const Schema& s = declarationOf<InsertionSortCollider>().schema();
-  for (const char* name : {"label", "dead", "bounders", "verletDist", "sortAxis"}) {
+  for (const char* name : {"label", "dead", "bounders", "verletDist", "sortAxis", "method"}) {
     const ParamSpec* p = s.find(name);
     ASSERT_NE(p, nullptr) << name;
     EXPECT_FALSE(p->doc.empty()) << name;
@@ -145,20 +148,140 @@ TEST(InsertionSortCollider, SchemaDeclaresParameters) {
 }
 
 TEST(InsertionSortCollider, FindsOverlappingPairsAndOnlyThose) {
-  for (int axis = 0; axis < 3; ++axis) {
-    for (Real v : {0.0, 0.05}) {
-      World w;
-      randomScene(w, 2500, 7);
-      auto c = makeCollider(v, axis);
-      c.setup(w.scene);
-      w.step(c);
-      EXPECT_EQ(c.numRuns(), 1);
-      const auto expected = w.bruteForce(v);
-      EXPECT_GT(expected.size(), 1000u);
-      EXPECT_EQ(w.pairs(), expected) << "axis " << axis << " verletDist " << v;
-      EXPECT_EQ(w.scene.contacts.size(), expected.size());  // no duplicates
+  for (const char* method : {"sweep", "grid", "auto"}) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (Real v : {0.0, 0.05}) {
+        World w;
+        randomScene(w, 2500, 7);
+        auto c = makeCollider(v, axis, method);
+        c.setup(w.scene);
+        w.step(c);
+        EXPECT_EQ(c.numRuns(), 1);
+        // The floor slab is left out of the grid and searched by its slab.
+        EXPECT_EQ(c.gridRuns(), std::string(method) == "sweep" ? 0 : 1) << method;
+        const auto expected = w.bruteForce(v);
+        EXPECT_GT(expected.size(), 1000u);
+        EXPECT_EQ(w.pairs(), expected) << method << " axis " << axis << " verletDist " << v;
+        EXPECT_EQ(w.scene.contacts.size(), expected.size());  // no duplicates
+      }
     }
   }
+}
+
+/// Bodies of very different sizes, a few of them large (more than four times the median
+/// box: left out of the grid), moving for many steps: the cell grid must give the very
+/// contacts of the sweep, in the same order (hence the same results downstream).
+std::vector<std::vector<std::pair<BodyId, BodyId>>> mixedHistory(const char* method, int threads,
+                                                                 long long* gridRuns = nullptr) {
+  omp_set_dynamic(0);
+  omp_set_num_threads(threads);
+  World w;
+  randomScene(w, 4000, 21);
+  for (int i = 0; i < 6; ++i) w.add(Vector3r(1.5 * i, 5, 5), Vector3r(1.2, 0.2, 2.5), false, i % 2 == 0);
+  w.add(Vector3r(0, 0, 10), Vector3r(kInf, kInf, 0), true);  // a lid
+  auto col = makeCollider(0.04, 0, method);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<Real> step(0, 0.03), turn(0, 0.02);
+  std::vector<std::vector<std::pair<BodyId, BodyId>>> out;
+  for (int it = 0; it < 60; ++it) {
+    w.step(col);
+    out.push_back(w.orderedPairs());
+    // Some potential contacts become real, as the interaction loop does.
+    for (std::size_t k = 0; k < w.scene.contacts.size(); k += 7) {
+      Contact& c = w.scene.contacts[k];
+      if (!c.isReal()) {
+        c.geom = std::make_unique<FakeGeom>();
+        c.phys = std::make_unique<FakePhys>();
+      }
+    }
+    for (std::size_t i = 0; i < w.scene.bodies.size(); ++i) {
+      if (w.scene.bodies.isFixed(static_cast<BodyId>(i))) continue;
+      w.scene.bodies.pos[i] += Vector3r(step(rng), step(rng), step(rng));
+      if (w.scene.bodies.aspherical[i] != 0) {
+        w.scene.bodies.ori[i] =
+            (w.scene.bodies.ori[i] * Quaternionr(AngleAxisr(turn(rng), Vector3r::UnitY()))).normalized();
+      }
+    }
+  }
+  EXPECT_GT(col.numRuns(), 30);
+  if (gridRuns != nullptr) *gridRuns = col.gridRuns();
+  return out;
+}
+
+TEST(InsertionSortCollider, GridGivesTheSweepsContactsInTheSweepsOrder) {
+  const int before = omp_get_max_threads();
+  long long sweepGrid = -1, gridGrid = -1, autoGrid = -1;
+  const auto sweep = mixedHistory("sweep", 1, &sweepGrid);
+  const auto grid = mixedHistory("grid", 1, &gridGrid);
+  const auto gridTwo = mixedHistory("grid", 2);
+  const auto autoTwo = mixedHistory("auto", 2, &autoGrid);
+  omp_set_num_threads(before);
+  EXPECT_EQ(sweepGrid, 0);
+  EXPECT_EQ(gridGrid, static_cast<long long>(grid.size()));  // every run used the grid
+  EXPECT_GT(autoGrid, 0);
+  ASSERT_EQ(sweep.size(), grid.size());
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    EXPECT_GT(sweep[i].size(), 1000u);
+    EXPECT_EQ(sweep[i], grid[i]) << "step " << i;
+    EXPECT_EQ(sweep[i], gridTwo[i]) << "step " << i;
+    EXPECT_EQ(sweep[i], autoTwo[i]) << "step " << i;
+  }
+}
+
+TEST(InsertionSortCollider, GridFallsBackToTheSweepWhenBodiesAreSpreadThin) {
+  // One body a kilometre away: a grid over the lower corners would need ~1e13 cells.
+  World w;
+  randomScene(w, 500, 3);
+  w.add(Vector3r(1000, 1000, 1000), Vector3r(0.2, 0.2, 0.2));
+  auto col = makeCollider(0.05, 0, "grid");
+  w.step(col);
+  EXPECT_EQ(col.numRuns(), 1);
+  EXPECT_EQ(col.gridRuns(), 0);
+  EXPECT_EQ(w.pairs(), w.bruteForce(0.05));
+}
+
+TEST(CellGrid, OverlappingBinnedBoxesAreNeighbours) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<Real> u(-3, 3), h(0.01, 0.3);
+  std::vector<Vector3r> lo, hi;
+  for (int i = 0; i < 3000; ++i) {
+    const Vector3r c(u(rng), u(rng), 0.1 * u(rng));
+    const Vector3r e(h(rng), h(rng), h(rng));
+    lo.push_back(c - e);
+    hi.push_back(c + e);
+  }
+  lo.emplace_back(-kInf, -kInf, -1);  // a floor: unbounded, not binned
+  hi.emplace_back(kInf, kInf, -1);
+  lo.emplace_back(0, 0, 0);  // twenty times the median: not binned
+  hi.emplace_back(8, 8, 8);
+  CellGrid g;
+  ASSERT_TRUE(g.build(lo, hi, 100000));
+  const std::size_t n = lo.size();
+  EXPECT_FALSE(g.binned(n - 1));
+  EXPECT_FALSE(g.binned(n - 2));
+  EXPECT_EQ(g.large(), (std::vector<BodyId>{static_cast<BodyId>(n - 2), static_cast<BodyId>(n - 1)}));
+  std::size_t overlapping = 0;
+  for (std::size_t i = 0; i + 2 < n; ++i) {
+    ASSERT_TRUE(g.binned(i));
+    std::set<std::size_t> near;
+    g.forNeighbours(i, [&](std::size_t j) { EXPECT_TRUE(near.insert(j).second) << "visited twice"; });
+    EXPECT_TRUE(near.count(i));
+    for (std::size_t j = 0; j + 2 < n; ++j) {
+      const bool ov = (lo[i].array() <= hi[j].array()).all() && (lo[j].array() <= hi[i].array()).all();
+      if (!ov) continue;
+      ++overlapping;
+      EXPECT_TRUE(near.count(j)) << i << " " << j;
+    }
+  }
+  EXPECT_GT(overlapping, 6000u);
+  // The count of pairs looked at is that of the neighbour lists, each pair once.
+  double visits = 0;
+  for (std::size_t i = 0; i + 2 < n; ++i) g.forNeighbours(i, [&](std::size_t) { visits += 1; });
+  EXPECT_DOUBLE_EQ(g.candidatePairs(), 0.5 * visits);
+  // Spread thin, the grid refuses.
+  lo.emplace_back(1e6, 0, 0);
+  hi.emplace_back(1e6 + 0.1, 0.1, 0.1);
+  EXPECT_FALSE(g.build(lo, hi, 100000));
 }
 
 TEST(InsertionSortCollider, SimpleOverlapAndGap) {

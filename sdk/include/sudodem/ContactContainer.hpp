@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "sudodem/Contact.hpp"
+#include "sudodem/PairIndex.hpp"
 
 namespace sudodem {
 
@@ -24,9 +24,8 @@ class ContactContainer {
   bool empty() const { return contacts_.empty(); }
   /// Contact records allocated (sudodem-run --timing's memory report).
   std::size_t capacity() const { return contacts_.capacity(); }
-  /// Bytes of the pair index, estimated: its bucket array plus one node per contact (a
-  /// pointer, the key and the value, as a heap block of 32 bytes).
-  std::size_t indexBytes() const { return index_.bucket_count() * sizeof(void*) + index_.size() * 32; }
+  /// Bytes of the pair index (its two flat arrays).
+  std::size_t indexBytes() const { return index_.bytes(); }
   Contact& operator[](std::size_t i) { return contacts_[i]; }
   const Contact& operator[](std::size_t i) const { return contacts_[i]; }
   auto begin() { return contacts_.begin(); }
@@ -35,19 +34,18 @@ class ContactContainer {
   auto end() const { return contacts_.end(); }
 
   Contact* find(BodyId a, BodyId b) {
-    auto it = index_.find(key(a, b));
-    return it == index_.end() ? nullptr : &contacts_[it->second];
+    const std::uint32_t i = index_.find(key(a, b));
+    return i == PairIndex::kAbsent ? nullptr : &contacts_[i];
   }
   const Contact* find(BodyId a, BodyId b) const {
-    auto it = index_.find(key(a, b));
-    return it == index_.end() ? nullptr : &contacts_[it->second];
+    const std::uint32_t i = index_.find(key(a, b));
+    return i == PairIndex::kAbsent ? nullptr : &contacts_[i];
   }
-  bool contains(BodyId a, BodyId b) const { return index_.count(key(a, b)) != 0; }
+  bool contains(BodyId a, BodyId b) const { return index_.find(key(a, b)) != PairIndex::kAbsent; }
 
   /// Adds a potential contact unless the pair is already present; returns whether it was added.
   bool insert(BodyId a, BodyId b) {
-    auto [it, added] = index_.try_emplace(key(a, b), static_cast<std::uint32_t>(contacts_.size()));
-    if (!added) return false;
+    if (!index_.tryEmplace(key(a, b), static_cast<std::uint32_t>(contacts_.size())).second) return false;
     Contact c;
     c.id1 = std::min(a, b);
     c.id2 = std::max(a, b);
@@ -94,12 +92,11 @@ class ContactContainer {
 
  private:
   void rebuildIndex() {
-    index_.clear();
-    index_.reserve(contacts_.size());
-    for (std::uint32_t i = 0; i < contacts_.size(); ++i) index_.emplace(key(contacts_[i].id1, contacts_[i].id2), i);
+    index_.clear(contacts_.size());
+    for (std::uint32_t i = 0; i < contacts_.size(); ++i) index_.tryEmplace(key(contacts_[i].id1, contacts_[i].id2), i);
   }
   std::vector<Contact> contacts_;
-  std::unordered_map<std::uint64_t, std::uint32_t> index_;
+  PairIndex index_;
 };
 
 }  // namespace sudodem

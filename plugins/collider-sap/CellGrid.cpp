@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "CellGrid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sudodem {
+
+bool CellGrid::build(const std::vector<Vector3r>& lo, const std::vector<Vector3r>& hi, std::size_t maxCells,
+                     Real sizeRatio) {
+  const std::size_t n = lo.size();
+  cellOf_.assign(n, -1);
+  large_.clear();
+  cellStart_.clear();
+  cellBodies_.clear();
+  h_ = 0;
+  // Cell indices are 32-bit.
+  maxCells = std::min<std::size_t>(maxCells, static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) - 1);
+
+  auto size = [&](std::size_t i) { return (hi[i] - lo[i]).maxCoeff(); };
+  extent_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real e = size(i);
+    if (std::isfinite(e) && lo[i].allFinite()) extent_.push_back(e);
+  }
+  if (extent_.empty()) return false;
+  const auto mid = extent_.begin() + static_cast<std::ptrdiff_t>(extent_.size() / 2);
+  std::nth_element(extent_.begin(), mid, extent_.end());
+  const Real limit = sizeRatio * *mid;
+
+  Real h = 0;
+  Vector3r origin = Vector3r::Constant(std::numeric_limits<Real>::infinity());
+  Vector3r top = -origin;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real e = size(i);
+    if (!(e <= limit) || !lo[i].allFinite()) continue;
+    h = std::max(h, e);
+    origin = origin.cwiseMin(lo[i]);
+    top = top.cwiseMax(lo[i]);
+  }
+  if (!(h > 0)) return false;
+  // Slightly wider than the widest binned box, so that rounding in the cell index can
+  // never put two overlapping boxes two cells apart.
+  h *= 1 + 1e-6;
+
+  double cells = 1;
+  std::size_t dims[3];
+  for (int a = 0; a < 3; ++a) {
+    const double d = std::floor((top[a] - origin[a]) / h) + 1;
+    if (!(d < static_cast<double>(maxCells) + 1)) return false;
+    dims[a] = static_cast<std::size_t>(d);
+    cells *= d;
+  }
+  if (cells > static_cast<double>(maxCells)) return false;
+  h_ = h;
+  for (int a = 0; a < 3; ++a) dims_[a] = dims[a];
+  const auto numCells = static_cast<std::size_t>(cells);
+
+  // Counting sort by cell; bodies are visited in id order, so each cell lists its
+  // occupants by ascending id.
+  cellStart_.assign(numCells + 1, 0);
+  const Real inv = 1 / h;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real e = size(i);
+    if (!(e <= limit) || !lo[i].allFinite()) {
+      large_.push_back(static_cast<BodyId>(i));
+      continue;
+    }
+    std::size_t idx[3];
+    for (int a = 0; a < 3; ++a) {
+      // Clamped: rounding of a corner on the top face must not leave the grid.
+      const auto k = static_cast<std::size_t>(std::max(Real(0), std::floor((lo[i][a] - origin[a]) * inv)));
+      idx[a] = std::min(k, dims_[a] - 1);
+    }
+    const std::size_t c = idx[0] + dims_[0] * (idx[1] + dims_[1] * idx[2]);
+    cellOf_[i] = static_cast<std::int32_t>(c);
+    ++cellStart_[c + 1];
+  }
+  for (std::size_t c = 0; c < numCells; ++c) cellStart_[c + 1] += cellStart_[c];
+  cellBodies_.resize(cellStart_[numCells]);
+  std::vector<std::uint32_t>& fill = fill_;
+  fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cellOf_[i] < 0) continue;
+    cellBodies_[fill[static_cast<std::size_t>(cellOf_[i])]++] = static_cast<BodyId>(i);
+  }
+  return true;
+}
+
+double CellGrid::candidatePairs() const {
+  const std::size_t numCells = this->numCells();
+  if (numCells == 0) return 0;
+  double sum = 0;
+  auto count = [&](std::size_t c) { return static_cast<double>(cellStart_[c + 1] - cellStart_[c]); };
+  for (std::size_t z = 0; z < dims_[2]; ++z) {
+    for (std::size_t y = 0; y < dims_[1]; ++y) {
+      for (std::size_t x = 0; x < dims_[0]; ++x) {
+        const std::size_t c = x + dims_[0] * (y + dims_[1] * z);
+        const double own = count(c);
+        if (own == 0) continue;
+        double around = 0;
+        const std::size_t x0 = x > 0 ? x - 1 : 0, x1 = x + 1 < dims_[0] ? x + 1 : x;
+        for (std::size_t zz = z > 0 ? z - 1 : 0; zz <= std::min(z + 1, dims_[2] - 1); ++zz) {
+          for (std::size_t yy = y > 0 ? y - 1 : 0; yy <= std::min(y + 1, dims_[1] - 1); ++yy) {
+            const std::size_t row = dims_[0] * (yy + dims_[1] * zz);
+            around += static_cast<double>(cellStart_[row + x1 + 1] - cellStart_[row + x0]);
+          }
+        }
+        sum += own * around;
+      }
+    }
+  }
+  return 0.5 * sum;
+}
+
+std::size_t CellGrid::memoryBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(cellOf_) + bytes(cellStart_) + bytes(cellBodies_) + bytes(large_) + bytes(extent_) + bytes(fill_);
+}
+
+}  // namespace sudodem

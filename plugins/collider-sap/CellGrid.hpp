@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sudodem/Types.hpp"
+
+namespace sudodem {
+
+/// A uniform grid of cubic cells over the lower corners of the bodies' enlarged boxes
+/// (LAMMPS-style binning), for the broad phase of dense scenes, where a one-dimensional
+/// sweep compares each body with every body of its slab.
+///
+/// A body is binned when its box is at most one cell wide along every axis; two binned
+/// bodies whose boxes overlap then have lower corners at most one cell apart per axis, so
+/// each body's partners are among the occupants of the 27 cells around its own. Bodies
+/// with larger or unbounded boxes (walls, a few big grains) are left out and listed in
+/// large(); the caller tests them another way.
+class CellGrid {
+ public:
+  /// Bins the bodies of the boxes [lo[i], hi[i]]. The cell size is the largest box among
+  /// those at most `sizeRatio` times the median box (the rest are large). Returns false,
+  /// and bins nothing, when the grid would need more than maxCells cells (bodies spread
+  /// over a region much larger than they fill) or no box has a positive finite size.
+  bool build(const std::vector<Vector3r>& lo, const std::vector<Vector3r>& hi, std::size_t maxCells,
+             Real sizeRatio = 4);
+
+  bool binned(std::size_t i) const { return cellOf_[i] >= 0; }
+  const std::vector<BodyId>& large() const { return large_; }
+  Real cellSize() const { return h_; }
+  std::size_t numCells() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
+
+  /// The number of body pairs the grid's neighbour search looks at (each pair once),
+  /// large bodies not counted: the grid's share of the work of a broad-phase run.
+  double candidatePairs() const;
+
+  /// Calls f(j) for every binned body j (i itself included) in the 27 cells around the
+  /// cell of the binned body i, in an order that depends only on the bins.
+  template <class F>
+  void forNeighbours(std::size_t i, F&& f) const {
+    const auto c = static_cast<std::size_t>(cellOf_[i]);
+    const long long ix = static_cast<long long>(c % dims_[0]);
+    const long long iy = static_cast<long long>((c / dims_[0]) % dims_[1]);
+    const long long iz = static_cast<long long>(c / (dims_[0] * dims_[1]));
+    const long long x0 = ix > 0 ? ix - 1 : 0;
+    const long long x1 = ix + 1 < static_cast<long long>(dims_[0]) ? ix + 1 : ix;
+    for (long long z = iz - 1; z <= iz + 1; ++z) {
+      if (z < 0 || z >= static_cast<long long>(dims_[2])) continue;
+      for (long long y = iy - 1; y <= iy + 1; ++y) {
+        if (y < 0 || y >= static_cast<long long>(dims_[1])) continue;
+        // The three cells along x are consecutive: one run of occupants.
+        const auto row =
+            static_cast<std::size_t>(dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * static_cast<std::size_t>(z)));
+        const std::uint32_t begin = cellStart_[row + static_cast<std::size_t>(x0)];
+        const std::uint32_t end = cellStart_[row + static_cast<std::size_t>(x1) + 1];
+        for (std::uint32_t k = begin; k < end; ++k) f(static_cast<std::size_t>(cellBodies_[k]));
+      }
+    }
+  }
+
+  std::size_t memoryBytes() const;
+
+ private:
+  Real h_ = 0;
+  std::size_t dims_[3] = {0, 0, 0};
+  std::vector<std::int32_t> cellOf_;      ///< by body id: its cell, -1 if not binned
+  std::vector<std::uint32_t> cellStart_;  ///< occupants of cell c: cellBodies_[cellStart_[c] .. cellStart_[c+1])
+  std::vector<BodyId> cellBodies_;        ///< binned bodies, by cell, ids ascending within a cell
+  std::vector<BodyId> large_;             ///< bodies not binned, ids ascending
+  std::vector<Real> extent_;              ///< scratch: box sizes for the median
+  std::vector<std::uint32_t> fill_;       ///< scratch: next free slot per cell
+};
+
+}  // namespace sudodem
