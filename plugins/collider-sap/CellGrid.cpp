@@ -85,6 +85,17 @@ bool CellGrid::build(const std::vector<Vector3r>& lo, const std::vector<Vector3r
     if (cellOf_[i] < 0) continue;
     cellBodies_[fill[static_cast<std::size_t>(cellOf_[i])]++] = static_cast<BodyId>(i);
   }
+  const std::size_t m = cellBodies_.size();
+  for (auto* v : {&loX_, &hiX_, &loY_, &hiY_, &loZ_, &hiZ_}) v->resize(m);
+  for (std::size_t s = 0; s < m; ++s) {
+    const auto i = static_cast<std::size_t>(cellBodies_[s]);
+    loX_[s] = lo[i][0];
+    hiX_[s] = hi[i][0];
+    loY_[s] = lo[i][1];
+    hiY_[s] = hi[i][1];
+    loZ_[s] = lo[i][2];
+    hiZ_[s] = hi[i][2];
+  }
   return true;
 }
 
@@ -116,7 +127,8 @@ double CellGrid::candidatePairs() const {
 
 std::size_t CellGrid::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return bytes(cellOf_) + bytes(cellStart_) + bytes(cellBodies_) + bytes(large_) + bytes(extent_) + bytes(fill_);
+  return bytes(cellOf_) + bytes(cellStart_) + bytes(cellBodies_) + bytes(large_) + bytes(extent_) + bytes(fill_) +
+         6 * bytes(loX_);
 }
 
 }  // namespace sudodem

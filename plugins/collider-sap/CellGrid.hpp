@@ -60,6 +60,42 @@ class CellGrid {
     }
   }
 
+  /// Calls f(i, j) once for every pair of binned bodies i, j whose boxes overlap, where the
+  /// cell of i is one of the cells [first, last): each body's own cell and the 13 cells
+  /// after it (a half stencil), scanned in the order of the bins. The boxes are read from
+  /// copies in bin order, so the scan streams through memory.
+  template <class F>
+  void overlappingPairs(std::size_t first, std::size_t last, F&& f) const {
+    const std::size_t dx = dims_[0], dy = dims_[1], dz = dims_[2];
+    auto scan = [&](std::size_t s, std::uint32_t begin, std::uint32_t end) {
+      const Real x0 = loX_[s], x1 = hiX_[s], y0 = loY_[s], y1 = hiY_[s], z0 = loZ_[s], z1 = hiZ_[s];
+      for (std::uint32_t t = begin; t < end; ++t) {
+        if (loX_[t] > x1 || x0 > hiX_[t] || loY_[t] > y1 || y0 > hiY_[t] || loZ_[t] > z1 || z0 > hiZ_[t]) continue;
+        f(static_cast<std::size_t>(cellBodies_[s]), static_cast<std::size_t>(cellBodies_[t]));
+      }
+    };
+    for (std::size_t c = first; c < last; ++c) {
+      const std::uint32_t own0 = cellStart_[c], own1 = cellStart_[c + 1];
+      if (own0 == own1) continue;
+      const std::size_t x = c % dx, y = (c / dx) % dy, z = c / (dx * dy);
+      const std::size_t xa = x > 0 ? x - 1 : 0, xb = x + 1 < dx ? x + 1 : x;
+      for (std::uint32_t s = own0; s < own1; ++s) {
+        // The rest of this cell and the next one along x (consecutive in bin order).
+        scan(s, s + 1, cellStart_[c - x + xb + 1]);
+        if (y + 1 < dy) {
+          const std::size_t row = dx * ((y + 1) + dy * z);
+          scan(s, cellStart_[row + xa], cellStart_[row + xb + 1]);
+        }
+        if (z + 1 < dz) {
+          for (std::size_t yy = y > 0 ? y - 1 : 0; yy <= std::min(y + 1, dy - 1); ++yy) {
+            const std::size_t row = dx * (yy + dy * (z + 1));
+            scan(s, cellStart_[row + xa], cellStart_[row + xb + 1]);
+          }
+        }
+      }
+    }
+  }
+
   std::size_t memoryBytes() const;
 
  private:
@@ -69,8 +105,9 @@ class CellGrid {
   std::vector<std::uint32_t> cellStart_;  ///< occupants of cell c: cellBodies_[cellStart_[c] .. cellStart_[c+1])
   std::vector<BodyId> cellBodies_;        ///< binned bodies, by cell, ids ascending within a cell
   std::vector<BodyId> large_;             ///< bodies not binned, ids ascending
-  std::vector<Real> extent_;              ///< scratch: box sizes for the median
-  std::vector<std::uint32_t> fill_;       ///< scratch: next free slot per cell
+  std::vector<Real> loX_, hiX_, loY_, hiY_, loZ_, hiZ_;  ///< boxes of cellBodies_, in bin order
+  std::vector<Real> extent_;                             ///< scratch: box sizes for the median
+  std::vector<std::uint32_t> fill_;                      ///< scratch: next free slot per cell
 };
 
 }  // namespace sudodem

@@ -32,9 +32,9 @@ constexpr std::size_t kCellsPerBody = 4;
 // Auto: every this many runs, the method not chosen runs once to refresh its measured
 // cost, unless its predicted time is more than kExploreRatio times the chosen one's.
 constexpr int kExploreEvery = 16;
+// The grid's pair search runs over fixed chunks of this many cells.
+constexpr std::size_t kCellChunk = 1024;
 constexpr double kExploreRatio = 4;
-
-Real maxNorm(const Vector3r& d) { return std::max(std::abs(d[0]), std::max(std::abs(d[1]), std::abs(d[2]))); }
 
 }  // namespace
 
@@ -118,21 +118,21 @@ bool InsertionSortCollider::needsRun(const Scene& scene) const {
   if (!(verletDist_ > 0)) return true;
   if (n == 0) return false;
 
-  // Largest max-norm displacement since the last bound update. The positions are read as
-  // one flat array of 3N coordinates (Eigen stores a Vector3r as three packed Reals) so the
-  // loop vectorises. The maximum is exact, so the parallel reduction is the same for any
-  // thread count.
+  // Largest (squared, Euclidean) displacement since the last bound update. The positions are
+  // read as one flat 3 x N matrix (Eigen stores a Vector3r as three packed Reals). The
+  // maximum is exact, so the parallel reduction is the same for any thread count.
   static_assert(sizeof(Vector3r) == 3 * sizeof(Real), "Vector3r must be three packed Reals");
   const Real* pos = bodies.pos.data()->data();
   const Real* ref = refPos_.data()->data();
   const auto nBlocks = static_cast<long long>((n + kCheckBlock - 1) / kCheckBlock);
   auto blockMax = [&](long long blk) {
     const std::size_t begin = static_cast<std::size_t>(blk) * kCheckBlock;
-    const auto len = static_cast<Eigen::Index>(3 * (std::min(n, begin + kCheckBlock) - begin));
-    const Eigen::Map<const Eigen::Array<Real, Eigen::Dynamic, 1>> p(pos + 3 * begin, len), r(ref + 3 * begin, len);
-    return (p - r).abs().maxCoeff();
+    const auto len = static_cast<Eigen::Index>(std::min(n, begin + kCheckBlock) - begin);
+    const Eigen::Map<const Eigen::Matrix<Real, 3, Eigen::Dynamic>> p(pos + 3 * begin, 3, len),
+        r(ref + 3 * begin, 3, len);
+    return (p - r).colwise().squaredNorm().maxCoeff();
   };
-  Real dmax = 0;
+  Real dmax = 0;  // squared
   // An OpenMP region costs microseconds even when serialised by an if() clause, so small
   // scenes take a plain loop.
   if (n >= kParallelCheck && scene.threads > 1) {
@@ -141,7 +141,7 @@ bool InsertionSortCollider::needsRun(const Scene& scene) const {
   } else {
     for (long long blk = 0; blk < nBlocks; ++blk) dmax = std::max(dmax, blockMax(blk));
   }
-  if (dmax > verletDist_) return true;
+  if (dmax > verletDist_ * verletDist_) return true;
 
   // Aspherical bodies: a surface point at distance <= R from the centre moves by at most
   // |dx| + 2 R sin(theta / 2) when the body also turns by theta.
@@ -157,7 +157,7 @@ bool InsertionSortCollider::needsRun(const Scene& scene) const {
     const Quaternionr rel = q * q0.conjugate();
     const Real norm = rel.norm();
     const Real halfSine = norm > 0 ? rel.vec().norm() / norm : Real(0);
-    if (maxNorm(bodies.pos[i] - refPos_[i]) + 2 * radius * halfSine > verletDist_) return true;
+    if ((bodies.pos[i] - refPos_[i]).norm() + 2 * radius * halfSine > verletDist_) return true;
   }
   return false;
 }
@@ -289,12 +289,13 @@ void InsertionSortCollider::updateBounds(Scene& scene) {
     refPos_[i] = bodies.pos[i];
     refOri_[i] = bodies.ori[i];
     fixed_[i] = bodies.isFixed(static_cast<BodyId>(ii)) ? 1 : 0;
-    // A body triggers a new run once it moved more than v along some axis, so until then
-    // it moved at most sqrt(3) v.
+    // A body triggers a new run once it moved (or a surface point of it moved) farther than
+    // v, so until then its surface stays within v of where it was: the pair test is that
+    // of LAMMPS's neighbour list with a skin of 2 v.
     // A Bo1 functor may enlarge the box beyond the shape (aabbEnlargeFactor): the sphere
     // must then cover the box's half-extent too.
     const Vector3r half = 0.5 * (bodies.aabbMax[i] - bodies.aabbMin[i]);
-    reach_[i] = std::max(bodies.shape[i]->boundingRadius(), half.maxCoeff()) + std::sqrt(3.0) * v;
+    reach_[i] = std::max(bodies.shape[i]->boundingRadius(), half.maxCoeff()) + v;
   };
   if (n >= kParallelBounds) {
 #pragma omp parallel for schedule(static)
@@ -400,7 +401,6 @@ void InsertionSortCollider::sweep() {
 
 void InsertionSortCollider::gridSweep() {
   const std::size_t n = sId_.size();
-  const auto nBlocks = static_cast<long long>(blockPairs_.size());
   const Real* sMin = sMin_.data();
   const Real* sMax = sMax_.data();
   const Real* bMin = bMin_.data();
@@ -411,47 +411,80 @@ void InsertionSortCollider::gridSweep() {
   const std::uint8_t* fixed = sFixed_.data();
   const std::uint32_t* rank = rank_.data();
   const std::vector<BodyId>& large = grid_.large();
-  // The sweep's tests for the entries at positions k < m of the sorted array: min_m >=
-  // min_k holds by the order, the rest is tested exactly as the sweep does.
-  auto pairs = [&](std::size_t k, std::size_t m) {
-    if (sMin[m] > sMax[k]) return false;
-    if (bMin[m] > bMax[k] || bMin[k] > bMax[m] || cMin[m] > cMax[k] || cMin[k] > cMax[m]) return false;
-    if (fixed[k] != 0 && fixed[m] != 0) return false;
-    return spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(ids[m]));
-  };
-  auto gridBlock = [&](long long blk) {
-    auto& out = blockPairs_[static_cast<std::size_t>(blk)];
+
+  // Binned pairs, cell chunk by cell chunk (fixed chunks: the same lists for any thread
+  // count), as (position of the first, position of the second) in the sorted array. The
+  // grid tested the boxes; the sweep's remaining tests follow.
+  const std::size_t numCells = grid_.numCells();
+  const std::size_t nChunks = (numCells + kCellChunk - 1) / kCellChunk;
+  // One more list for the pairs with a large body.
+  if (rankPairs_.size() < nChunks + 1) rankPairs_.resize(nChunks + 1);
+  auto chunk = [&](long long ch) {
+    auto& out = rankPairs_[static_cast<std::size_t>(ch)];
     out.clear();
-    // Positions of the partners found for one entry, sorted before they are emitted so that
-    // the pairs come out in the sweep's order.
-    thread_local std::vector<std::uint32_t> found;
-    const std::size_t begin = static_cast<std::size_t>(blk) * kBlock;
-    const std::size_t end = std::min(n, begin + kBlock);
-    for (std::size_t k = begin; k < end; ++k) {
-      const auto i = static_cast<std::size_t>(ids[k]);
-      if (!grid_.binned(i)) {
-        // A large body: its slab is searched as the sweep does.
-        sweepEntry(k, out);
-        continue;
-      }
-      found.clear();
-      grid_.forNeighbours(i, [&](std::size_t j) {
-        const std::uint32_t m = rank[j];
-        if (m > k && pairs(k, m)) found.push_back(m);
-      });
-      for (const BodyId j : large) {
-        const std::uint32_t m = rank[static_cast<std::size_t>(j)];
-        if (m > k && pairs(k, m)) found.push_back(m);
-      }
-      std::sort(found.begin(), found.end());
-      for (const std::uint32_t m : found) out.emplace_back(ids[k], ids[m]);
-    }
+    const std::size_t first = static_cast<std::size_t>(ch) * kCellChunk;
+    grid_.overlappingPairs(first, std::min(numCells, first + kCellChunk), [&](std::size_t i, std::size_t j) {
+      std::uint32_t k = rank[i], m = rank[j];
+      if (m < k) std::swap(k, m);
+      if (fixed[k] != 0 && fixed[m] != 0) return;
+      if (!spheresOverlap(i, j)) return;
+      out.emplace_back(k, m);
+    });
   };
+  const auto nch = static_cast<long long>(nChunks);
   if (n >= kParallelSweep) {
 #pragma omp parallel for schedule(dynamic, 1)
-    for (long long blk = 0; blk < nBlocks; ++blk) gridBlock(blk);
+    for (long long ch = 0; ch < nch; ++ch) chunk(ch);
   } else {
-    for (long long blk = 0; blk < nBlocks; ++blk) gridBlock(blk);
+    for (long long ch = 0; ch < nch; ++ch) chunk(ch);
+  }
+
+  // Pairs with a large body (few of them: walls, the odd big grain): a large body searches
+  // its slab as the sweep does; a binned one checks the large bodies after it.
+  auto& withLarge = rankPairs_[nChunks];
+  withLarge.clear();
+  if (!large.empty()) {
+    std::vector<std::pair<BodyId, BodyId>> slab;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (grid_.binned(static_cast<std::size_t>(ids[k]))) {
+        for (const BodyId j : large) {
+          const std::uint32_t m = rank[static_cast<std::size_t>(j)];
+          if (m <= k || sMin[m] > sMax[k]) continue;
+          if (bMin[m] > bMax[k] || bMin[k] > bMax[m] || cMin[m] > cMax[k] || cMin[k] > cMax[m]) continue;
+          if (fixed[k] != 0 && fixed[m] != 0) continue;
+          if (!spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(j))) continue;
+          withLarge.emplace_back(static_cast<std::uint32_t>(k), m);
+        }
+      } else {
+        slab.clear();
+        sweepEntry(k, slab);
+        for (const auto& pr : slab)
+          withLarge.emplace_back(static_cast<std::uint32_t>(k), rank[static_cast<std::size_t>(pr.second)]);
+      }
+    }
+  }
+
+  // The sweep's order: by the first position, then the second (a counting sort by the
+  // first, each bucket sorted; the pairs are distinct, so the order is total).
+  bucketStart_.assign(n + 1, 0);
+  std::size_t total = 0;
+  for (std::size_t ch = 0; ch <= nChunks; ++ch) {
+    for (const auto& [k, m] : rankPairs_[ch]) ++bucketStart_[k + 1];
+    total += rankPairs_[ch].size();
+  }
+  for (std::size_t k = 0; k < n; ++k) bucketStart_[k + 1] += bucketStart_[k];
+  sorted_.resize(total);
+  bucketFill_.assign(bucketStart_.begin(), bucketStart_.end() - 1);
+  for (std::size_t ch = 0; ch <= nChunks; ++ch) {
+    for (const auto& [k, m] : rankPairs_[ch]) sorted_[bucketFill_[k]++] = m;
+  }
+  for (auto& blk : blockPairs_) blk.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto b = sorted_.begin() + static_cast<std::ptrdiff_t>(bucketStart_[k]);
+    const auto e = sorted_.begin() + static_cast<std::ptrdiff_t>(bucketStart_[k + 1]);
+    if (e - b > 1) std::sort(b, e);
+    auto& out = blockPairs_[k / kBlock];
+    for (auto it = b; it != e; ++it) out.emplace_back(ids[k], ids[*it]);
   }
 }
 
@@ -525,7 +558,9 @@ std::size_t InsertionSortCollider::memoryBytes() const {
   std::size_t sum = bytes(lo_) + bytes(hi_) + bytes(refPos_) + bytes(refOri_) + bytes(aspherical_) +
                     bytes(asphRadius_) + bytes(fixed_) + bytes(reach_) + bytes(order_) + bytes(sMin_) + bytes(sMax_) +
                     bytes(bMin_) + bytes(bMax_) + bytes(cMin_) + bytes(cMax_) + bytes(sId_) + bytes(sFixed_) +
-                    bytes(blockPairs_) + bytes(rank_) + grid_.memoryBytes();
+                    bytes(blockPairs_) + bytes(rank_) + grid_.memoryBytes() + bytes(rankPairs_) + bytes(bucketStart_) +
+                    bytes(bucketFill_) + bytes(sorted_);
+  for (const auto& r : rankPairs_) sum += bytes(r);
   for (const auto& b : blockPairs_) sum += bytes(b);
   return sum;
 }

@@ -85,7 +85,8 @@ struct World {
     for (const auto& c : scene.contacts) v.emplace_back(c.id1, c.id2);
     return v;
   }
-  /// Every pair whose exact boxes (enlarged by `margin`) overlap, except two fixed bodies.
+  /// Every pair whose exact boxes (enlarged by `margin`) overlap, except two fixed bodies and
+  /// pairs whose bounding spheres, grown by `margin`, are apart.
   std::set<std::pair<BodyId, BodyId>> bruteForce(Real margin) {
     auto& b = scene.bodies;
     for (std::size_t i = 0; i < b.size(); ++i) bo1.invoke(scene, static_cast<BodyId>(i));
@@ -98,6 +99,10 @@ struct World {
               b.aabbMin[j][k] - margin > b.aabbMax[i][k] + margin)
             ov = false;
         }
+        // Bodies whose surfaces may each move by margin before the next run cannot touch
+        // if their bounding spheres grown by margin do not overlap.
+        const Real ri = b.shape[i]->boundingRadius(), rj = b.shape[j]->boundingRadius();
+        if (std::isfinite(ri) && std::isfinite(rj) && (b.pos[i] - b.pos[j]).norm() > ri + rj + 2 * margin) ov = false;
         if (ov && !(b.isFixed(static_cast<BodyId>(i)) && b.isFixed(static_cast<BodyId>(j))))
           s.emplace(static_cast<BodyId>(i), static_cast<BodyId>(j));
       }
@@ -274,6 +279,24 @@ TEST(CellGrid, OverlappingBinnedBoxesAreNeighbours) {
     }
   }
   EXPECT_GT(overlapping, 6000u);
+  // The half-stencil scan yields each overlapping pair of binned boxes exactly once.
+  std::set<std::pair<std::size_t, std::size_t>> scanned, expected;
+  std::size_t calls = 0;
+  g.overlappingPairs(0, g.numCells() / 3, [&](std::size_t i, std::size_t j) {
+    ++calls;
+    scanned.emplace(std::min(i, j), std::max(i, j));
+  });
+  g.overlappingPairs(g.numCells() / 3, g.numCells(), [&](std::size_t i, std::size_t j) {
+    ++calls;
+    scanned.emplace(std::min(i, j), std::max(i, j));
+  });
+  for (std::size_t i = 0; i + 2 < n; ++i) {
+    for (std::size_t j = i + 1; j + 2 < n; ++j) {
+      if ((lo[i].array() <= hi[j].array()).all() && (lo[j].array() <= hi[i].array()).all()) expected.emplace(i, j);
+    }
+  }
+  EXPECT_EQ(calls, scanned.size());
+  EXPECT_EQ(scanned, expected);
   // The count of pairs looked at is that of the neighbour lists, each pair once.
   double visits = 0;
   for (std::size_t i = 0; i + 2 < n; ++i) g.forNeighbours(i, [&](std::size_t) { visits += 1; });
@@ -380,11 +403,11 @@ TEST(InsertionSortCollider, RunsOnlyWhenSomeBodyLeavesItsMargin) {
   pos.y() = 0.06;
   w.step(col);
   EXPECT_EQ(col.numRuns(), 1);
-  pos.y() = 0.1;  // exactly the margin: still inside
-  pos.z() = -0.1;
+  pos.y() = 0.06;  // 0.0992 away: still inside the margin
+  pos.z() = -0.079;
   w.step(col);
   EXPECT_EQ(col.numRuns(), 1);
-  pos.y() = 0.101;  // now beyond
+  pos.z() = -0.0801;  // 0.10006 away (Euclidean): beyond, although no coordinate moved by 0.1
   w.step(col);
   EXPECT_EQ(col.numRuns(), 2);
   w.step(col);
@@ -404,7 +427,8 @@ TEST(InsertionSortCollider, RunsOnlyWhenSomeBodyLeavesItsMargin) {
   EXPECT_EQ(v, 0.1);
   // The numeric parameters and the declared attributes, in declaration order; verletDist
   // reports the distance in use.
-  EXPECT_EQ(col.attributeNames(), (std::vector<std::string>{"verletDist", "sortAxis", "numRuns", "memoryBytes"}));
+  EXPECT_EQ(col.attributeNames(),
+            (std::vector<std::string>{"verletDist", "sortAxis", "numRuns", "gridRuns", "memoryBytes"}));
   // After runs, the arrays hold at least one bound pair per body (sudodem-run --timing).
   double bytes = 0;
   EXPECT_TRUE(col.attribute("memoryBytes", bytes));
