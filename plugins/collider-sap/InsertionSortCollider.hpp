@@ -145,7 +145,7 @@ class InsertionSortCollider final : public Engine {
   // The grid's scratch: pairs as positions in the sorted array, per chunk of cells (and one
   // list for pairs with a large body), then sorted by a counting sort on the first.
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> rankPairs_;
-  std::vector<std::size_t> bucketStart_, bucketFill_;
+  std::vector<std::uint32_t> bucketStart_, bucketFill_;
   std::vector<std::uint32_t> sorted_;
   std::vector<std::uint8_t> sFixed_;
 

@@ -85,7 +85,8 @@ class PairIndex {
   void grow(std::size_t n) {
     std::vector<std::uint64_t> keys = std::move(keys_);
     std::vector<std::uint32_t> values = std::move(values_);
-    keys_.assign(capacityFor(2 * n), kEmpty);
+    // Doubling: a full table grows to 35 % full.
+    keys_.assign(std::max(capacityFor(n), 2 * keys.size()), kEmpty);
     values_.assign(keys_.size(), 0);
     mask_ = keys_.size() - 1;
     size_ = 0;
