@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <limits>
 
 // GJK on the Minkowski difference D = B - A of the two cores (a point w = pb - pa of D keeps
@@ -29,8 +31,12 @@ struct Vertex {
 /// The point of D farthest along d (d from body 1 to body 2 counts positive for body 2).
 inline Vertex supportD(const PlacedShape& a, const PlacedShape& b, const Vector3r& d, int& h1, int& h2) {
   Vertex s;
-  s.pb = b.support(d, h2);
-  s.pa = a.support(-d, h1);
+  if (a.pairSupport != nullptr && a.pairSupport == b.pairSupport) {
+    a.pairSupport(a, -d, b, d, s.pa, s.pb);
+  } else {
+    s.pb = b.support(d, h2);
+    s.pa = a.support(-d, h1);
+  }
   s.w = s.pb - s.pa;
   return s;
 }
@@ -234,6 +240,7 @@ void finish(const PlacedShape& a, const PlacedShape& b, Real coreDistance, const
 constexpr int kMaxVerts = 160;
 constexpr int kMaxFaces = 2 * kMaxVerts;  // a closed triangulated polytope has 2V - 4 faces
 constexpr int kMaxEdges = 3 * kMaxFaces;
+constexpr int kEdgeWords = (kMaxVerts + 63) / 64;
 /// Faces within this fraction of the tolerance below a new EPA vertex count as seen by it.
 constexpr Real kCoplanar = 1e-2;
 
@@ -246,7 +253,9 @@ struct Face {
 class Epa {
  public:
   Epa(const PlacedShape& a, const PlacedShape& b, int& h1, int& h2, Real tolAbs)
-      : a_(a), b_(b), h1_(h1), h2_(h2), tolAbs_(tolAbs) {}
+      : a_(a), b_(b), h1_(h1), h2_(h2), tolAbs_(tolAbs) {
+    std::fill(std::begin(startOf_), std::end(startOf_), -1);
+  }
 
   enum class Outcome { Converged, Capped, Stuck, Degenerate };
 
@@ -290,12 +299,15 @@ class Epa {
     if (n < 4 || n > kMaxVerts - 8 || static_cast<int>(c.faces.size()) > kMaxFaces) return Outcome::Degenerate;
     interior_ = Vector3r::Zero();
     for (int k = 0; k < n; ++k) {
+      loc1_[k] = c.local1[k];
+      loc2_[k] = c.local2[k];
       pa_[k] = a_.pos + a_.R * c.local1[k];
       pb_[k] = b_.pos + b_.R * c.local2[k];
       w_[k] = pb_[k] - pa_[k];
       interior_ += w_[k];
     }
     nv_ = n;
+    nLocal_ = n;
     interior_ /= n;
     nf_ = 0;
     for (const auto& t : c.faces) {
@@ -318,10 +330,18 @@ class Epa {
     if (used > maxVertices || used > 255) return false;
     c.local1.resize(static_cast<std::size_t>(used));
     c.local2.resize(static_cast<std::size_t>(used));
+    // The vertices placed from the cache keep their body points exactly (and need no
+    // transformation back); only the new ones are turned into the bodies' frames.
     for (int k = 0; k < nv_; ++k) {
       if (map[k] < 0) continue;
-      c.local1[static_cast<std::size_t>(map[k])] = a_.R.transpose() * (pa_[k] - a_.pos);
-      c.local2[static_cast<std::size_t>(map[k])] = b_.R.transpose() * (pb_[k] - b_.pos);
+      const auto slot = static_cast<std::size_t>(map[k]);
+      if (k < nLocal_) {
+        c.local1[slot] = loc1_[k];
+        c.local2[slot] = loc2_[k];
+      } else {
+        c.local1[slot] = a_.R.transpose() * (pa_[k] - a_.pos);
+        c.local2[slot] = b_.R.transpose() * (pb_[k] - b_.pos);
+      }
     }
     c.faces.resize(static_cast<std::size_t>(nf_));
     for (int f = 0; f < nf_; ++f)
@@ -392,6 +412,9 @@ class Epa {
 
   Vector3r w_[kMaxVerts], pa_[kMaxVerts], pb_[kMaxVerts];
   int nv_ = 0;
+  /// The first nLocal_ vertices came from a cache (resume): their points in the bodies' frames.
+  Vector3r loc1_[kMaxVerts - 8], loc2_[kMaxVerts - 8];
+  int nLocal_ = 0;
   Face faces_[kMaxFaces];
   int nf_ = 0;
   int best_ = -1;
@@ -401,6 +424,19 @@ class Epa {
   Real upperH_ = kInf;
   Vector3r upperM_ = Vector3r::Zero();
   Vertex upperS_{Vector3r::Zero(), Vector3r::Zero(), Vector3r::Zero()};
+  /// expand's scratch, all clear between its calls: a bit per directed edge (from, to), and
+  /// the horizon edge that starts at each vertex (-1: none).
+  std::uint64_t edgeBits_[kMaxVerts][kEdgeWords] = {};
+  int startOf_[kMaxVerts];
+
+  void markEdge(int from, int to, bool on) {
+    const std::uint64_t bit = std::uint64_t{1} << (to & 63);
+    if (on)
+      edgeBits_[from][to >> 6] |= bit;
+    else
+      edgeBits_[from][to >> 6] &= ~bit;
+  }
+  bool edgeMarked(int from, int to) const { return (edgeBits_[from][to >> 6] >> (to & 63)) & 1U; }
 
   /// Barycentric weights of p (in the face's plane) by signed areas, normalised; returns
   /// the least (negative: p lies outside the triangle).
@@ -571,33 +607,49 @@ class Epa {
         ++ne;
       }
     }
+    // An edge of a seen face is on the horizon unless its reverse belongs to a seen face too:
+    // one mark per directed edge (from, to) in a bit table, set and cleared here, instead of
+    // comparing every pair of edges (that quadratic scan was a third of a resumed search).
+    for (int e = 0; e < ne; ++e) markEdge(from[e], to[e], true);
     int hFrom[kMaxVerts], hTo[kMaxVerts];
     int nh = 0;
+    bool tooLong = false;
     for (int e = 0; e < ne; ++e) {
-      bool shared = false;
-      for (int g = 0; g < ne && !shared; ++g) shared = from[g] == to[e] && to[g] == from[e];
-      if (shared) continue;
-      if (nh >= kMaxVerts) return false;
+      if (edgeMarked(to[e], from[e])) continue;
+      if (nh >= kMaxVerts) {
+        tooLong = true;
+        break;
+      }
       hFrom[nh] = from[e];
       hTo[nh] = to[e];
       ++nh;
     }
-    if (nh < 3) return false;
-    // one simple loop: follow the edges from the first and come back after nh steps, every
-    // start vertex used once
-    for (int e = 0; e < nh; ++e)
-      for (int g = e + 1; g < nh; ++g)
-        if (hFrom[g] == hFrom[e]) return false;
-    int cur = 0, steps = 0;
-    do {
-      int next = -1;
-      for (int g = 0; g < nh; ++g)
-        if (hFrom[g] == hTo[cur]) next = g;
-      if (next < 0) return false;
-      cur = next;
-      ++steps;
-    } while (cur != 0 && steps <= nh);
-    if (steps != nh) return false;
+    for (int e = 0; e < ne; ++e) markEdge(from[e], to[e], false);
+    if (tooLong || nh < 3) return false;
+    // one simple loop: every start vertex used once, and following the edges from the first
+    // comes back after nh steps (startOf_ is -1 outside this block)
+    bool simple = true;
+    for (int e = 0; e < nh && simple; ++e) {
+      if (startOf_[hFrom[e]] >= 0)
+        simple = false;
+      else
+        startOf_[hFrom[e]] = e;
+    }
+    int steps = 0;
+    if (simple) {
+      int cur = 0;
+      do {
+        const int next = startOf_[hTo[cur]];
+        if (next < 0) {
+          simple = false;
+          break;
+        }
+        cur = next;
+        ++steps;
+      } while (cur != 0 && steps <= nh);
+    }
+    for (int e = 0; e < nh; ++e) startOf_[hFrom[e]] = -1;
+    if (!simple || steps != nh) return false;
     if (nf_ - nVisible + nh > kMaxFaces) return false;
 
     const int iv = nv_;
@@ -858,7 +910,8 @@ namespace {
     const Face& f = epa.bestFace();
     Vector3r pa, pb;
     const Face& carrier = epa.witnesses(pa, pb);
-    if (out == Epa::Outcome::Capped && epa.upperBound() < kInf) {
+    if ((out == Epa::Outcome::Capped || (out == Epa::Outcome::Converged && tol.leastOverlap)) &&
+        epa.upperBound() < kInf) {
       // Round cores refine slowly (the polytope only approximates them), and the nearest
       // face's normal may be off where its distance is close: the least support overlap
       // seen is a real overlap along a real direction, and the better normal.

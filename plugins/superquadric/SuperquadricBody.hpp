@@ -73,6 +73,23 @@ struct SuperquadricBody : ConvexBody {
                                     nullptr);
     return hA + hB;
   }
+  /// For GJK/EPA on two superquadrics (convex::PlacedShape::pairSupport): their support
+  /// points in one Superquadrics::supportPointPair, the same points as one by one; null for
+  /// a shape read through the ConvexShape interface.
+  convex::PlacedShape::PairSupport convexPairSupport() const { return sq != nullptr ? &convexSupportPair : nullptr; }
+  static void convexSupportPair(const convex::PlacedShape& a, const Vector3r& da, const convex::PlacedShape& b,
+                                const Vector3r& db, Vector3r& pa, Vector3r& pb) {
+    // Only set on superquadric cores (convexPairSupport), and as supportPointFrom does: the
+    // unit local direction, no derivatives.
+    const auto& sa = static_cast<const Superquadrics&>(*a.shape);
+    const auto& sb = static_cast<const Superquadrics&>(*b.shape);
+    Real ha, hb;
+    Vector3r la, lb;
+    Superquadrics::supportPointPair(sa, (a.R.transpose() * da).normalized(), ha, la, nullptr, sb,
+                                    (b.R.transpose() * db).normalized(), hb, lb, nullptr);
+    pa = a.pos + a.R * la;
+    pb = b.pos + b.R * lb;
+  }
   /// Superquadrics::supportBound without real powers; exact for a sphere.
   Real supportBoundRelative(const Vector3r& c) const {
     const Vector3r nl = R.transpose() * c;

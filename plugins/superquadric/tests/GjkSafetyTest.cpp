@@ -19,6 +19,7 @@
 #include <ctime>
 #include <random>
 
+#include "Ig2_Superquadrics_Superquadrics_SuperquadricsGeom.hpp"
 #include "SuperquadricBody.hpp"
 #include "Superquadrics.hpp"
 #include "sudodem/ConvexContact.hpp"
@@ -33,6 +34,10 @@ Superquadrics cube() {
   return *sudodem::make<Superquadrics>(
       nlohmann::json{{"rx", kR}, {"ry", kR}, {"rz", kR}, {"eps1", 0.1}, {"eps2", 0.1}, {"isSphere", false}});
 }
+
+/// The solver as the pair functor sets it up (its GJK/EPA tolerance for box-like pairs); the
+/// references below are convex::contact's default, tightly converged GJK/EPA.
+CommonNormalSolver functorSolver() { return Ig2_Superquadrics_Superquadrics_SuperquadricsGeom{}.solver; }
 
 convex::PlacedShape placed(const SuperquadricBody& b) {
   convex::PlacedShape p;
@@ -67,7 +72,7 @@ constexpr double kNormalTol = 1e-3;
 
 TEST(BlockyGjkSafety, RandomOverlappingCubesAgreeWithGjkEpa) {
   const auto s = cube();
-  const CommonNormalSolver solver;
+  const CommonNormalSolver solver = functorSolver();
   CommonNormalSolver local;  // Newton alone: which poses have other local minima
   local.gjkForBlocky = false;
   std::mt19937_64 rng(101);
@@ -93,7 +98,9 @@ TEST(BlockyGjkSafety, RandomOverlappingCubesAgreeWithGjkEpa) {
     // The depth is f at the normal (to rounding; Newton's last step updates f by its model).
     EXPECT_NEAR(r.depth, overlapAlong(A, B, r.normal), 1e-12 * kR);
     EXPECT_NEAR(r.depth, g.depth, kDepthTol);
-    EXPECT_LE(r.depth, overlapAlong(A, B, g.normal) + 1e-14);
+    // Never above the overlap along the reference's normal by more than the search's own
+    // GJK/EPA tolerance (it answers with an overlap within that of its proven bound).
+    EXPECT_LE(r.depth, overlapAlong(A, B, g.normal) + solver.blockyTolerances.relative * A.reach + 1e-14);
     const double angle = std::acos(std::clamp(r.normal.dot(g.normal), -1.0, 1.0));
     EXPECT_LT(angle, kNormalTol);
     maxDepthDiff = std::max(maxDepthDiff, std::abs(r.depth - g.depth));
@@ -124,7 +131,7 @@ TEST(BlockyGjkSafety, FollowedContactIsNeverDropped) {
   // B turns by 2e-3 rad and moves around A per step, mostly overlapping it; each
   // step's search starts from the previous normal, as the functor's does.
   const auto s = cube();
-  const CommonNormalSolver solver;
+  const CommonNormalSolver solver = functorSolver();
   std::mt19937_64 rng(7);
   const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
   Quaternionr q2 = randomRotation(rng);
@@ -183,7 +190,7 @@ TEST(BlockyGjkSafety, SameInputSameOutput) {
     const Vector3r u = Vector3r(n(rng), n(rng), n(rng)).normalized();
     const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
     const auto B = SuperquadricBody::superquadric(s, 1.6 * kR * u, randomRotation(rng));
-    const CommonNormalSolver first, second;
+    const CommonNormalSolver first = functorSolver(), second = functorSolver();
     const auto a = first.solve(A, B, B.pos, false);
     const auto b = second.solve(A, B, B.pos, false);
     const auto c = first.solve(A, B, B.pos, false);  // the same solver again (its counters moved on)
@@ -218,7 +225,7 @@ TEST(BlockyGjkSafety, ResumedPolytopeAgreesWithGjkEpa) {
   // step away (B turned by 2e-3 rad and moved by 1e-3 r, more than the benchmark's bodies
   // move per step), as a followed contact does. Tolerances as above.
   const auto s = cube();
-  const CommonNormalSolver solver;
+  const CommonNormalSolver solver = functorSolver();
   std::mt19937_64 rng(202);
   std::uniform_real_distribution<double> ud(1.2 * kR, 2.4 * kR);
   std::normal_distribution<double> n(0, 1);
@@ -287,7 +294,7 @@ TEST(BlockyGjkSafety, FollowedContactWithPolytopeAgrees) {
   // The followed contact of FollowedContactIsNeverDropped, with the polytope kept between
   // the steps as the functor keeps it.
   const auto s = cube();
-  const CommonNormalSolver solver;
+  const CommonNormalSolver solver = functorSolver();
   std::mt19937_64 rng(7);
   const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
   Quaternionr q2 = randomRotation(rng);
@@ -349,7 +356,7 @@ TEST(BlockyGjkSafety, ResumedSameInputSameOutput) {
     const auto A = SuperquadricBody::superquadric(s, Vector3r::Zero(), randomRotation(rng));
     const auto B = SuperquadricBody::superquadric(s, 1.6 * kR * u, randomRotation(rng));
     const auto B2 = nearby(B, s, rng, 1e-3, 1e-4 * kR);
-    const CommonNormalSolver first, second;
+    const CommonNormalSolver first = functorSolver(), second = functorSolver();
     convex::EpaCache t1;
     const auto a = first.solve(A, B, B.pos, false, &t1);
     convex::EpaCache t2 = t1;

@@ -103,6 +103,8 @@ class CommonNormalSolver {
   /// refined by Newton as a new EPA's is; false: EPA's normal as it is.
   bool refineResumed = false;
   convex::Tolerances gjkTolerances;
+  /// GJK/EPA's tolerances for pairs with a box-like body (gjkTolerances for the others).
+  convex::Tolerances blockyTolerances;
   mutable CommonNormalCounters counters;
 
   /// Whether the unit direction c (from A towards B) separates the bodies, proved with the
@@ -381,6 +383,8 @@ convex::PlacedShape placed(const Body& b) {
   p.R = b.R;
   p.margin = 0;
   p.size = b.reach;
+  // A body type that evaluates two of its shapes together offers that to GJK/EPA.
+  if constexpr (requires { b.convexPairSupport(); }) p.pairSupport = b.convexPairSupport();
   return p;
 }
 
@@ -424,7 +428,21 @@ CommonNormalResult CommonNormalSolver::solve(const Body& Ain, const Body& Bin, c
     // Box-like pairs keep EPA's polytope for the next step (its points are in the bodies'
     // frames, which do not depend on the origin of this search).
     convex::EpaCache* cache = track != nullptr && (A.blocky || B.blocky) ? track : nullptr;
-    const convex::Result g = convex::contact(placed(A), placed(B), ws, gjkTolerances, &counters.convex, cache);
+    const convex::Result g = convex::contact(
+        placed(A), placed(B), ws, A.blocky || B.blocky ? blockyTolerances : gjkTolerances, &counters.convex, cache);
+    if (g.resumed && !refineResumed && g.touching) {
+      // EPA resumed from last step's polytope: its answer as it is (the polytope proves the
+      // depth to EPA's tolerance), which is f and the support points along its normal already
+      // (the least overlap seen; no second evaluation).
+      r.stage = 4;
+      r.touching = true;
+      r.normal = g.normal;
+      r.depth = g.depth;
+      r.point1 = g.point1 + origin;
+      r.point2 = g.point2 + origin;
+      r.evaluations = P.evaluations;
+      return r;
+    }
     Eval e;
     const bool asItIs = g.resumed && !refineResumed;
     P.evaluate(g.normal, e, !asItIs);  // the Hessian only for the refinement
@@ -433,8 +451,6 @@ CommonNormalResult CommonNormalSolver::solve(const Body& Ain, const Body& Bin, c
       return finish(e, false);
     }
     if (asItIs) {
-      // EPA resumed from last step's polytope: its normal as it is (the polytope proves the
-      // depth to EPA's tolerance).
       r.stage = 4;
       return finish(e, true);
     }

@@ -31,6 +31,15 @@ struct PlacedShape {
   /// Global support point of the core in the global direction d (any nonzero length);
   /// `hint` is passed to ConvexShape::supportPointFrom (polyhedra climb from it).
   Vector3r support(const Vector3r& d, int& hint) const;
+
+  /// Optional: the global support points of two placed cores at once, pa of `a` along da and
+  /// pb of `b` along db, equal to what support() gives for each (hints are not used). A
+  /// plugin whose shapes evaluate two together faster than one after the other sets it (the
+  /// superquadric plugin overlaps the two chains of powers); the routine calls it when both
+  /// cores name the same function. Null (the default): support() one after the other.
+  using PairSupport = void (*)(const PlacedShape& a, const Vector3r& da, const PlacedShape& b, const Vector3r& db,
+                               Vector3r& pa, Vector3r& pb);
+  PairSupport pairSupport = nullptr;
 };
 
 /// What a contact keeps between steps to start the next search where the last ended.
@@ -61,6 +70,12 @@ struct Tolerances {
   /// search's tolerance, which shifts the closest points tangentially by about
   /// sqrt(tolerance x radius of curvature), so they keep the warm direction by default.
   bool simplexFirst = false;
+  /// A converged EPA answers with the least support overlap it saw and that direction (an
+  /// overlap along a real direction, within the tolerance of the polytope's proven bound), as
+  /// a resumed or capped EPA does, instead of the nearest face's distance and normal (the bound
+  /// itself; the overlap along that face's normal may exceed it by more than the tolerance).
+  /// False (the default) keeps the nearest face.
+  bool leastOverlap = false;
 };
 
 /// Counters of the routine, summed over all calls of one functor; relaxed atomics, so that
