@@ -105,6 +105,12 @@ TEST(BlockyGjkSafety, RandomOverlappingCubesAgreeWithGjkEpa) {
     EXPECT_LT(angle, kNormalTol);
     maxDepthDiff = std::max(maxDepthDiff, std::abs(r.depth - g.depth));
     maxAngle = std::max(maxAngle, angle);
+    // The contact points: each body's support point along the normal, on its surface, their
+    // distance along the normal the depth. (Where a flat face touches, any point of the face
+    // is a support point: the tangential position is not compared with EPA's witnesses.)
+    EXPECT_NEAR(A.inside(r.point1), 1.0, 1e-6);
+    EXPECT_NEAR(B.inside(r.point2), 1.0, 1e-6);
+    EXPECT_NEAR(r.normal.dot(r.point1 - r.point2), r.depth, 1e-12 * kR);
     // Newton from the bodies' face normals: a deeper local minimum found from any of them.
     bool deeper = false;
     for (const SuperquadricBody* body : {&A, &B}) {
