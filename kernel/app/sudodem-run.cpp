@@ -257,9 +257,9 @@ void printMemory(const Simulation& sim) {
   const auto& b = sim.scene.bodies;
   auto bytes = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
   double bodyArrays = bytes(b.pos) + bytes(b.vel) + bytes(b.angVel) + bytes(b.angMom) + bytes(b.force) +
-                      bytes(b.torque) + bytes(b.inertia) + bytes(b.ori) + bytes(b.mass) + bytes(b.blockedDOFs) +
-                      bytes(b.aspherical) + bytes(b.shape) + bytes(b.shapeType) + bytes(b.material) + bytes(b.aabbMin) +
-                      bytes(b.aabbMax) + bytes(b.label) + bytes(b.color);
+                      bytes(b.torque) + bytes(b.inertia) + bytes(b.ori) + bytes(b.mass) + bytes(b.radius) +
+                      bytes(b.blockedDOFs) + bytes(b.aspherical) + bytes(b.shape) + bytes(b.shapeType) +
+                      bytes(b.material) + bytes(b.aabbMin) + bytes(b.aabbMax) + bytes(b.label) + bytes(b.color);
   for (const auto& l : b.label) {
     if (l.capacity() > 15) bodyArrays += static_cast<double>(l.capacity() + 1);
   }

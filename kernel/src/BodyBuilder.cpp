@@ -351,6 +351,7 @@ void BodyBuilder::retractLast() {
   pop(b.inertia);
   pop(b.ori);
   pop(b.mass);
+  pop(b.radius);
   pop(b.blockedDOFs);
   pop(b.aspherical);
   pop(b.shape);

@@ -963,7 +963,8 @@ void CheckpointFile::restoreBodies(const json& ckpt, Scene& scene, ComponentFact
     const std::size_t total = first + n;
     b.pos.reserve(total), b.vel.reserve(total), b.angVel.reserve(total), b.angMom.reserve(total);
     b.force.reserve(total), b.torque.reserve(total), b.inertia.reserve(total), b.ori.reserve(total);
-    b.mass.reserve(total), b.blockedDOFs.reserve(total), b.aspherical.reserve(total), b.shape.reserve(total);
+    b.mass.reserve(total), b.radius.reserve(total), b.blockedDOFs.reserve(total), b.aspherical.reserve(total);
+    b.shape.reserve(total);
     b.shapeType.reserve(total), b.material.reserve(total), b.aabbMin.reserve(total), b.aabbMax.reserve(total);
     b.label.reserve(total), b.color.reserve(total);
     std::size_t labelAt = 0;

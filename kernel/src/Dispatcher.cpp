@@ -389,6 +389,20 @@ void Dispatcher::build(const Registry& reg, ComponentFactory& factory, Scene& sc
     if (std::find(report_.begin(), report_.end(), line) == report_.end()) report_.push_back(line);
   }
 
+  // The (Ig2, law) pairs that offer a fused step, each once.
+  fused_.clear();
+  for (const GeomSlot& g : geom_) {
+    if (g.functor == nullptr || g.index < 0) continue;
+    for (int pi = 0; pi < nPhys_; ++pi) {
+      const LawFunctor* law = law_[static_cast<std::size_t>(g.index * nPhys_ + pi)];
+      if (law == nullptr) continue;
+      const bool seen = std::any_of(fused_.begin(), fused_.end(),
+                                    [&](const FusedPair& f) { return f.ig2 == g.functor && f.law == law; });
+      if (seen) continue;
+      if (FusedContactStep step = g.functor->fuse(*law)) fused_.push_back({g.functor, law, step});
+    }
+  }
+
   // What must stay alive: the listed functors, or the picked ones in registry order.
   auto keep = [](std::vector<std::shared_ptr<Component>>& list, const std::vector<Candidate>& cands) {
     if (!list.empty()) return;

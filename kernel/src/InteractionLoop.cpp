@@ -29,31 +29,6 @@ void InteractionLoop::declare(Declaration<InteractionLoop>& d) {
 
 namespace {
 
-/// Contacts this far ahead have their records fetched while the current one is computed:
-/// the shape, geometry and physics of a contact are separate heap objects, and their
-/// cache misses were most of the loop's time (perf, spheres-grid-20).
-constexpr long long kPrefetchAhead = 12;
-
-inline void prefetchLines(const void* p, int lines) {
-  const char* c = static_cast<const char*>(p);
-  for (int i = 0; i < lines; ++i) __builtin_prefetch(c + 64 * i);
-}
-
-/// The shape's lines past its first: the base Shape fills the first 104 bytes, so a
-/// sphere's radius (what a narrow phase rejecting a pair reads) lies in bytes 104-111,
-/// which can be in either of the two lines after the object's start.
-inline void prefetchContact(const Scene& scene, const Contact& c) {
-  const auto& sh = scene.bodies.shape;
-  const char* s1 = reinterpret_cast<const char*>(sh[static_cast<std::size_t>(c.id1)].get());
-  const char* s2 = reinterpret_cast<const char*>(sh[static_cast<std::size_t>(c.id2)].get());
-  __builtin_prefetch(s1 + 64);
-  __builtin_prefetch(s1 + 127);
-  __builtin_prefetch(s2 + 64);
-  __builtin_prefetch(s2 + 127);
-  if (c.geom) prefetchLines(c.geom.get(), 4);
-  if (c.phys) prefetchLines(c.phys.get(), 3);
-}
-
 using Clock = std::chrono::steady_clock;
 
 // A sampled call is timed with the processor's time-stamp counter where there is one: it
@@ -140,13 +115,50 @@ void InteractionLoop::run(Scene& scene) {
   auto& contacts = scene.contacts;
   const auto n = static_cast<long long>(contacts.size());
   const Dispatcher& dispatch = *dispatcher_;
+  // The (Ig2, law) pairs that run as one fused call (a handful at most, usually one). Not
+  // with --timing, which times each functor on its own: the fused step computes the same.
+  const Dispatcher::FusedPair* fused = dispatch.fused().data();
+  const std::size_t nFused = timing ? 0 : dispatch.fused().size();
+  auto fusedStepOf = [fused, nFused](const Contact& c) -> FusedContactStep {
+    for (std::size_t i = 0; i < nFused; ++i) {
+      if (fused[i].ig2 == c.ig2 && fused[i].law == c.law) return fused[i].step;
+    }
+    return nullptr;
+  };
+  // The contact's physics from its Ip2, at its first touch.
+  auto makePhysics = [&](Contact& c) {
+    const Material& m1 = scene.materialOf(c.id1);
+    const Material& m2 = scene.materialOf(c.id2);
+    if (c.ip2Swapped)
+      c.ip2->invoke(scene, m2, m1, c);
+    else
+      c.ip2->invoke(scene, m1, m2, c);
+    c.iterMadeReal = scene.iter;
+  };
   // Timed: every call counted, one contact in kSampleEvery timed (a clock read
   // costs about as much as a sphere contact, so timing them all would double the loop).
   auto one = [&](long long k, ThreadTally* tally, auto timedLoop) {
     constexpr bool kTimed = decltype(timedLoop)::value;
     Contact& c = contacts[static_cast<std::size_t>(k)];
-    if (k + kPrefetchAhead < n) prefetchContact(scene, contacts[static_cast<std::size_t>(k + kPrefetchAhead)]);
     if (c.ig2 == nullptr && !dispatch.resolve(scene, c)) return;
+    if constexpr (!kTimed) {
+      if (FusedContactStep step = fusedStepOf(c)) {
+        switch (step(scene, c, *c.ig2, *c.law)) {
+          case FusedOutcome::Kept:
+            return;
+          case FusedOutcome::Apart:
+            if (c.geom || c.phys) c.reset();
+            return;
+          case FusedOutcome::Ended:
+            c.reset();
+            return;
+          case FusedOutcome::NeedsPhysics:
+            makePhysics(c);
+            if (!c.law->invoke(scene, c)) c.reset();
+            return;
+        }
+      }
+    }
     // The sampled contacts are spread pseudo-randomly (the top bits of a multiplicative
     // hash of the index): every 16th in order would follow the collider's pattern of pair
     // types. One in 64: a counter read stalls the overlap of the neighbouring contacts'
@@ -174,13 +186,7 @@ void InteractionLoop::run(Scene& scene) {
       return;
     }
     if (!c.phys) {
-      const Material& m1 = scene.materialOf(c.id1);
-      const Material& m2 = scene.materialOf(c.id2);
-      if (c.ip2Swapped)
-        c.ip2->invoke(scene, m2, m1, c);
-      else
-        c.ip2->invoke(scene, m1, m2, c);
-      c.iterMadeReal = scene.iter;
+      makePhysics(c);
       tallied(c.ip2, 1);
     }
     const LawFunctor* law = c.law;

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Ig2_Sphere_Sphere_ScGeom.hpp"
 
+#include <cassert>
 #include <cmath>
+
+#include "Law2_ScGeom_FrictPhys_CundallStrack.hpp"
 
 namespace sudodem {
 
@@ -13,8 +16,10 @@ void Ig2_Sphere_Sphere_ScGeom::declare(Declaration<Ig2_Sphere_Sphere_ScGeom>& d)
             "compute the relative velocity with undeformed radii (YADE/SudoDEM default), avoiding ratcheting");
 }
 
-void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, const Vector3r& newNormal, bool isNew,
-                              bool avoidRatcheting) {
+namespace {
+
+[[gnu::always_inline]] inline void sphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g,
+                                                      const Vector3r& newNormal, bool isNew, bool avoidRatcheting) {
   g.turnFrame(scene, c.id1, c.id2, newNormal, isNew);
   if (!avoidRatcheting) {
     g.setRelativeVelocity(scene.dt, ScGeom::relativeVelocityAt(scene, c.id1, c.id2, g.contactPoint));
@@ -28,17 +33,23 @@ void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, c
                                       b.angVel[i1].cross(g.radius1 * n));
 }
 
-bool Ig2_Sphere_Sphere_ScGeom::go(const Scene& scene, const SphereShape& s1, const SphereShape& s2, Contact& c,
-                                  ScGeom* geom) const {
+}  // namespace
+
+void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, const Vector3r& newNormal, bool isNew,
+                              bool avoidRatcheting) {
+  sphereContactFrame(scene, c, g, newNormal, isNew, avoidRatcheting);
+}
+
+[[gnu::always_inline]] inline ScGeom* Ig2_Sphere_Sphere_ScGeom::geometry(const Scene& scene, Real r1, Real r2,
+                                                                         Contact& c, ScGeom* geom) const {
   const auto& b = scene.bodies;
   const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
-  const Real r1 = s1.radius, r2 = s2.radius;
   const Vector3r d = b.pos[i2] - b.pos[i1];
   const Real dist2 = d.squaredNorm();
   const bool isNew = geom == nullptr;
   if (isNew) {
     const Real reach = interactionDetectionFactor * (r1 + r2);
-    if (dist2 > reach * reach) return false;
+    if (dist2 > reach * reach) return nullptr;
     geom = &create(c);
   }
   ScGeom& g = *geom;
@@ -48,8 +59,34 @@ bool Ig2_Sphere_Sphere_ScGeom::go(const Scene& scene, const SphereShape& s1, con
   g.contactPoint = b.pos[i1] + (r1 - 0.5 * g.penetrationDepth) * n;
   g.radius1 = r1;
   g.radius2 = r2;
-  updateSphereContactFrame(scene, c, g, n, isNew, avoidGranularRatcheting);
-  return true;
+  sphereContactFrame(scene, c, g, n, isNew, avoidGranularRatcheting);
+  return geom;
+}
+
+bool Ig2_Sphere_Sphere_ScGeom::go(const Scene& scene, const SphereShape& s1, const SphereShape& s2, Contact& c,
+                                  ScGeom* geom) const {
+  return geometry(scene, s1.radius, s2.radius, c, geom) != nullptr;
+}
+
+FusedOutcome Ig2_Sphere_Sphere_ScGeom::cundallStrackStep(const Scene& scene, Contact& c, const GeomFunctor& ig2,
+                                                         const LawFunctor& law) {
+  // The kernel calls this only for the pair fuse() accepted: the types are known.
+  const auto& self = static_cast<const Ig2_Sphere_Sphere_ScGeom&>(ig2);
+  const auto& radius = scene.bodies.radius;
+  const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
+  assert(radius[i1] == detail::checkedDowncast<const SphereShape>(*scene.bodies.shape[i1]).radius);
+  assert(radius[i2] == detail::checkedDowncast<const SphereShape>(*scene.bodies.shape[i2]).radius);
+  ScGeom* g = self.geometry(scene, radius[i1], radius[i2], c, static_cast<ScGeom*>(c.geom.get()));
+  if (g == nullptr) return FusedOutcome::Apart;
+  if (!c.phys) return FusedOutcome::NeedsPhysics;
+  const auto& l = static_cast<const Law2_ScGeom_FrictPhys_CundallStrack&>(law);
+  return l.step(scene, *g, static_cast<FrictPhys&>(*c.phys), c) ? FusedOutcome::Kept : FusedOutcome::Ended;
+}
+
+FusedContactStep Ig2_Sphere_Sphere_ScGeom::fuse(const LawFunctor& law) const {
+  // The law's exact type (it is final): a law derived from it would compute something else.
+  if (dynamic_cast<const Law2_ScGeom_FrictPhys_CundallStrack*>(&law) == nullptr) return nullptr;
+  return &cundallStrackStep;
 }
 
 }  // namespace sudodem

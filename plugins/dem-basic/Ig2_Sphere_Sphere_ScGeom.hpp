@@ -15,9 +15,17 @@ class Ig2_Sphere_Sphere_ScGeom final : public Ig2For<SphereShape, SphereShape, S
   static constexpr const char* kTypeDoc = "Contact geometry of two spheres (any SphereShape: Sphere, Disk).";
   static void declare(Declaration<Ig2_Sphere_Sphere_ScGeom>& d);
   bool go(const Scene& scene, const SphereShape& s1, const SphereShape& s2, Contact& c, ScGeom* geom) const override;
+  /// With Law2_ScGeom_FrictPhys_CundallStrack: go() and the law's go() in one call, the
+  /// radii read from the BodyStore (the shapes' radii) instead of the shape objects.
+  FusedContactStep fuse(const LawFunctor& law) const override;
 
   Real interactionDetectionFactor = 1;
   bool avoidGranularRatcheting = true;
+
+ private:
+  /// What go() does with the radii r1, r2; null when the bodies do not touch.
+  ScGeom* geometry(const Scene& scene, Real r1, Real r2, Contact& c, ScGeom* geom) const;
+  static FusedOutcome cundallStrackStep(const Scene& scene, Contact& c, const GeomFunctor& ig2, const LawFunctor& law);
 };
 
 /// The shear increment of a sphere contact without granular ratcheting (YADE/SudoDEM):

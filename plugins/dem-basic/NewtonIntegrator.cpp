@@ -140,11 +140,15 @@ void NewtonIntegrator::run(Scene& scene) {
   const bool exact = exactAsphericalRot;
   // SudoDEM's second-order local damping: a <- a (1 - damping sgn(a (v + a dt/2))).
   auto damped = [lambda, halfDt](Real a, Real v) {
+    // Undamped, a (1 - 0 sgn) is a, bit for bit: the sign is not needed.
+    if (lambda == 0) return a;
     const Real s = a * (v + halfDt * a);
     return a * (1 - lambda * static_cast<Real>((s > 0) - (s < 0)));
   };
   // Returns whether the body still needs its aspherical rotation.
-  auto one = [&](long long ii) {
+  // Inlined into the block loop: called per body, the captured arrays were loaded again
+  // through the closure at every use.
+  auto one = [&](long long ii) __attribute__((always_inline)) {
     const auto i = static_cast<std::size_t>(ii);
     const std::uint8_t blocked = blockedDOFs[i];
     // Local copies, stored back whole: the components updated one by one and then read

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -149,6 +150,22 @@ class FakeLaw : public LawFunctor {
     p.torque2 = delta * Vector3r(-3, -2, -1);
     p.normalForce = p.force;
     return true;
+  }
+};
+
+/// FakeIg2 with a fused step for FakeLaw (GeomFunctor::fuse): the two invoke()s in one call,
+/// counted in `calls`, so a test sees whether the kernel took it.
+class FakeFusedIg2 : public FakeIg2 {
+ public:
+  static inline std::atomic<long long> calls{0};
+  FusedContactStep fuse(const LawFunctor& law) const override {
+    if (dynamic_cast<const FakeLaw*>(&law) == nullptr) return nullptr;
+    return [](const Scene& scene, Contact& c, const GeomFunctor& ig2, const LawFunctor& l) {
+      ++calls;
+      if (!ig2.invoke(scene, c)) return FusedOutcome::Apart;
+      if (!c.phys) return FusedOutcome::NeedsPhysics;
+      return l.invoke(scene, c) ? FusedOutcome::Kept : FusedOutcome::Ended;
+    };
   }
 };
 

@@ -5,9 +5,11 @@
 // (1, 2, 3)*overlap on body 1 and (-3, -2, -1)*overlap on body 2.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "Fakes.hpp"
 #include "sudodem/kernel/ComponentFactory.hpp"
@@ -292,6 +294,68 @@ TEST_F(LoopFixture, SetupProblemsPointAtTheEngine) {
     EXPECT_TRUE(hasProblem(e.problems(), "/engines/2/stopAt", {"cannot set up"}));
     EXPECT_EQ(e.problems()[0].file, "scene.json");
   }
+}
+
+// An Ig2 that offers a fused step for the law (FakeFusedIg2) is called through it, with
+// every outcome handled as the separate calls are: a contact that starts touching gets its
+// Ip2 (NeedsPhysics), a law that ends a contact resets it (Ended), bodies that separate
+// reset it (Apart); the forces are those of the separate calls. --timing runs the functors
+// one by one.
+TEST_F(LoopFixture, FusedStepRunsInPlaceOfTheFunctors) {
+  kernel->registry().setCurrentPlugin("fakes");
+  fakes::geomFunctor<fakes::FakeFusedIg2>(kernel->registry(), "Ig2_A_A_fused", "ShapeA", "ShapeA", "GeomX",
+                                          "fake Ig2 with a fused step");
+  kernel->registry().setCurrentPlugin("core");
+  doc["engines"][1]["laws"] = json::parse(R"([{"type": "Law_X_X", "maxOverlap": 0.3}])");
+  auto plain = load();
+  doc["engines"][1]["geometry"] = json::parse(R"(["Ig2_A_A_fused"])");
+  auto fused = load();
+  auto timed = load();
+  ASSERT_NE(plain, nullptr);
+  ASSERT_NE(fused, nullptr);
+  ASSERT_NE(timed, nullptr);
+  timed->timing = true;
+  for (auto* sim : {plain.get(), fused.get(), timed.get()}) {
+    connectAll(*sim);
+    sim->setup();
+  }
+  auto stepAll = [&] {
+    for (auto* sim : {plain.get(), fused.get(), timed.get()}) sim->step();
+  };
+  auto sameState = [&](const Simulation& sim) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_EQ(sim.scene.bodies.force[i], plain->scene.bodies.force[i]) << "body " << i;
+      EXPECT_EQ(sim.scene.bodies.torque[i], plain->scene.bodies.torque[i]) << "body " << i;
+    }
+    for (const auto& [a, b] : std::initializer_list<std::pair<int, int>>{{0, 1}, {0, 2}, {1, 2}, {0, 3}}) {
+      EXPECT_EQ(fakes::deref(sim.scene.contacts.find(a, b)).isReal(),
+                fakes::deref(plain->scene.contacts.find(a, b)).isReal())
+          << a << "-" << b;
+    }
+  };
+  const long long before = fakes::FakeFusedIg2::calls.load();
+  stepAll();
+  // Four contacts, each through the fused step once; (0, 1) overlaps 0.5 > 0.3 (Ended),
+  // (0, 2) touches (NeedsPhysics, then the law), the others are apart.
+  EXPECT_EQ(fakes::FakeFusedIg2::calls.load() - before, 4);
+  EXPECT_FALSE(fakes::deref(fused->scene.contacts.find(0, 1)).isReal());
+  EXPECT_TRUE(fakes::deref(fused->scene.contacts.find(0, 2)).isReal());
+  EXPECT_EQ(fakes::deref(fused->scene.contacts.find(0, 2)).iterMadeReal, 0);
+  EXPECT_EQ(fused->scene.bodies.force[0], Vector3r(0, -25, 0));
+  sameState(*fused);
+  sameState(*timed);
+  // (0, 2) keeps touching (Kept), then separates (Apart).
+  stepAll();
+  EXPECT_EQ(fakes::FakeFusedIg2::calls.load() - before, 8);
+  sameState(*fused);
+  for (auto* sim : {plain.get(), fused.get(), timed.get()}) sim->scene.bodies.pos[2] = Vector3r(0, 5, 0);
+  stepAll();
+  EXPECT_FALSE(fakes::deref(fused->scene.contacts.find(0, 2)).isReal());
+  EXPECT_EQ(fakes::deref(fused->scene.contacts.find(0, 2)).geom, nullptr);
+  EXPECT_EQ(fused->scene.bodies.force[0], Vector3r::Zero());
+  sameState(*fused);
+  sameState(*timed);
+  EXPECT_EQ(fakes::FakeFusedIg2::calls.load() - before, 12) << "the timed run calls the functors one by one";
 }
 
 TEST(InteractionLoop, WithoutDispatchTablesIsAProgrammingError) {

@@ -17,6 +17,10 @@ class BodyStore {
   std::vector<Vector3r> pos, vel, angVel, angMom, force, torque, inertia;
   std::vector<Quaternionr> ori;
   std::vector<Real> mass;
+  /// The shape's boundingRadius() when the body was added (a sphere's radius): the sphere
+  /// contact loop reads it beside the positions instead of loading each shape object. Shapes
+  /// do not change after insertion.
+  std::vector<Real> radius;
   std::vector<std::uint8_t> blockedDOFs;  ///< Dof bits
   std::vector<std::uint8_t> aspherical;
   std::vector<std::shared_ptr<Shape>> shape;
@@ -41,6 +45,7 @@ class BodyStore {
     inertia.push_back(Vector3r::Zero());
     ori.push_back(Quaternionr::Identity());
     mass.push_back(0);
+    radius.push_back(s->boundingRadius());
     blockedDOFs.push_back(DOF_NONE);
     aspherical.push_back(s->aspherical() ? 1 : 0);
     shapeType.push_back(s->shapeType);
@@ -72,7 +77,7 @@ class BodyStore {
  private:
   template <class F>
   void forEachArray(F&& f) {
-    f(pos), f(vel), f(angVel), f(angMom), f(force), f(torque), f(inertia), f(ori), f(mass), f(blockedDOFs);
+    f(pos), f(vel), f(angVel), f(angMom), f(force), f(torque), f(inertia), f(ori), f(mass), f(radius), f(blockedDOFs);
     f(aspherical), f(shape), f(shapeType), f(material), f(aabbMin), f(aabbMax), f(label), f(color);
   }
   void moveBody(std::size_t from, std::size_t to) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cassert>
+#include <cstdint>
 #include <memory>
 
 #include "sudodem/Component.hpp"
@@ -32,6 +33,20 @@ class BoundFunctor : public Component {
   virtual void invoke(Scene& scene, BodyId id) const = 0;
 };
 
+class LawFunctor;
+
+/// What a fused contact step (GeomFunctor::fuse) did with one contact.
+enum class FusedOutcome : std::uint8_t {
+  Apart,         ///< the geometry found the bodies apart (the kernel resets the contact)
+  Kept,          ///< geometry and law ran; the law keeps the contact
+  Ended,         ///< geometry and law ran; the law ends the contact (the kernel resets it)
+  NeedsPhysics,  ///< geometry ran and the contact has no physics yet: the kernel runs its Ip2, then its law
+};
+/// One contact's geometry and law in one call: the arithmetic of the Ig2's invoke() followed by
+/// the law's, so the results are bit for bit those of the separate calls.
+using FusedContactStep = FusedOutcome (*)(const Scene& scene, Contact& contact, const GeomFunctor& ig2,
+                                          const LawFunctor& law);
+
 /// Ig2: contact geometry of (shape of id1, shape of id2). Creates contact.geom on first
 /// touch. Returns false when the bodies do not touch (the kernel then resets the contact).
 class GeomFunctor : public Component {
@@ -40,6 +55,11 @@ class GeomFunctor : public Component {
   /// An empty geometry of the type invoke() creates, for restoring contacts from checkpoints
   /// (the kernel then calls its loadState).
   virtual std::unique_ptr<IGeom> newGeom() const = 0;
+  /// An internal fast path, chosen by the kernel when it builds its dispatch tables: a
+  /// function that runs this functor and `law` on a contact in one call (no virtual call
+  /// per functor, the two inlined into one loop body), or null. It must compute exactly
+  /// what invoke() and law.invoke() compute; the functors stay the components a scene names.
+  virtual FusedContactStep fuse(const LawFunctor& /*law*/) const { return nullptr; }
 };
 
 /// Ip2: builds contact.phys from the two materials (in the functor's order) once per contact.

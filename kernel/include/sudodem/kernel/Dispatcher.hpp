@@ -63,6 +63,14 @@ class Dispatcher {
     return true;
   }
 
+  /// An (Ig2, law) pair of the tables whose Ig2 offers a fused step for the law (GeomFunctor::fuse).
+  struct FusedPair {
+    const GeomFunctor* ig2 = nullptr;
+    const LawFunctor* law = nullptr;
+    FusedContactStep step = nullptr;
+  };
+  const std::vector<FusedPair>& fused() const { return fused_; }
+
   /// A human-readable account of what was picked (sudodem-run --dispatch).
   std::string describe(const Scene& scene) const;
 
@@ -87,6 +95,7 @@ class Dispatcher {
   std::vector<GeomSlot> geom_;
   std::vector<PhysSlot> phys_;
   std::vector<const LawFunctor*> law_;
+  std::vector<FusedPair> fused_;
   std::vector<Used> geomUsed_, physUsed_;
   std::vector<std::string> shapeNames_;
   Functors functors_;
