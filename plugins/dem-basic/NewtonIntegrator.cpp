@@ -149,8 +149,14 @@ void NewtonIntegrator::run(Scene& scene) {
   // Inlined into the block loop: called per body, the captured arrays were loaded again
   // through the closure at every use.
   auto one = [&](long long ii) __attribute__((always_inline)) {
+    // The captured values as locals: a store to a body array (a double) may alias a
+    // captured double, so every use loaded dt, g and the damping again.
+    const Real h = dt;
+    const Vector3r grav = g;
+    const auto damp = damped;
     const auto i = static_cast<std::size_t>(ii);
     const std::uint8_t blocked = blockedDOFs[i];
+    const Vector3r f = force[i];
     // Local copies, stored back whole: the components updated one by one and then read
     // as a vector (pos += dt v) made the processor wait for each store to reach the cache
     // (a failed store-to-load forwarding, a fifth of the loop's time). Same arithmetic.
@@ -160,16 +166,17 @@ void NewtonIntegrator::run(Scene& scene) {
       const Real invM = 1 / mass[i];
       for (int k = 0; k < 3; ++k) {
         if (blocked & (1u << k)) continue;  // the velocity stays as prescribed
-        v[k] += dt * damped(force[i][k] * invM + g[k], v[k]);
+        v[k] += h * damp(f[k] * invM + grav[k], v[k]);
       }
       vel[i] = v;
       if (exact && aspherical[i]) {
-        pos[i] += dt * v;
+        pos[i] += h * v;
         return true;  // the rotation goes with another body's (leapfrogLanes)
       }
+      const Vector3r t = torque[i], inert = inertia[i];
       for (int k = 0; k < 3; ++k) {
         if (blocked & (1u << (k + 3))) continue;
-        w[k] += dt * damped(torque[i][k] / inertia[i][k], w[k]);
+        w[k] += h * damp(t[k] / inert[k], w[k]);
       }
       angVel[i] = w;
     }
@@ -177,11 +184,11 @@ void NewtonIntegrator::run(Scene& scene) {
     const Real wn2 = w.squaredNorm();
     if (wn2 > 0) {
       const Real wn = std::sqrt(wn2);
-      Quaternionr q = AngleAxisr(wn * dt, w / wn) * ori[i];
+      Quaternionr q = AngleAxisr(wn * h, w / wn) * ori[i];
       q.normalize();
       ori[i] = q;
     }
-    pos[i] += dt * v;
+    pos[i] += h * v;
     return false;
   };
   // Bodies in blocks; a block's aspherical bodies rotate in pairs.
