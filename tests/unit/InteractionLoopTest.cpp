@@ -307,6 +307,7 @@ TEST_F(LoopFixture, FusedStepRunsInPlaceOfTheFunctors) {
                                           "fake Ig2 with a fused step");
   kernel->registry().setCurrentPlugin("core");
   doc["engines"][1]["laws"] = json::parse(R"([{"type": "Law_X_X", "maxOverlap": 0.3}])");
+  doc["engines"][1]["geometry"] = json::parse(R"(["Ig2_A_A"])");
   auto plain = load();
   doc["engines"][1]["geometry"] = json::parse(R"(["Ig2_A_A_fused"])");
   auto fused = load();
