@@ -35,6 +35,20 @@ inline Vertex supportD(const PlacedShape& a, const PlacedShape& b, const Vector3
   return s;
 }
 
+/// supportD with the two support points also in the bodies' own frames, as the shapes gave
+/// them (GJK keeps them in its warm start: taking them back from the placed points cost two
+/// rotations a vertex and rounded them anew every step). Same placed points as supportD.
+inline Vertex supportLocal(const PlacedShape& a, const PlacedShape& b, const Vector3r& d, int& h1, int& h2,
+                           Vector3r& la, Vector3r& lb) {
+  Vertex s;
+  lb = b.shape->supportPointFrom(b.R.transpose() * d, h2);
+  s.pb = b.pos + b.R * lb;
+  la = a.shape->supportPointFrom(a.R.transpose() * Vector3r(-d), h1);
+  s.pa = a.pos + a.R * la;
+  s.w = s.pb - s.pa;
+  return s;
+}
+
 inline bool sameSign(Real a, Real b) { return (a > 0 && b > 0) || (a < 0 && b < 0); }
 
 /// Closest point of a sub-simplex to the origin: the vertices (indices into the caller's
@@ -172,26 +186,33 @@ void closestSimplex(const Vector3r* w, int n, Closest& r) {
 struct Simplex {
   int n = 0;
   Vector3r w[4], pa[4], pb[4];
+  Vector3r la[4], lb[4];  ///< pa, pb in the bodies' own frames (GJK only; EPA does not read them)
   Real lambda[4] = {1, 0, 0, 0};
 
-  void push(const Vertex& s) {
+  void push(const Vertex& s, const Vector3r& localA, const Vector3r& localB) {
     w[n] = s.w;
     pa[n] = s.pa;
     pb[n] = s.pb;
+    la[n] = localA;
+    lb[n] = localB;
     ++n;
   }
   /// Keep the vertices that carry the closest point, in the order the sub-algorithm gave.
   void reduceTo(const Closest& c) {
-    Vector3r w2[4], pa2[4], pb2[4];
+    Vector3r w2[4], pa2[4], pb2[4], la2[4], lb2[4];
     for (int m = 0; m < c.n; ++m) {
       w2[m] = w[c.idx[m]];
       pa2[m] = pa[c.idx[m]];
       pb2[m] = pb[c.idx[m]];
+      la2[m] = la[c.idx[m]];
+      lb2[m] = lb[c.idx[m]];
     }
     for (int m = 0; m < c.n; ++m) {
       w[m] = w2[m];
       pa[m] = pa2[m];
       pb[m] = pb2[m];
+      la[m] = la2[m];
+      lb[m] = lb2[m];
       lambda[m] = c.lambda[m];
     }
     n = c.n;
@@ -720,7 +741,7 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
       c.pa = a.pos + a.R * warm.local1[m];
       c.pb = b.pos + b.R * warm.local2[m];
       c.w = c.pb - c.pa;
-      S.push(c);
+      S.push(c, warm.local1[m], warm.local2[m]);
     }
     Vector3r dir = v;
     if (cached > 0) {
@@ -731,7 +752,8 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
       if (tol.simplexFirst && vv > tolAbs * tolAbs && c.v.allFinite()) dir = c.v;
       v = c.v;
     }
-    const Vertex s = supportD(a, b, -dir, h1, h2);
+    Vector3r la, lb;
+    const Vertex s = supportLocal(a, b, -dir, h1, h2, la, lb);
     res.iterations = 1;
     lowerBound = dir.dot(s.w) / dir.norm();
     if (lowerBound > marginSum) return separated(dir, lowerBound, s);
@@ -739,7 +761,7 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     // If the closest point meets the lower bound, the search is over; else the new point
     // joins the simplex.
     if (vv > tolAbs * tolAbs && std::sqrt(vv) - lowerBound > tolAbs) {
-      S.push(s);
+      S.push(s, la, lb);
       Closest c;
       closestSimplex(S.w, S.n, c);
       if (c.vv < vv) {
@@ -761,13 +783,14 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
       countIf(counters, &Counters::gjkIterationLimit);
       break;
     }
-    const Vertex s = supportD(a, b, -v, h1, h2);
+    Vector3r localA, localB;
+    const Vertex s = supportLocal(a, b, -v, h1, h2, localA, localB);
     ++res.iterations;
     const Real lb = v.dot(s.w) / vlen;
     if (lb > lowerBound) lowerBound = lb;
     if (lowerBound > marginSum) return separated(v, lowerBound, s);
     if (vlen - lowerBound <= tolAbs) break;
-    S.push(s);
+    S.push(s, localA, localB);
     Closest c;
     closestSimplex(S.w, S.n, c);
     if (c.n == 4) {
@@ -796,7 +819,10 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
     warm.hint1 = h1;
     warm.hint2 = h2;
     warm.simplexSize = S.n;
-    for (int m = 0; m < S.n; ++m) cache(a, b, S.pa[m], S.pb[m], m, warm);
+    for (int m = 0; m < S.n; ++m) {
+      warm.local1[m] = S.la[m];
+      warm.local2[m] = S.lb[m];
+    }
     return res;
   }
 

@@ -180,20 +180,23 @@ void NewtonIntegrator::run(Scene& scene) {
     pos[i] += dt * v;
     return false;
   };
-  // Bodies in blocks; a block's aspherical bodies rotate in pairs.
+  // Bodies in blocks; a block's aspherical bodies rotate four at a time (two lanes left the
+  // processor waiting on the chains' latency), the rest of a block in a pair and alone.
   constexpr long long kBlock = 64;
   auto block = [&](long long first) {
     const long long last = std::min(first + kBlock, n);
-    std::size_t pending[2];
+    std::size_t pending[4];
     int count = 0;
     for (long long ii = first; ii < last; ++ii) {
       if (!one(ii)) continue;
       pending[count++] = static_cast<std::size_t>(ii);
-      if (count == 2) {
-        leapfrogLanes<2>(b, dt, lambda, pending);
+      if (count == 4) {
+        leapfrogLanes<4>(b, dt, lambda, pending);
         count = 0;
       }
     }
+    if (count >= 2) leapfrogLanes<2>(b, dt, lambda, pending);
+    if (count == 3) leapfrogLanes<1>(b, dt, lambda, pending + 2);
     if (count == 1) leapfrogLanes<1>(b, dt, lambda, pending);
   };
   const long long blocks = (n + kBlock - 1) / kBlock;

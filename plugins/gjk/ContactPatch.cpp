@@ -32,15 +32,25 @@ struct Frame {
     t1 = normal.cross(e).normalized();
     t2 = normal.cross(t1);
   }
-  Vector2r plane(const Vector3r& x) const { return {(x - o).dot(t1), (x - o).dot(t2)}; }
-  Real height(const Vector3r& x) const { return (x - o).dot(n); }
+};
+
+/// The frame seen from one body: its axes in the body's own frame and the plane's origin
+/// there (off = R^T (pos - o)), so that the points of a feature, given in the body's frame,
+/// are projected without being placed first (two dot products a point instead of a rotation
+/// and three dot products). With R the identity and pos zero, the numbers are the global ones.
+struct View {
+  Vector3r n, t1, t2, off;
+  View(const Frame& f, const Matrix3r& R, const Vector3r& pos)
+      : n(R.transpose() * f.n), t1(R.transpose() * f.t1), t2(n.cross(t1)), off(R.transpose() * (pos - f.o)) {}
+  Vector2r plane(const Vector3r& x) const { return {(x + off).dot(t1), (x + off).dot(t2)}; }
+  Real height(const Vector3r& x) const { return (x + off).dot(n); }
 };
 
 /// A flat face through the points p seen in the plane: its height over the plane h (the
 /// plane through their mean with Newell's normal m, for four corners the cross product of the
 /// diagonals, the same vector) and its corners q, counter-clockwise (the projection's
 /// orientation is the sign of m . n); false when the face is not flat enough to face n.
-bool flatFace(const Vector3r* p, int count, const Frame& f, Linear& h, Vector2r* q) {
+bool flatFace(const Vector3r* p, int count, const View& f, Linear& h, Vector2r* q) {
   Vector3r mean = Vector3r::Zero();
   for (int i = 0; i < count; ++i) mean += p[i];
   mean /= count;
@@ -54,7 +64,7 @@ bool flatFace(const Vector3r* p, int count, const Frame& f, Linear& h, Vector2r*
   if (!(mn * mn > 0.25 * m.squaredNorm())) return false;
   // m . (o + q1 t1 + q2 t2 + s n - mean) = 0, solved for s.
   const Real inv = 1 / mn;
-  h.c = m.dot(mean - f.o) * inv;
+  h.c = m.dot(mean + f.off) * inv;
   h.g = Vector2r(-m.dot(f.t1) * inv, -m.dot(f.t2) * inv);
   for (int i = 0; i < count; ++i) q[i] = f.plane(p[i]);
   if (mn < 0) std::reverse(q, q + count);
@@ -180,12 +190,13 @@ struct Support {
 
 /// The common support of the features p1 (body 1) and p2 (body 2) in the frame f; false if
 /// they do not lie on each other.
-bool commonSupport(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Frame& f, Real marginSum, Support& s) {
+bool commonSupport(const Vector3r* p1, int n1, const View& f1, const Vector3r* p2, int n2, const View& f2,
+                   Real marginSum, Support& s) {
   if (n1 >= 3 && n2 >= 3) {
     // Face on face: body 1's face clipped by each edge of body 2's.
     Linear h1, h2;
     Vector2r bufA[kMax], bufB[kMax], q2[kMax];
-    if (!flatFace(p1, n1, f, h1, bufA) || !flatFace(p2, n2, f, h2, q2)) return false;
+    if (!flatFace(p1, n1, f1, h1, bufA) || !flatFace(p2, n2, f2, h2, q2)) return false;
     Vector2r* in = bufA;
     Vector2r* out = bufB;
     int m = n1;
@@ -205,7 +216,7 @@ bool commonSupport(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const
   s.polygon = false;
   if (n1 == 2 && n2 == 2) {
     // Parallel edges (two cylinders side by side): the common stretch of the two lines.
-    const Vector2r a = f.plane(p1[0]), b = f.plane(p1[1]), d = f.plane(p2[0]), e = f.plane(p2[1]);
+    const Vector2r a = f1.plane(p1[0]), b = f1.plane(p1[1]), d = f2.plane(p2[0]), e = f2.plane(p2[1]);
     const Vector2r ab = b - a, de = e - d;
     const Real lab = ab.squaredNorm(), lde = de.squaredNorm();
     if (!(lab > 0) || !(lde > 0)) return false;
@@ -214,8 +225,8 @@ bool commonSupport(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const
     s.t0 = std::max<Real>(0, std::min(td, te));
     s.t1 = std::min<Real>(1, std::max(td, te));
     // Heights along body 1's line at t = 0 and 1; body 2's at the points of its line there.
-    const Real s1a = f.height(p1[0]), s1b = f.height(p1[1]);
-    const Real sd = f.height(p2[0]), se = f.height(p2[1]);
+    const Real s1a = f1.height(p1[0]), s1b = f1.height(p1[1]);
+    const Real sd = f2.height(p2[0]), se = f2.height(p2[1]);
     const Real ua = (a - d).dot(de) / lde, ub = (b - d).dot(de) / lde;
     const Real s2a = sd + ua * (se - sd), s2b = sd + ub * (se - sd);
     s.a = a;
@@ -229,10 +240,12 @@ bool commonSupport(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const
   const Vector3r* edge = edge1 ? p1 : p2;
   const Vector3r* face = edge1 ? p2 : p1;
   const int nf = edge1 ? n2 : n1;
+  const View& fe = edge1 ? f1 : f2;
+  const View& ff = edge1 ? f2 : f1;
   Linear hf;
   Vector2r q[kMax];
-  if (!flatFace(face, nf, f, hf, q)) return false;
-  const Vector2r a = f.plane(edge[0]), b = f.plane(edge[1]);
+  if (!flatFace(face, nf, ff, hf, q)) return false;
+  const Vector2r a = fe.plane(edge[0]), b = fe.plane(edge[1]);
   Real t0 = 0, t1 = 1;
   for (int i = 0; i < nf && t0 < t1; ++i) {
     const Linear l = leftOf(q[i], q[i + 1 == nf ? 0 : i + 1]);
@@ -242,8 +255,8 @@ bool commonSupport(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const
     if (lb < 0) t1 = std::min(t1, la / (la - lb));
   }
   // The local core gap: body 2's height minus body 1's.
-  const Real ga = edge1 ? hf.at(a) - f.height(edge[0]) : f.height(edge[0]) - hf.at(a);
-  const Real gb = edge1 ? hf.at(b) - f.height(edge[1]) : f.height(edge[1]) - hf.at(b);
+  const Real ga = edge1 ? hf.at(a) - fe.height(edge[0]) : fe.height(edge[0]) - hf.at(a);
+  const Real gb = edge1 ? hf.at(b) - fe.height(edge[1]) : fe.height(edge[1]) - hf.at(b);
   s.a = a;
   s.b = b;
   s.t0 = t0;
@@ -341,8 +354,9 @@ Real ContactPatch::energy(const Vector3r* p1, int n1, const Vector3r* p2, int n2
   constexpr Real none = std::numeric_limits<Real>::quiet_NaN();
   if (n1 < 2 || n2 < 2) return none;
   const Frame f(origin, n);
+  const View v(f, Matrix3r::Identity(), Vector3r::Zero());
   Support sup;
-  if (!commonSupport(p1, n1, p2, n2, f, marginSum, sup)) return none;
+  if (!commonSupport(p1, n1, v, p2, n2, v, marginSum, sup)) return none;
   Vector2r c;
   Real twist = 0;
   if (sup.polygon) {
@@ -355,10 +369,18 @@ Real ContactPatch::energy(const Vector3r* p1, int n1, const Vector3r* p2, int n2
 
 bool ContactPatch::centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin,
                           const Vector3r& n, Real marginSum, Vector3r& centre, Real& depth, Real& twistRadius) {
+  const Matrix3r I = Matrix3r::Identity();
+  const Vector3r zero = Vector3r::Zero();
+  return ContactPatch::centre(p1, n1, I, zero, p2, n2, I, zero, origin, n, marginSum, centre, depth, twistRadius);
+}
+
+bool ContactPatch::centre(const Vector3r* p1, int n1, const Matrix3r& R1, const Vector3r& pos1, const Vector3r* p2,
+                          int n2, const Matrix3r& R2, const Vector3r& pos2, const Vector3r& origin, const Vector3r& n,
+                          Real marginSum, Vector3r& centre, Real& depth, Real& twistRadius) {
   if (n1 < 2 || n2 < 2) return false;
   const Frame f(origin, n);
   Support sup;
-  if (!commonSupport(p1, n1, p2, n2, f, marginSum, sup)) return false;
+  if (!commonSupport(p1, n1, View(f, R1, pos1), p2, n2, View(f, R2, pos2), marginSum, sup)) return false;
   Vector2r c;
   // The overlap's change per unit motion of body 2's feature: along -n, turned about t1 and
   // about t2 (see below).

@@ -40,6 +40,12 @@ class ContactPatch {
   /// overlap.
   static bool centre(const Vector3r* p1, int n1, const Vector3r* p2, int n2, const Vector3r& origin, const Vector3r& n,
                      Real marginSum, Vector3r& centre, Real& depth, Real& twistRadius);
+  /// The same with each feature given in its body's frame (global x = pos + R x): the
+  /// functor's call, which projects the points without placing them first. Equal to the
+  /// call above on the placed points up to rounding.
+  static bool centre(const Vector3r* p1, int n1, const Matrix3r& R1, const Vector3r& pos1, const Vector3r* p2, int n2,
+                     const Matrix3r& R2, const Vector3r& pos2, const Vector3r& origin, const Vector3r& n,
+                     Real marginSum, Vector3r& centre, Real& depth, Real& twistRadius);
 
   /// The energy measure E of the same contact (the potential is kn E / 2; a length squared)
   /// whose gradient `centre` returns as force and point, or NaN where `centre` is false: for

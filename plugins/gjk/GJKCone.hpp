@@ -16,6 +16,7 @@ class GJKCone final : public GJKParticle {
       "GJK cone: base radius `radius`, height `height` along local z, rounded by `margin`; the body's "
       "position is the centroid (apex 3h/4 above it, base h/4 below), inertia about the centroid.";
   using Super = GJKParticle;
+  GJKCone() { cheapSupportValue_ = true; }
   static void declare(Declaration<GJKCone>& d);
   void configure() override;
 

@@ -13,6 +13,7 @@ class GJKCuboid final : public GJKParticle {
       "GJK cuboid: a box core with half-sizes `extent` (local x, y, z), centred on the body, rounded by "
       "`margin`.";
   using Super = GJKParticle;
+  GJKCuboid() { cheapSupportValue_ = true; }
   static void declare(Declaration<GJKCuboid>& d);
   void configure() override;
 

@@ -14,6 +14,7 @@ class GJKCylinder final : public GJKParticle {
       "GJK cylinder: radius `radius`, full height `height` along local z, centred on the body, rounded by "
       "`margin`.";
   using Super = GJKParticle;
+  GJKCylinder() { cheapSupportValue_ = true; }
   static void declare(Declaration<GJKCylinder>& d);
   void configure() override;
 

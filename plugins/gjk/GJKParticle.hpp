@@ -35,6 +35,10 @@ class GJKParticle : public ConvexShape {
   /// True for a ball core (GJKSphere): the pair functor's closed form. A flag, not a type
   /// test: comparing the type_info of two different types ends in a strcmp of their names.
   bool ballCore() const { return ballCore_; }
+  /// True when supportValue is exact and costs no more than a support point (no scan of
+  /// vertices): a pair not yet touching is then proven apart by its hint direction from the
+  /// support values and the orientations alone, before any rotation matrix is made.
+  bool cheapSupportValue() const { return cheapSupportValue_; }
   /// The rounded particle's surface: the core's support points pushed out by the margin
   /// along each direction (the support of the core plus a ball).
   SurfaceMesh surfaceMesh(int resolution) const override { return SurfaceMesh::fromSupport(*this, resolution, margin); }
@@ -80,6 +84,7 @@ class GJKParticle : public ConvexShape {
 
  protected:
   bool ballCore_ = false;
+  bool cheapSupportValue_ = false;
   /// For configure(): the schema checks the margin, this guards construction without the
   /// kernel's validation (make() in tests and tools).
   void checkMargin() const {

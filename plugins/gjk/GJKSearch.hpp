@@ -23,9 +23,17 @@ bool touch(Contact& c, const GJKParticleGeom* geom, const convex::PlacedShape& a
 /// search (a geometry whose bodies are found apart is reset by the interaction loop, so its
 /// warm start may change), or null for a pair without geometry, whose warm start is then
 /// made in `fresh` (set whenever the search ran). Saves the two copies of the warm start
-/// (some 200 bytes each) that `touch` makes for every contact.
+/// (some 200 bytes each) that `touch` makes for every contact. `hintTested`: the caller
+/// has tried the hint's direction already (hintSeparates), which is then not tried again.
 bool touchInPlace(Contact& c, convex::WarmStart* kept, const convex::PlacedShape& a, const convex::PlacedShape& b,
                   convex::Counters& counters, convex::Result& r, std::optional<convex::WarmStart>& fresh,
-                  bool polytopes);
+                  bool polytopes, bool hintTested = false);
+
+/// The hint's test from the support values of two cores whose supportValue is exact (the
+/// rounded bodies, margins m1 + m2, are apart along the hint direction), with the
+/// orientations as quaternions: for a pair without geometry, before the rotation matrices
+/// of a search are made. False when there is no hint or it does not separate them.
+bool hintSeparates(const Contact& c, const ConvexShape& s1, const Quaternionr& q1, const ConvexShape& s2,
+                   const Quaternionr& q2, const Vector3r& d, Real marginSum);
 
 }  // namespace sudodem::gjk_search

@@ -32,28 +32,32 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
     g.update(scene, c.id1, c.id2, n, b.pos[i1] + reach1 * n, b.pos[i2] - reach2 * n, depth, 0, isNew, false);
     return true;
   }
+  // A pair without geometry is mostly one that stays apart: its hint direction proves it
+  // from the support values, before the rotation matrices are made.
+  const bool hintTested = isNew && s1.cheapSupportValue() && s2.cheapSupportValue();
+  if (hintTested && gjk_search::hintSeparates(c, s1, b.ori[i1], s2, b.ori[i2], d, s1.margin + s2.margin)) return false;
   const convex::PlacedShape A{&s1, b.pos[i1], b.ori[i1].toRotationMatrix(), s1.margin, reach1};
   const convex::PlacedShape B{&s2, b.pos[i2], b.ori[i2].toRotationMatrix(), s2.margin, reach2};
   convex::Result r;
   std::optional<convex::WarmStart> fresh;
   const bool polytopes = !s1.coreVertices().empty() && !s2.coreVertices().empty();
-  if (!gjk_search::touchInPlace(c, isNew ? nullptr : &geom->warm, A, B, counters, r, fresh, polytopes)) return false;
+  if (!gjk_search::touchInPlace(c, isNew ? nullptr : &geom->warm, A, B, counters, r, fresh, polytopes, hintTested))
+    return false;
   GJKParticleGeom& g = isNew ? create(c) : *geom;
   if (isNew) g.warm = *fresh;
   // Features lying on each other (face on face, edge on face, parallel edges) are pushed at
   // the overlap-weighted centroid of their patch rather than at GJK's closest points, one
   // point of the patch that jumps across it when the tilt changes sign (ContactPatch.hpp).
+  // The features stay in their bodies' frames (the patch projects them from there).
   GJKParticle::Feature f1, f2;
   s1.contactFeature(A.R.transpose() * r.normal, f1);
   if (f1.count >= 2) s2.contactFeature(-(B.R.transpose() * r.normal), f2);
   if (f2.count >= 2) {
-    for (int k = 0; k < f1.count; ++k) f1.p[k] = A.pos + A.R * f1.p[k];
-    for (int k = 0; k < f2.count; ++k) f2.p[k] = B.pos + B.R * f2.p[k];
     Vector3r centre;
     Real depth = 0, twist = 0;
     const Vector3r mid = 0.5 * (r.point1 + r.point2);
-    if (ContactPatch::centre(f1.p, f1.count, f2.p, f2.count, mid, r.normal, s1.margin + s2.margin, centre, depth,
-                             twist)) {
+    if (ContactPatch::centre(f1.p, f1.count, A.R, A.pos, f2.p, f2.count, B.R, B.pos, mid, r.normal,
+                             s1.margin + s2.margin, centre, depth, twist)) {
       const Vector3r half = 0.5 * depth * r.normal;
       g.update(scene, c.id1, c.id2, r.normal, centre + half, centre - half, depth, r.iterations, isNew, false);
       g.twistRadius = twist;
