@@ -362,22 +362,10 @@ void InsertionSortCollider::sortEntries() {
 
 void InsertionSortCollider::sweepEntry(std::size_t k, std::vector<std::pair<BodyId, BodyId>>& out) const {
   const std::size_t n = sId_.size();
-  const Real* sMin = sMin_.data();
-  const Real* bMin = bMin_.data();
-  const Real* bMax = bMax_.data();
-  const Real* cMin = cMin_.data();
-  const Real* cMax = cMax_.data();
-  const BodyId* ids = sId_.data();
-  const std::uint8_t* fixed = sFixed_.data();
   const Real hi = sMax_[k];
-  const Real b0 = bMin[k], b1 = bMax[k], c0 = cMin[k], c1 = cMax[k];
-  const bool fk = fixed[k] != 0;
   // Every later entry has min >= this min; it overlaps on the sort axis iff min <= hi.
-  for (std::size_t m = k + 1; m < n && sMin[m] <= hi; ++m) {
-    if (bMin[m] > b1 || b0 > bMax[m] || cMin[m] > c1 || c0 > cMax[m]) continue;
-    if (fk && fixed[m] != 0) continue;  // two fixed bodies never interact
-    if (!spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(ids[m]))) continue;
-    out.emplace_back(ids[k], ids[m]);
+  for (std::size_t m = k + 1; m < n && sMin_[m] <= hi; ++m) {
+    if (entriesPair(k, m)) out.emplace_back(sId_[k], sId_[m]);
   }
 }
 
@@ -401,12 +389,6 @@ void InsertionSortCollider::sweep() {
 
 void InsertionSortCollider::gridSweep() {
   const std::size_t n = sId_.size();
-  const Real* sMin = sMin_.data();
-  const Real* sMax = sMax_.data();
-  const Real* bMin = bMin_.data();
-  const Real* bMax = bMax_.data();
-  const Real* cMin = cMin_.data();
-  const Real* cMax = cMax_.data();
   const BodyId* ids = sId_.data();
   const std::uint8_t* fixed = sFixed_.data();
   const std::uint32_t* rank = rank_.data();
@@ -449,11 +431,7 @@ void InsertionSortCollider::gridSweep() {
       if (grid_.binned(static_cast<std::size_t>(ids[k]))) {
         for (const BodyId j : large) {
           const std::uint32_t m = rank[static_cast<std::size_t>(j)];
-          if (m <= k || sMin[m] > sMax[k]) continue;
-          if (bMin[m] > bMax[k] || bMin[k] > bMax[m] || cMin[m] > cMax[k] || cMin[k] > cMax[m]) continue;
-          if (fixed[k] != 0 && fixed[m] != 0) continue;
-          if (!spheresOverlap(static_cast<std::size_t>(ids[k]), static_cast<std::size_t>(j))) continue;
-          withLarge.emplace_back(static_cast<std::uint32_t>(k), m);
+          if (m > k && entriesPair(k, m)) withLarge.emplace_back(static_cast<std::uint32_t>(k), m);
         }
       } else {
         slab.clear();

@@ -96,6 +96,14 @@ class InsertionSortCollider final : public Engine {
   void erasePairs(Scene& scene) const;
   void insertPairs(Scene& scene) const;
   bool overlap(std::size_t a, std::size_t b) const;
+  /// The sweep's tests of the entries at positions k < m of the sorted array (min_m >=
+  /// min_k holds by the order): the boxes overlap, not both fixed, the spheres overlap.
+  bool entriesPair(std::size_t k, std::size_t m) const {
+    if (sMin_[m] > sMax_[k]) return false;
+    if (bMin_[m] > bMax_[k] || bMin_[k] > bMax_[m] || cMin_[m] > cMax_[k] || cMin_[k] > cMax_[m]) return false;
+    if (sFixed_[k] != 0 && sFixed_[m] != 0) return false;  // two fixed bodies never interact
+    return spheresOverlap(static_cast<std::size_t>(sId_[k]), static_cast<std::size_t>(sId_[m]));
+  }
   bool spheresOverlap(std::size_t a, std::size_t b) const {
     const Real ra = reach_[a], rb = reach_[b];
     if (!(ra < kInf) || !(rb < kInf)) return true;
