@@ -179,11 +179,11 @@ void InsertionSortCollider::run(Scene& scene) {
   if (method_ == Method::Auto) {
     // Seconds per tested pair and body: the model by which the next runs choose.
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // The counts choose() made for this run, the sweep's made here if choose() did not need it.
     if (m == Method::Grid) {
-      gridCost_ =
-          (secs + buildSecs_) / (grid_.candidatePairs() + static_cast<double>(grid_.large().size() + 1) * n + n + 1);
+      gridCost_ = (secs + buildSecs_) / gridWork_;
     } else {
-      sweepCost_ = secs / (sweepCandidates() + n + 1);
+      sweepCost_ = secs / (sweepWork_ > 0 ? sweepWork_ : sweepCandidates() + static_cast<double>(n) + 1);
     }
   }
   erasePairs(scene);
@@ -478,6 +478,7 @@ double InsertionSortCollider::sweepCandidates() const {
 }
 
 InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
+  sweepWork_ = 0;
   if (method_ == Method::Sweep || n < 2) return Method::Sweep;
   const auto t0 = std::chrono::steady_clock::now();
   const bool built = grid_.build(lo_, hi_, kCellsPerBody * n + 1024);
@@ -488,8 +489,10 @@ InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
   // run's counts. An unmeasured method is tried first (the grid before the sweep).
   const double nn = static_cast<double>(n);
   const double gridWork = grid_.candidatePairs() + static_cast<double>(grid_.large().size() + 1) * nn + nn + 1;
+  gridWork_ = gridWork;
   if (gridCost_ == 0) return Method::Grid;
   const double sweepWork = sweepCandidates() + nn + 1;
+  sweepWork_ = sweepWork;
   const double tGrid = gridCost_ * gridWork;
   if (sweepCost_ == 0) {
     // The sweep is tried once unless it would test far more pairs than the grid.

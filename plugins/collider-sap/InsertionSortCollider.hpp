@@ -125,6 +125,9 @@ class InsertionSortCollider final : public Engine {
   double sweepCost_ = 0, gridCost_ = 0;
   int sinceOther_ = 0;
   double buildSecs_ = 0;  ///< seconds the last grid build took
+  /// This run's counts of tested pairs plus bodies (auto): the grid's, and the sweep's or 0
+  /// when choose() did not need it.
+  double gridWork_ = 0, sweepWork_ = 0;
   bool built_ = false;
   bool warnedNoRadius_ = false;
   bool fullSort_ = true;  ///< sort the next run with std::sort (fresh array)
