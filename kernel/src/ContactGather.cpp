@@ -2,96 +2,113 @@
 #include "sudodem/kernel/ContactGather.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace sudodem {
 
 namespace {
 
-// Bodies per OpenMP chunk: a fixed size; every body is summed by one thread in a fixed
-// order, so no schedule changes a result.
-constexpr long long kBodyBlock = 256;
+constexpr std::int32_t kUnseen = -1;
+constexpr std::int32_t kShared = -2;
 
 }  // namespace
 
-void ContactGather::rebuild(const ContactContainer& contacts, std::size_t bodies) {
-  const std::size_t n = contacts.size();
-  pairs_.resize(n);
-  slot1_.resize(n);
-  slot2_.resize(n);
-  first_.assign(bodies + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Contact& c = contacts[k];
-    pairs_[k] = pairOf(c);
-    ++first_[static_cast<std::size_t>(c.id1) + 1];
-    ++first_[static_cast<std::size_t>(c.id2) + 1];
+bool ContactGather::prepare(const Scene& scene, int chunks) {
+  const std::size_t n = scene.contacts.size();
+  // Record slots take 30 bits of a plan entry.
+  if (n >= kNoRecord || chunks < 1) return false;
+  if (!valid_ || n != n_ || chunks != chunks_ || scene.bodies.size() != bodies_ ||
+      scene.contacts.version() != version_) {
+    rebuild(scene, chunks);
   }
-  for (std::size_t i = 0; i < bodies; ++i) first_[i + 1] += first_[i];
-  // Slots handed out in contact order, so each body's run is in contact order.
-  std::vector<std::uint32_t> next(first_.begin(), first_.end() - 1);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Contact& c = contacts[k];
-    slot1_[k] = next[static_cast<std::size_t>(c.id1)]++;
-    slot2_[k] = next[static_cast<std::size_t>(c.id2)]++;
+  return true;
+}
+
+void ContactGather::rebuild(const Scene& scene, int chunks) {
+  const ContactContainer& contacts = scene.contacts;
+  n_ = contacts.size();
+  chunks_ = chunks;
+  bodies_ = scene.bodies.size();
+  version_ = contacts.version();
+  // Which chunk owns each body: the only one its contacts are in, or none (shared).
+  std::vector<std::int32_t> owner(bodies_, kUnseen);
+  for (int ch = 0; ch < chunks; ++ch) {
+    const std::size_t end = chunkBegin(ch + 1);
+    for (std::size_t k = chunkBegin(ch); k < end; ++k) {
+      const Contact& c = contacts[k];
+      for (const BodyId id : {c.id1, c.id2}) {
+        std::int32_t& o = owner[static_cast<std::size_t>(id)];
+        if (o == kUnseen)
+          o = ch;
+        else if (o != ch)
+          o = kShared;
+      }
+    }
   }
-  slots_.assign(2 * n, Slot{});
+  shared_.clear();
+  std::vector<std::uint32_t> sharedIndex(bodies_, 0);
+  for (std::size_t i = 0; i < bodies_; ++i) {
+    if (owner[i] != kShared) continue;
+    sharedIndex[i] = static_cast<std::uint32_t>(shared_.size());
+    shared_.push_back(static_cast<std::uint32_t>(i));
+  }
+  // Records for the contacts of shared bodies, in contact order; entries per shared body.
+  plan_.resize(n_);
+  sharedFirst_.assign(shared_.size() + 1, 0);
+  std::uint32_t slots = 0;
+  for (std::size_t k = 0; k < n_; ++k) {
+    const Contact& c = contacts[k];
+    const bool shared1 = owner[static_cast<std::size_t>(c.id1)] == kShared;
+    const bool shared2 = owner[static_cast<std::size_t>(c.id2)] == kShared;
+    std::uint32_t plan = (shared1 ? 0 : kOwns1) | (shared2 ? 0 : kOwns2);
+    if (shared1 || shared2) {
+      plan |= slots++;
+      if (shared1) ++sharedFirst_[sharedIndex[static_cast<std::size_t>(c.id1)] + 1];
+      if (shared2) ++sharedFirst_[sharedIndex[static_cast<std::size_t>(c.id2)] + 1];
+    } else {
+      plan |= kNoRecord;
+    }
+    plan_[k] = plan;
+  }
+  for (std::size_t s = 0; s < shared_.size(); ++s) sharedFirst_[s + 1] += sharedFirst_[s];
+  entries_.resize(sharedFirst_.back());
+  std::vector<std::uint32_t> next(sharedFirst_.begin(), sharedFirst_.end() - 1);
+  for (std::size_t k = 0; k < n_; ++k) {
+    const std::uint32_t plan = plan_[k];
+    const std::uint32_t slot = plan & kSlotMask;
+    if (slot == kNoRecord) continue;
+    const Contact& c = contacts[k];
+    if ((plan & kOwns1) == 0) entries_[next[sharedIndex[static_cast<std::size_t>(c.id1)]]++] = slot << 1;
+    if ((plan & kOwns2) == 0) entries_[next[sharedIndex[static_cast<std::size_t>(c.id2)]]++] = (slot << 1) | 1U;
+  }
+  records_.assign(slots, Record{});
   valid_ = true;
 }
 
-void ContactGather::begin(const Scene& scene) {
-  // Slot indices are 32-bit: beyond that, the serial pass.
-  parallel_ = 2 * scene.contacts.size() < std::numeric_limits<std::uint32_t>::max();
-  stale_.store(false, std::memory_order_relaxed);
-  // A count that differs shows a change at once; equal counts are checked pair by pair in store().
-  storing_ = parallel_ && valid_ && pairs_.size() == scene.contacts.size() && first_.size() == scene.bodies.size() + 1;
-}
-
-std::size_t ContactGather::serialPass(Scene& scene) const {
-  std::size_t real = 0;
-  for (const Contact& c : scene.contacts) {
-    if (!c.isReal()) continue;
-    ++real;
-    add(scene, c);
-  }
-  return real;
-}
-
-std::size_t ContactGather::finish(Scene& scene) {
-  if (!parallel_) {
-    valid_ = false;  // the contacts may change unseen before the next parallel step
-    return serialPass(scene);
-  }
-  if (!storing_ || stale_.load(std::memory_order_relaxed)) {
-    // The contact list changed: sum this step serially, lay the slots out for the next.
-    const std::size_t real = serialPass(scene);
-    rebuild(scene.contacts, scene.bodies.size());
-    return real;
-  }
+void ContactGather::addShared(Scene& scene) const {
   auto& f = scene.bodies.force;
   auto& t = scene.bodies.torque;
-  const std::size_t bodies = scene.bodies.size();
-  const auto blocks = (static_cast<long long>(bodies) + kBodyBlock - 1) / kBodyBlock;
-  const Slot* slots = slots_.data();
-  const std::uint32_t* first = first_.data();
-  long long live = 0;
-#pragma omp parallel for schedule(static) reduction(+ : live)
-  for (long long blk = 0; blk < blocks; ++blk) {
-    const auto end = std::min(bodies, static_cast<std::size_t>((blk + 1) * kBodyBlock));
-    for (auto i = static_cast<std::size_t>(blk * kBodyBlock); i < end; ++i) {
-      const std::uint32_t last = first[i + 1];
-      if (first[i] == last) continue;
-      Vector3r fi = f[i], ti = t[i];
-      for (std::uint32_t s = first[i]; s < last; ++s) {
-        if (slots[s].live == 0) continue;
-        ++live;
-        fi += slots[s].force;
-        ti += slots[s].torque;
+  const auto count = static_cast<long long>(shared_.size());
+#pragma omp for schedule(static)
+  for (long long s = 0; s < count; ++s) {
+    const auto i = static_cast<std::size_t>(shared_[static_cast<std::size_t>(s)]);
+    Vector3r fi = f[i], ti = t[i];
+    const std::uint32_t last = sharedFirst_[static_cast<std::size_t>(s) + 1];
+    for (std::uint32_t e = sharedFirst_[static_cast<std::size_t>(s)]; e < last; ++e) {
+      const std::uint32_t entry = entries_[e];
+      const Record& r = records_[entry >> 1];
+      if (r.live == 0) continue;
+      // As ContactGather::add: body 1 takes +F, body 2 -F (subtracted: the same bits).
+      if ((entry & 1U) == 0) {
+        fi += r.force;
+        ti += r.torque1;
+      } else {
+        fi -= r.force;
+        ti += r.torque2;
       }
-      f[i] = fi;
-      t[i] = ti;
     }
+    f[i] = fi;
+    t[i] = ti;
   }
-  return static_cast<std::size_t>(live / 2);
 }
 
 }  // namespace sudodem

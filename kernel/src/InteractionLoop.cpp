@@ -201,19 +201,33 @@ void InteractionLoop::run(Scene& scene) {
   std::size_t real = 0;
   // An OpenMP region costs microseconds even when it runs on one thread (an if() clause
   // does not avoid that): small scenes take the plain loop.
-  const bool parallel = n > 512 && scene.threads > 1;
+  const bool parallel = n > 512 && scene.threads > 1 && gather_.prepare(scene, scene.threads);
   if (parallel) {
-    gather_.begin(scene);
-    // The thread that ran a contact's law copies its force into its bodies' slots, while
-    // it is in cache; each body then sums its slots in contact order (ContactGather).
-    std::vector<ThreadTally> tallies(timing ? static_cast<std::size_t>(omp_get_max_threads()) : 0);
+    // The contacts in one consecutive chunk per thread: each thread sums the bodies only
+    // its chunk touches as it goes, and records the forces for the bodies it shares with
+    // another chunk, which sum them after the loop (ContactGather). Results do not depend
+    // on the chunks: every body sums its contacts in contact order.
+    std::vector<ThreadTally> tallies(timing ? static_cast<std::size_t>(gather_.chunks()) : 0);
+    const int chunks = gather_.chunks();
+    long long realCount = 0;
     auto loop = [&](auto timedLoop) {
-#pragma omp parallel for schedule(guided, 64)
-      for (long long k = 0; k < n; ++k) {
-        ThreadTally* tally = nullptr;
-        if constexpr (decltype(timedLoop)::value) tally = &tallies[static_cast<std::size_t>(omp_get_thread_num())];
-        one(k, tally, timedLoop);
-        gather_.store(static_cast<std::size_t>(k), contacts[static_cast<std::size_t>(k)]);
+#pragma omp parallel num_threads(chunks) reduction(+ : realCount)
+      {
+        const int threads = omp_get_num_threads();
+        // Fewer threads than chunks (an OpenMP limit): a thread runs several chunks.
+        for (int ch = omp_get_thread_num(); ch < chunks; ch += threads) {
+          ThreadTally* tally = nullptr;
+          if constexpr (decltype(timedLoop)::value) tally = &tallies[static_cast<std::size_t>(ch)];
+          const auto end = static_cast<long long>(gather_.chunkBegin(ch + 1));
+          for (auto k = static_cast<long long>(gather_.chunkBegin(ch)); k < end; ++k) {
+            one(k, tally, timedLoop);
+            const Contact& c = contacts[static_cast<std::size_t>(k)];
+            realCount += c.isReal() ? 1 : 0;
+            gather_.add(scene, static_cast<std::size_t>(k), c);
+          }
+        }
+#pragma omp barrier
+        gather_.addShared(scene);
       }
     };
     if (timing)
@@ -221,11 +235,8 @@ void InteractionLoop::run(Scene& scene) {
     else
       loop(std::false_type{});
     for (const auto& tl : tallies) mergeTally(tl.list());
-    // Each body sums its contacts in contact order: no atomics, the same sums for any thread count.
-    real = gather_.finish(scene);
+    real = static_cast<std::size_t>(realCount);
   } else {
-    // The contacts may change before the next parallel step without the slots seeing it.
-    gather_.invalidate();
     // One thread: the same sums in the same (contact) order, while the contact's physics
     // is still in cache, instead of a second pass that fetches it again.
     auto serial = [&](ThreadTally* tally, auto timedLoop) {

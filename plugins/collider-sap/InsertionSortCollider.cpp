@@ -188,6 +188,7 @@ void InsertionSortCollider::run(Scene& scene) {
   }
   erasePairs(scene);
   insertPairs(scene);
+  scene.contacts.sortByBodies();
   ++numRuns_;
 }
 

@@ -76,6 +76,54 @@ TEST(ContactContainer, EraseIfKeepsOrderAndIndex) {
   EXPECT_FALSE(cc.insert(8, 108));
 }
 
+TEST(ContactContainer, SortByBodiesMergesTheNewPairsIn) {
+  ContactContainer cc;
+  for (BodyId i : {4, 1, 7, 2}) cc.insert(i, i + 10);
+  cc.sortByBodies();
+  EXPECT_EQ(pairsOf(cc), (std::vector<std::pair<BodyId, BodyId>>{{1, 11}, {2, 12}, {4, 14}, {7, 17}}));
+  for (auto& c : cc) c.iterMadeReal = c.id1;  // follows its contact through the moves
+  const auto before = cc.version();
+  cc.sortByBodies();  // in order already: nothing changes
+  EXPECT_EQ(cc.version(), before);
+  cc.insert(3, 0);
+  cc.insert(7, 8);
+  cc.insert(2, 20);
+  EXPECT_NE(cc.version(), before);
+  cc.sortByBodies();
+  EXPECT_EQ(pairsOf(cc), (std::vector<std::pair<BodyId, BodyId>>{
+                             {0, 3}, {1, 11}, {2, 12}, {2, 20}, {4, 14}, {7, 8}, {7, 17}}));
+  for (const auto& c : cc) {
+    EXPECT_EQ(cc.find(c.id2, c.id1), &c);
+    if (c.id2 == c.id1 + 10) {
+      EXPECT_EQ(c.iterMadeReal, c.id1);
+    }
+  }
+}
+
+TEST(ContactContainer, VersionChangesWithTheList) {
+  ContactContainer cc;
+  auto v = cc.version();
+  auto changed = [&] {
+    const bool c = cc.version() != v;
+    v = cc.version();
+    return c;
+  };
+  cc.insert(0, 1);
+  EXPECT_TRUE(changed());
+  cc.insert(1, 0);  // already there
+  EXPECT_FALSE(changed());
+  cc.eraseIf([](const Contact&) { return false; });
+  EXPECT_FALSE(changed());
+  cc.insert(2, 3);
+  EXPECT_TRUE(changed());
+  cc.eraseIf([](const Contact& c) { return c.id1 == 0; });
+  EXPECT_TRUE(changed());
+  cc.renumber({-1, -1, 0, 1});
+  EXPECT_TRUE(changed());
+  cc.clear();
+  EXPECT_TRUE(changed());
+}
+
 TEST(ContactContainer, EraseIfNothingOrEverything) {
   ContactContainer cc;
   cc.insert(1, 2);

@@ -7,7 +7,7 @@
 
 // The plugin ABI version. Major: any incompatible change of these headers (a plugin built
 // for another major is refused). Minor: additions (a plugin may need minor <= kernel's).
-#define SUDODEM_ABI_MAJOR 9
+#define SUDODEM_ABI_MAJOR 10
 #define SUDODEM_ABI_MINOR 0
 
 #define SUDODEM_STR_(x) #x

@@ -13,6 +13,8 @@ namespace sudodem {
 
 /// Flat storage of contacts with O(1) lookup by body pair. The order of contacts depends
 /// only on the order of insertions and erasures (both serial), never on the thread count.
+/// A contact's bodies are not changed in place (erase it and insert the new pair): the
+/// kernel's force gather keeps a layout per contact list, valid while version() is unchanged.
 class ContactContainer {
  public:
   static std::uint64_t key(BodyId a, BodyId b) {
@@ -42,6 +44,8 @@ class ContactContainer {
     return i == PairIndex::kAbsent ? nullptr : &contacts_[i];
   }
   bool contains(BodyId a, BodyId b) const { return index_.find(key(a, b)) != PairIndex::kAbsent; }
+  /// Changes whenever a contact is added or removed or the order changes.
+  std::uint64_t version() const { return version_; }
 
   /// Adds a potential contact unless the pair is already present; returns whether it was added.
   bool insert(BodyId a, BodyId b) {
@@ -50,6 +54,7 @@ class ContactContainer {
     c.id1 = std::min(a, b);
     c.id2 = std::max(a, b);
     contacts_.push_back(std::move(c));
+    ++version_;
     return true;
   }
 
@@ -67,8 +72,25 @@ class ContactContainer {
     if (removed != 0) {
       contacts_.resize(out);
       rebuildIndex();
+      ++version_;
     }
     return removed;
+  }
+
+  /// Puts the contacts in (id1, id2) order. A pass over the contacts then walks the bodies
+  /// in id order, each body's state fetched near its neighbours' (generators number bodies
+  /// in space), and threads that take the contacts in ranges touch mostly bodies of their
+  /// own range, which the integrator's ranges also give them. The order then depends only on
+  /// the set of pairs, not on when each was found. eraseIf keeps the order and insert
+  /// appends: the unsorted tail is sorted and merged in.
+  void sortByBodies() {
+    auto less = [](const Contact& a, const Contact& b) { return key(a.id1, a.id2) < key(b.id1, b.id2); };
+    const auto mid = std::is_sorted_until(contacts_.begin(), contacts_.end(), less);
+    if (mid == contacts_.end()) return;
+    std::sort(mid, contacts_.end(), less);
+    std::inplace_merge(contacts_.begin(), mid, contacts_.end(), less);
+    rebuildIndex();
+    ++version_;
   }
 
   /// After BodyStore::removeIf: drops the contacts of removed bodies (newId -1) and
@@ -83,11 +105,13 @@ class ContactContainer {
       c.id2 = newId[static_cast<std::size_t>(c.id2)];
     }
     rebuildIndex();
+    ++version_;
   }
 
   void clear() {
     contacts_.clear();
     index_.clear();
+    ++version_;
   }
 
  private:
@@ -97,6 +121,7 @@ class ContactContainer {
   }
   std::vector<Contact> contacts_;
   PairIndex index_;
+  std::uint64_t version_ = 0;
 };
 
 }  // namespace sudodem

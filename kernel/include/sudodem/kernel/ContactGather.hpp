@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -14,38 +13,53 @@ namespace sudodem {
 /// contacts in contact (container) order: the same additions in the same order as one pass
 /// over the contacts, hence the same bits, for any thread count.
 ///
-/// In parallel, each body owns a run of slots, one per contact it is in, in contact order.
-/// The thread that ran a contact's law copies its force and torques into the contact's two
-/// slots (store()), while they are in its cache; then every body sums its own slots, a
-/// sequential read, and no two threads write the same body. The slots are laid out again
-/// whenever the contact list changed (the collider ran), which store() notices; that
-/// step's sums then come from one serial pass.
+/// In parallel the contacts are split into as many consecutive chunks as there are threads.
+/// A body whose contacts all lie in one chunk is summed by that chunk's thread as it goes,
+/// in contact order, like the serial pass; no other thread touches it. A body with
+/// contacts in several chunks (few, when the contacts are ordered by body, as
+/// ContactContainer::sortByBodies leaves them) gets its contacts' forces through records
+/// written by the threads that ran them, which it sums after the loop, in contact order.
+/// The layout (who owns which body, which contacts write a record) is made again whenever
+/// the contact list or the thread count changed.
 class ContactGather {
  public:
-  /// Before a contact loop that runs on several threads (one thread sums as it goes, with add()).
-  void begin(const Scene& scene);
-  /// In the contact loop, after contact k's law (any thread; contact k only).
-  void store(std::size_t k, const Contact& c) {
-    if (!storing_) return;
-    if (pairs_[k] != pairOf(c)) {
-      stale_.store(true, std::memory_order_relaxed);
-      return;
-    }
-    Slot& a = slots_[slot1_[k]];
-    Slot& b = slots_[slot2_[k]];
+  /// Before a contact loop split into `chunks` chunks: lays the gather out again if the
+  /// contact list changed. False: run the loop serially (more contacts than 32-bit entries hold).
+  bool prepare(const Scene& scene, int chunks);
+  int chunks() const { return chunks_; }
+  std::size_t chunkBegin(int chunk) const {
+    return static_cast<std::size_t>(static_cast<unsigned long long>(n_) * static_cast<unsigned>(chunk) /
+                                    static_cast<unsigned>(chunks_));
+  }
+  /// After contact k's law, by the thread running k's chunk, contacts in order.
+  void add(Scene& scene, std::size_t k, const Contact& c) {
+    const std::uint32_t plan = plan_[k];
     if (!c.isReal()) {
-      a.live = b.live = 0;
+      if ((plan & kSlotMask) != kNoRecord) records_[plan & kSlotMask].live = 0;
       return;
     }
     const IPhys& p = *c.phys;
-    a.force = p.force;
-    a.torque = p.torque1;
-    a.live = 1;
-    // Adding −F is subtracting F, bit for bit.
-    b.force = -p.force;
-    b.torque = p.torque2;
-    b.live = 1;
+    if ((plan & kOwns1) != 0) {
+      const auto i1 = static_cast<std::size_t>(c.id1);
+      scene.bodies.force[i1] += p.force;
+      scene.bodies.torque[i1] += p.torque1;
+    }
+    if ((plan & kOwns2) != 0) {
+      const auto i2 = static_cast<std::size_t>(c.id2);
+      scene.bodies.force[i2] -= p.force;
+      scene.bodies.torque[i2] += p.torque2;
+    }
+    if ((plan & kSlotMask) != kNoRecord) {
+      Record& r = records_[plan & kSlotMask];
+      r.force = p.force;
+      r.torque1 = p.torque1;
+      r.torque2 = p.torque2;
+      r.live = 1;
+    }
   }
+  /// After every chunk's loop, called by every thread of the parallel region (a work-shared
+  /// loop): the bodies in several chunks sum their records.
+  void addShared(Scene& scene) const;
   /// Adds one real contact's force and torques to its two bodies: a step of the serial
   /// pass, in the order every path of the gather follows.
   static void add(Scene& scene, const Contact& c) {
@@ -56,30 +70,28 @@ class ContactGather {
     scene.bodies.torque[i1] += p.torque1;
     scene.bodies.torque[i2] += p.torque2;
   }
-  /// After the contact loop: adds the sums to the bodies; returns the number of real contacts.
-  std::size_t finish(Scene& scene);
-  /// A step whose forces were summed elsewhere (one thread): lay the slots out again at
-  /// the next parallel step.
-  void invalidate() { valid_ = false; }
 
  private:
-  struct Slot {
-    Vector3r force, torque;
+  struct Record {
+    Vector3r force, torque1, torque2;
     std::uint8_t live = 0;
   };
-  static std::uint64_t pairOf(const Contact& c) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.id1)) << 32) | static_cast<std::uint32_t>(c.id2);
-  }
-  std::size_t serialPass(Scene& scene) const;
-  void rebuild(const ContactContainer& contacts, std::size_t bodies);
-  std::vector<std::uint64_t> pairs_;          ///< (id1, id2) of each contact when the slots were laid out
-  std::vector<std::uint32_t> slot1_, slot2_;  ///< per contact, its slot in body 1's and body 2's run
-  std::vector<std::uint32_t> first_;          ///< per body, its first slot (one more at the end)
-  std::vector<Slot> slots_;
-  bool valid_ = false;  ///< the slots match the contact list of the last rebuild
-  bool parallel_ = false;
-  bool storing_ = false;  ///< store() fills slots this step
-  std::atomic<bool> stale_{false};
+  // plan_[k]: whether k's thread adds to body 1 / body 2 itself, and k's record (if any).
+  static constexpr std::uint32_t kOwns1 = 1U << 31;
+  static constexpr std::uint32_t kOwns2 = 1U << 30;
+  static constexpr std::uint32_t kSlotMask = kOwns2 - 1;
+  static constexpr std::uint32_t kNoRecord = kSlotMask;
+  void rebuild(const Scene& scene, int chunks);
+  std::size_t n_ = 0;  ///< contacts when laid out
+  int chunks_ = 0;
+  std::size_t bodies_ = 0;
+  std::uint64_t version_ = 0;  ///< ContactContainer::version() when laid out
+  bool valid_ = false;
+  std::vector<std::uint32_t> plan_;         ///< per contact
+  std::vector<Record> records_;             ///< per contact with a shared body
+  std::vector<std::uint32_t> shared_;       ///< the bodies with contacts in several chunks
+  std::vector<std::uint32_t> sharedFirst_;  ///< per shared body, its first entry (one more at the end)
+  std::vector<std::uint32_t> entries_;      ///< per shared body, its records in contact order: slot << 1 | (1 if body 2)
 };
 
 }  // namespace sudodem
