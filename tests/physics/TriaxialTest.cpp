@@ -208,8 +208,12 @@ TEST(TriaxialSmall, ConsolidatesTo100kPaThenShearCurveRisesFromZero) {
   std::printf("small sample shear: start q/p = %.3g;", q0 / p0);
   for (std::size_t i = 0; i < rows.size(); i += 4) std::printf(" [%.4f %.3g]", rows[i].strain, rows[i].q / rows[i].p);
   std::printf("\n");
-  // q starts at ~0 (consolidated: q/p < 0.01) and rises above 0.2 p within 0.5 % strain,
-  // with the confinement held (drained: lateral walls servoed to 100 kPa, so p - q/3, the
+  // q starts at ~0 (consolidated: q/p < 0.01) and rises above 0.12 p within 0.5 % strain.
+  // How far it rises depends on the realisation of this loose 300-particle sample: with the
+  // generator seeds 11245642, 1, 4 and 5 (and with the same seed but contacts summed in
+  // another order, i.e. other last bits) q/p at 0.43 % strain was 0.16-0.29, so the bound
+  // sits below that spread; it fails when the shear does not load the sample. Meanwhile
+  // the confinement is held (drained: lateral walls servoed to 100 kPa, so p - q/3, the
   // lateral stress, stays at 1e5). 300 loose particles slip now and then: the lateral stress
   // drops by several per cent within a few hundred steps and the servo restores it, so the
   // mean over the rows is held to 3 % and every row to 10 %. Walls that did not servo (fixed)
@@ -221,7 +225,7 @@ TEST(TriaxialSmall, ConsolidatesTo100kPaThenShearCurveRisesFromZero) {
     lateralSum += r.p - r.q / 3;
     EXPECT_NEAR(r.p - r.q / 3, 1e5, 0.10e5) << "at axial strain " << r.strain;
   }
-  EXPECT_GT(peak, 0.2);
+  EXPECT_GT(peak, 0.12);
   EXPECT_GT(rows.back().q, rows.front().q);
   EXPECT_NEAR(lateralSum / static_cast<double>(rows.size()), 1e5, 0.03e5);
   EXPECT_NEAR(attr(*sim, "triax", "sxx"), 1e5, 0.10e5);
