@@ -205,6 +205,15 @@ struct Simplex {
   }
   /// Keep the vertices that carry the closest point, in the order the sub-algorithm gave.
   void reduceTo(const Closest& c) {
+    // The usual answer of a warm search keeps the vertices where they are (the moved simplex
+    // still carries the closest point): only the weights change, the five arrays stay.
+    int kept = 0;
+    while (kept < c.n && c.idx[kept] == kept) ++kept;
+    if (kept == c.n) {
+      for (int m = 0; m < c.n; ++m) lambda[m] = c.lambda[m];
+      n = c.n;
+      return;
+    }
     Vector3r w2[4], pa2[4], pb2[4], la2[4], lb2[4];
     for (int m = 0; m < c.n; ++m) {
       w2[m] = w[c.idx[m]];
@@ -789,9 +798,16 @@ Result contact(const PlacedShape& a, const PlacedShape& b, WarmStart& warm, cons
   {
     const int cached = warm.simplexSize < 0 ? 0 : (warm.simplexSize > 3 ? 3 : warm.simplexSize);
     for (int m = 0; m < cached; ++m) {
+      // A polytope simplex often repeats a body's point (a vertex against a face, edges
+      // against each other): that point is placed once (the same numbers as placing it again).
       Vertex c;
-      c.pa = a.pos + a.R * warm.local1[m];
-      c.pb = b.pos + b.R * warm.local2[m];
+      int sameA = -1, sameB = -1;
+      for (int k = 0; k < m; ++k) {
+        if (warm.local1[k] == warm.local1[m]) sameA = k;
+        if (warm.local2[k] == warm.local2[m]) sameB = k;
+      }
+      c.pa = sameA >= 0 ? S.pa[sameA] : Vector3r(a.pos + a.R * warm.local1[m]);
+      c.pb = sameB >= 0 ? S.pb[sameB] : Vector3r(b.pos + b.R * warm.local2[m]);
       c.w = c.pb - c.pa;
       S.push(c, warm.local1[m], warm.local2[m]);
     }

@@ -53,11 +53,12 @@ struct View {
 bool flatFace(const Vector3r* p, int count, const View& f, Linear& h, Vector2r* q) {
   Vector3r mean = Vector3r::Zero();
   for (int i = 0; i < count; ++i) mean += p[i];
-  mean /= count;
   Vector3r m = Vector3r::Zero();
   if (count == 4) {
+    mean *= 0.25;  // = / 4 exactly, without the division
     m = (p[2] - p[0]).cross(p[3] - p[1]);
   } else {
+    mean /= count;
     for (int i = 0; i < count; ++i) m += (p[i] - mean).cross(p[i + 1 == count ? 0 : i + 1] - mean);
   }
   const Real mn = m.dot(f.n);
@@ -87,10 +88,18 @@ Linear leftOf(const Vector2r& a, const Vector2r& b) {
 }
 
 /// Sutherland-Hodgman: the part of the convex polygon `in` where l >= 0; -1 if it would not fit.
-/// Each vertex's value of l is taken once (they are both ends of two edges).
-int clip(const Vector2r* in, int n, const Linear& l, Vector2r* out) {
+/// Each vertex's value of l is taken once (they are both ends of two edges). `same` is set
+/// when every vertex is inside: `out` is then not written, the part being `in` itself.
+int clip(const Vector2r* in, int n, const Linear& l, Vector2r* out, bool& same) {
   Real v[kMax];
-  for (int i = 0; i < n; ++i) v[i] = l.at(in[i]);
+  int inside = 0;
+  for (int i = 0; i < n; ++i) {
+    v[i] = l.at(in[i]);
+    inside += v[i] >= 0;
+  }
+  same = inside == n;
+  if (same) return n;
+  if (inside == 0) return 0;
   int m = 0;
   for (int i = 0; i < n; ++i) {
     const int j = i + 1 == n ? 0 : i + 1;
@@ -201,9 +210,10 @@ bool commonSupport(const Vector3r* p1, int n1, const View& f1, const Vector3r* p
     Vector2r* out = bufB;
     int m = n1;
     for (int i = 0; i < n2 && m > 0; ++i) {
-      m = clip(in, m, leftOf(q2[i], q2[i + 1 == n2 ? 0 : i + 1]), out);
+      bool same = false;
+      m = clip(in, m, leftOf(q2[i], q2[i + 1 == n2 ? 0 : i + 1]), out, same);
       if (m < 0) return false;
-      std::swap(in, out);
+      if (!same) std::swap(in, out);
     }
     if (m < 3) return false;
     s.polygon = true;
@@ -290,54 +300,74 @@ bool polygonGradient(const Support& s, PolygonGradient& pg, Vector2r& c, Real& t
   // itself: the first two edges of the support that change sign.
   Vector2r out[kMax], cut[2];
   Real wv[kMax], v[kMax];
-  int m = 0, cuts = 0;
-  for (int i = 0; i < s.m; ++i) v[i] = s.w.at(s.q[i]);
+  int m = 0, cuts = 0, inside = 0;
   for (int i = 0; i < s.m; ++i) {
-    const int j = i + 1 == s.m ? 0 : i + 1;
-    const Real fa = v[i], fb = v[j];
-    if (fa >= 0) {
-      if (m == kMax) return false;
-      wv[m] = std::max<Real>(0, fa);
-      out[m++] = s.q[i];
-    }
-    if ((fa >= 0) != (fb >= 0)) {
-      if (m == kMax) return false;
-      const Vector2r x = s.q[i] + fa / (fa - fb) * (s.q[j] - s.q[i]);
-      if (cuts < 2) cut[cuts++] = x;
-      wv[m] = std::max<Real>(0, s.w.at(x));
-      out[m++] = x;
+    v[i] = s.w.at(s.q[i]);
+    inside += v[i] >= 0;
+  }
+  // A patch that touches all over (bodies at rest) is its own touching part: no cut.
+  const Vector2r* P = out;
+  if (inside == s.m) {
+    for (int i = 0; i < s.m; ++i) wv[i] = std::max<Real>(0, v[i]);
+    m = s.m;
+    P = s.q;
+  } else {
+    for (int i = 0; i < s.m; ++i) {
+      const int j = i + 1 == s.m ? 0 : i + 1;
+      const Real fa = v[i], fb = v[j];
+      if (fa >= 0) {
+        if (m == kMax) return false;
+        wv[m] = std::max<Real>(0, fa);
+        out[m++] = s.q[i];
+      }
+      if ((fa >= 0) != (fb >= 0)) {
+        if (m == kMax) return false;
+        const Vector2r x = s.q[i] + fa / (fa - fb) * (s.q[j] - s.q[i]);
+        if (cuts < 2) cut[cuts++] = x;
+        wv[m] = std::max<Real>(0, s.w.at(x));
+        out[m++] = x;
+      }
     }
   }
   if (m < 3) return false;
   int deepest = 0;
   for (int i = 1; i < m; ++i)
     if (wv[i] > wv[deepest]) deepest = i;
+  // The fan's integrals with each triangle's weight 2 t = a x b, the constant factors (1/2,
+  // 1/6, 1/12, 1/24) taken once at the end: five divisions a triangle were a third of this
+  // function's time (they are not multiplications: 1/3 is not a double). The same sums up to
+  // rounding.
   Real area = 0, mass = 0, square = 0, polar = 0;
   Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
   for (int i = 1; i + 1 < m; ++i) {
-    const Vector2r a = out[i] - out[0], b = out[i + 1] - out[0];
-    const Real t = 0.5 * cross2(a, b);
+    const Vector2r a = P[i] - P[0], b = P[i + 1] - P[0];
+    const Real t2 = cross2(a, b);
     const Real sum = wv[0] + wv[i] + wv[i + 1];
-    area += t;
-    first += t / 3 * (a + b);
-    mass += t * sum / 3;
-    moment += t / 12 * (sum * (a + b) + wv[i] * a + wv[i + 1] * b);
-    square +=
-        t / 6 *
-        (wv[0] * wv[0] + wv[i] * wv[i] + wv[i + 1] * wv[i + 1] + wv[0] * wv[i] + wv[i] * wv[i + 1] + wv[i + 1] * wv[0]);
-    polar += t / 6 * (a.squaredNorm() + b.squaredNorm() + a.dot(b));
+    area += t2;
+    first += t2 * (a + b);
+    mass += t2 * sum;
+    moment += t2 * (sum * (a + b) + wv[i] * a + wv[i + 1] * b);
+    square += t2 * (wv[0] * wv[0] + wv[i] * wv[i] + wv[i + 1] * wv[i + 1] + wv[0] * wv[i] + wv[i] * wv[i + 1] +
+                    wv[i + 1] * wv[0]);
+    polar += t2 * (a.squaredNorm() + b.squaredNorm() + a.dot(b));
   }
+  area *= 0.5;
+  first /= 6;
+  mass /= 6;
+  moment /= 24;
+  square /= 12;
+  polar /= 12;
   if (!(mass > 0) || !(area > 0) || !(wv[deepest] > 0)) return false;
-  c = out[0] + moment / mass;
-  const Vector2r r = c - out[0];
+  c = P[0] + moment / mass;
+  const Vector2r r = c - P[0];
   twist = std::sqrt(std::max<Real>(0, (polar - 2 * r.dot(first) + r.squaredNorm() * area) / area));
   pg.area = s.area;
   pg.mass = mass;
-  pg.moment = moment + mass * out[0];  // about the frame's origin
+  pg.moment = moment + mass * P[0];  // about the frame's origin
   pg.share = std::clamp<Real>(area / s.area, 0, 1);
   pg.bed = square / s.area;
   pg.deepest = wv[deepest];
-  pg.deepestAt = out[deepest];
+  pg.deepestAt = P[deepest];
   pg.energy = blendedEnergy(pg.bed, pg.deepest, pg.share);
   const Real slope = s.w.g.norm();
   if (cuts == 2 && slope > 0) {
@@ -395,16 +425,18 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Matrix3r& R1, const 
     if (!polygonGradient(sup, pg, c, twistRadius)) return false;
     const Real es = pg.derivative(along), e1 = pg.derivative(turn1), e2 = pg.derivative(turn2);
     Vector2r point = c;
-    depth = std::sqrt(pg.energy);
-    Real reach2 = 0;  // the support's farthest corner from the origin, squared
+    bool gradient = false;  // else the blended depth at the weighted centroid (its square root: only then)
+    Real reach2 = 0;        // the support's farthest corner from the origin, squared
     for (int i = 0; i < sup.m; ++i) reach2 = std::max(reach2, sup.q[i].squaredNorm());
     if (es < 0) {
       const Vector2r uv(-e2 / es, e1 / es);
       if (uv.allFinite() && uv.squaredNorm() <= reach2) {
         point = uv;
         depth = -0.5 * es;
+        gradient = true;
       }
     }
+    if (!gradient) depth = std::sqrt(pg.energy);
     centre = f.o + point.x() * f.t1 + point.y() * f.t2;
     return true;
   }
@@ -421,15 +453,17 @@ bool ContactPatch::centre(const Vector3r* p1, int n1, const Matrix3r& R1, const 
   const Real reach = std::max(sup.a.norm(), sup.b.norm());
   const Real es = sg.derivative(along), e1 = sg.derivative(turn1), e2 = sg.derivative(turn2);
   Vector2r point = c;
-  depth = std::sqrt(sg.energy);
+  bool gradient = false;
   if (reach > 0 && es < 0) {
     const Vector2r uv(-e2 / es, e1 / es);
     // A point outside the features' reach is no gradient but a derivative at a kink.
     if (uv.allFinite() && uv.norm() <= reach) {
       point = uv;
       depth = -0.5 * es;
+      gradient = true;
     }
   }
+  if (!gradient) depth = std::sqrt(sg.energy);
   centre = f.o + point.x() * f.t1 + point.y() * f.t2;
   return true;
 }

@@ -18,7 +18,9 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   const auto& b = scene.bodies;
   const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
   const Vector3r d = b.pos[i2] - b.pos[i1];
-  const Real reach1 = s1.boundingRadius(), reach2 = s2.boundingRadius();
+  // The bodies' bounding radii as stored at insertion (= boundingRadius(), without two
+  // virtual calls for each of the many pairs that end here).
+  const Real reach1 = b.radius[i1], reach2 = b.radius[i2];
   if (d.squaredNorm() > (reach1 + reach2) * (reach1 + reach2)) return false;
   const bool isNew = geom == nullptr;
   if (s1.ballCore() && s2.ballCore()) {
