@@ -31,6 +31,16 @@ bool touchInPlace(Contact& c, convex::WarmStart* kept, const convex::PlacedShape
   return false;
 }
 
+bool touchKept(Contact& c, convex::WarmStart& kept, const convex::PlacedShape& a, const convex::PlacedShape& b,
+               convex::Counters& counters, convex::Result& r, bool polytopes) {
+  convex::Tolerances tol;
+  tol.simplexFirst = polytopes;
+  r = convex::contact(a, b, kept, tol, &counters);
+  if (r.touching && r.depth > 0) return true;
+  contact_hint::storeDirection(c, r.normal);
+  return false;
+}
+
 bool hintSeparates(const Contact& c, const ConvexShape& s1, const Quaternionr& q1, const ConvexShape& s2,
                    const Quaternionr& q2, const Vector3r& d, Real marginSum) {
   const Vector3r hint = contact_hint::direction(c);

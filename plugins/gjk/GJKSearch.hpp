@@ -29,6 +29,10 @@ bool touchInPlace(Contact& c, convex::WarmStart* kept, const convex::PlacedShape
                   convex::Counters& counters, convex::Result& r, std::optional<convex::WarmStart>& fresh,
                   bool polytopes, bool hintTested = false);
 
+/// touchInPlace for a running geometry (its warm start `kept`), without the fresh one.
+bool touchKept(Contact& c, convex::WarmStart& kept, const convex::PlacedShape& a, const convex::PlacedShape& b,
+               convex::Counters& counters, convex::Result& r, bool polytopes);
+
 /// The hint's test from the support values of two cores whose supportValue is exact (the
 /// rounded bodies, margins m1 + m2, are apart along the hint direction), with the
 /// orientations as quaternions: for a pair without geometry, before the rotation matrices

@@ -9,6 +9,14 @@
 
 namespace sudodem {
 
+namespace {
+/// The step's geometry from the search's answer: the contact patch's force point where the
+/// features lie on each other, else GJK's points.
+bool finish(const Scene& scene, const GJKParticle& s1, const GJKParticle& s2, const Contact& c,
+            const convex::PlacedShape& A, const convex::PlacedShape& B, const convex::Result& r, GJKParticleGeom& g,
+            bool isNew);
+}  // namespace
+
 void Ig2_GJKParticle_GJKParticle_GJKParticleGeom::declare(Declaration<Ig2_GJKParticle_GJKParticle_GJKParticleGeom>& d) {
   declareCounterAttributes(d);
 }
@@ -38,15 +46,39 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   // from the support values, before the rotation matrices are made.
   const bool hintTested = isNew && s1.cheapSupportValue() && s2.cheapSupportValue();
   if (hintTested && gjk_search::hintSeparates(c, s1, b.ori[i1], s2, b.ori[i2], d, s1.margin + s2.margin)) return false;
-  const convex::PlacedShape A{&s1, b.pos[i1], b.ori[i1].toRotationMatrix(), s1.margin, reach1};
-  const convex::PlacedShape B{&s2, b.pos[i2], b.ori[i2].toRotationMatrix(), s2.margin, reach2};
+  // Filled member by member: the aggregate initialisation zeroed each rotation matrix's
+  // slot (a string store) before writing it.
+  convex::PlacedShape A, B;
+  A.shape = &s1;
+  A.pos = b.pos[i1];
+  A.R = b.ori[i1].toRotationMatrix();
+  A.margin = s1.margin;
+  A.size = reach1;
+  B.shape = &s2;
+  B.pos = b.pos[i2];
+  B.R = b.ori[i2].toRotationMatrix();
+  B.margin = s2.margin;
+  B.size = reach2;
   convex::Result r;
-  std::optional<convex::WarmStart> fresh;
   const bool polytopes = !s1.coreVertices().empty() && !s2.coreVertices().empty();
-  if (!gjk_search::touchInPlace(c, isNew ? nullptr : &geom->warm, A, B, counters, r, fresh, polytopes, hintTested))
-    return false;
-  GJKParticleGeom& g = isNew ? create(c) : *geom;
-  if (isNew) g.warm = *fresh;
+  if (!isNew) {
+    // A running contact searches from its own warm start (no std::optional for a fresh one:
+    // constructing it cleared its 192 bytes on every call).
+    if (!gjk_search::touchKept(c, geom->warm, A, B, counters, r, polytopes)) return false;
+    return finish(scene, s1, s2, c, A, B, r, *geom, false);
+  }
+  std::optional<convex::WarmStart> fresh;
+  if (!gjk_search::touchInPlace(c, nullptr, A, B, counters, r, fresh, polytopes, hintTested)) return false;
+  GJKParticleGeom& g = create(c);
+  g.warm = *fresh;
+  return finish(scene, s1, s2, c, A, B, r, g, true);
+}
+
+namespace {
+
+bool finish(const Scene& scene, const GJKParticle& s1, const GJKParticle& s2, const Contact& c,
+            const convex::PlacedShape& A, const convex::PlacedShape& B, const convex::Result& r, GJKParticleGeom& g,
+            bool isNew) {
   // Features lying on each other (face on face, edge on face, parallel edges) are pushed at
   // the overlap-weighted centroid of their patch rather than at GJK's closest points, one
   // point of the patch that jumps across it when the tilt changes sign (ContactPatch.hpp).
@@ -69,5 +101,7 @@ bool Ig2_GJKParticle_GJKParticle_GJKParticleGeom::go(const Scene& scene, const G
   g.update(scene, c.id1, c.id2, r.normal, r.point1, r.point2, r.depth, r.iterations, isNew, false);
   return true;
 }
+
+}  // namespace
 
 }  // namespace sudodem
