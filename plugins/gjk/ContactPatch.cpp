@@ -24,13 +24,16 @@ struct Linear {
 /// The contact plane: coordinates q along t1, t2 and height s along n, from `origin`.
 struct Frame {
   Vector3r o, n, t1, t2;
+  // Any right-handed orthonormal t1, t2 will do (the patch does not depend on them): the
+  // branch-free basis of Duff et al., "Building an orthonormal basis, revisited" (JCGT 6(1),
+  // 2017), one division and no square root, where normalising a cross product took a square
+  // root and three divisions on the path of every patch.
   Frame(const Vector3r& origin, const Vector3r& normal) : o(origin), n(normal) {
-    Eigen::Index k = 0;
-    normal.cwiseAbs().minCoeff(&k);
-    Vector3r e = Vector3r::Zero();
-    e[k] = 1;
-    t1 = normal.cross(e).normalized();
-    t2 = normal.cross(t1);
+    const Real sign = std::copysign(Real(1), normal.z());
+    const Real a = -1 / (sign + normal.z());
+    const Real b = normal.x() * normal.y() * a;
+    t1 = Vector3r(1 + sign * normal.x() * normal.x() * a, sign * b, -sign * normal.x());
+    t2 = Vector3r(b, sign + normal.y() * normal.y() * a, -normal.y());
   }
 };
 

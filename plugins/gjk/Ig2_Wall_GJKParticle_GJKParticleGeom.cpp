@@ -16,7 +16,7 @@ bool Ig2_Wall_GJKParticle_GJKParticleGeom::go(const Scene& scene, const PlaneSha
   const Real offset = b.pos[ip][ax] - b.pos[iw][ax];  // centre in front of the plane
   const Real side = wall.side(offset, geom);
   const bool isNew = geom == nullptr;
-  const Real reach = s.boundingRadius();    // margin included
+  const Real reach = b.radius[ip];          // boundingRadius() (margin included), as stored at insertion
   if (side * offset > reach) return false;  // cannot reach the plane
   // A new contact needs part of the particle on the active side (not a particle that is
   // wholly behind a one-sided wall).
