@@ -337,8 +337,8 @@ bool polygonGradient(const Support& s, PolygonGradient& pg, Vector2r& c, Real& t
   for (int i = 1; i < m; ++i)
     if (wv[i] > wv[deepest]) deepest = i;
   // The fan's integrals with each triangle's weight 2 t = a x b, the constant factors (1/2,
-  // 1/6, 1/12, 1/24) taken once at the end: five divisions a triangle were a third of this
-  // function's time (they are not multiplications: 1/3 is not a double). The same sums up to
+  // 1/6, 1/12, 1/24) taken once at the end instead of five divisions a triangle (the compiler
+  // may not turn t / 3 into a multiplication: 1/3 is not a double). The same sums up to
   // rounding.
   Real area = 0, mass = 0, square = 0, polar = 0;
   Vector2r first = Vector2r::Zero(), moment = Vector2r::Zero();
