@@ -354,9 +354,38 @@ void Simulation::updateReach() const {
     const Real r = CriticalTimeStep::smallestRadius(*b.shape[i]);
     if (std::isfinite(r) && r > 0 && scene.dt > 0) reach2_[i] = (r / scene.dt) * (r / scene.dt);
   }
+  reachMin2_ = std::numeric_limits<Real>::infinity();
+  for (const Real r2 : reach2_) reachMin2_ = std::min(reachMin2_, r2);
   reachVersion_ = scene.bodiesVersion;
   reachDt_ = scene.dt;
 }
+
+namespace {
+
+/// The sum of a[0..m) in eight running sums (the processor adds two, or four, at a time),
+/// combined in a fixed order: the same value for any thread count.
+Real sumOf(const Real* a, std::size_t m) {
+  Real s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t k = 0;
+  for (; k + 8 <= m; k += 8) {
+    for (int l = 0; l < 8; ++l) s[l] += a[k + l];
+  }
+  for (; k < m; ++k) s[0] += a[k];
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
+/// The same for the squares.
+Real sumOfSquares(const Real* a, std::size_t m) {
+  Real s[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t k = 0;
+  for (; k + 8 <= m; k += 8) {
+    for (int l = 0; l < 8; ++l) s[l] += a[k + l] * a[k + l];
+  }
+  for (; k < m; ++k) s[0] += a[k] * a[k];
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
+}  // namespace
 
 void Simulation::checkFinite() const {
   updateReach();
@@ -368,27 +397,35 @@ void Simulation::checkFinite() const {
   const Real* force = b.force.front().data();
   const Real* ori = b.ori.front().coeffs().data();
   const Real* reach2 = reach2_.data();
-  // One pass, no branch: a sum is NaN or infinite if a term is, so `sum` stays finite
-  // while the state is (or turns infinite on an absurd finite value, such as a speed
-  // above 1e154 m/s, which is reported too). Torque, angular velocity and momentum are
-  // not read here: the integrator turns them into the orientation within the same step,
-  // so a bad one shows there (the report looks at every quantity). Comparisons with NaN
-  // are false, so `far` only sees finite states.
-  // Summed in blocks of a fixed size combined in block order, so the verdict is the same
-  // for any thread count (overflow to infinity depends on the order).
+  const Real reachMin2 = reachMin2_;
+  // A sum is NaN or infinite if a term is, so the sums of the positions, forces,
+  // orientations and squared speeds stay finite while the state is (or turn infinite on an
+  // absurd finite value, such as a speed above 1e154 m/s, which is reported too). The
+  // arrays are summed flat, as numbers, not body by body: about one instruction a number.
+  // Torque, angular velocity and momentum are not read here: the integrator turns them into
+  // the orientation within the same step, so a bad one shows there (the report looks at
+  // every quantity).
+  // A body is also reported when it moves more than its smallest radius in a step while
+  // touching something (v^2 > reach2, force not zero). No body of a block can while the
+  // block's sum of squared speeds is below half the smallest reach2 (the half covers the
+  // rounding of the sum): only then are the block's bodies looked at one by one, with the
+  // test they always had. Comparisons with NaN are false, so a NaN sum looks too (and is
+  // reported by the sum anyway).
+  // Blocks of a fixed size combined in block order: the verdict is the same for any thread
+  // count (overflow to infinity depends on the order).
   auto block = [&](std::size_t begin, std::size_t end, int& far) {
-    Real sum = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      const Real* x = pos + 3 * i;
-      const Real* v = vel + 3 * i;
-      const Real* f = force + 3 * i;
-      const Real* q = ori + 4 * i;
-      const Real v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      const Real f1 = std::abs(f[0]) + std::abs(f[1]) + std::abs(f[2]);
-      sum += (v2 + f1) + (std::abs(x[0]) + std::abs(x[1]) + std::abs(x[2])) + ((q[0] + q[1]) + (q[2] + q[3]));
-      far |= static_cast<int>(v2 > reach2[i]) & static_cast<int>(f1 > 0);
+    const std::size_t m = end - begin;
+    const Real v2sum = sumOfSquares(vel + 3 * begin, 3 * m);
+    if (!(v2sum < 0.5 * reachMin2)) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const Real* v = vel + 3 * i;
+        const Real* f = force + 3 * i;
+        const Real v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        const Real f1 = std::abs(f[0]) + std::abs(f[1]) + std::abs(f[2]);
+        far |= static_cast<int>(v2 > reach2[i]) & static_cast<int>(f1 > 0);
+      }
     }
-    return sum;
+    return (v2sum + sumOf(force + 3 * begin, 3 * m)) + (sumOf(pos + 3 * begin, 3 * m) + sumOf(ori + 4 * begin, 4 * m));
   };
   constexpr std::size_t kBlock = 4096;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;

@@ -16,30 +16,6 @@ void Ig2_Sphere_Sphere_ScGeom::declare(Declaration<Ig2_Sphere_Sphere_ScGeom>& d)
             "compute the relative velocity with undeformed radii (YADE/SudoDEM default), avoiding ratcheting");
 }
 
-namespace {
-
-[[gnu::always_inline]] inline void sphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g,
-                                                      const Vector3r& newNormal, bool isNew, bool avoidRatcheting) {
-  g.turnFrame(scene, c.id1, c.id2, newNormal, isNew);
-  if (!avoidRatcheting) {
-    g.setRelativeVelocity(scene.dt, ScGeom::relativeVelocityAt(scene, c.id1, c.id2, g.contactPoint));
-    return;
-  }
-  const auto& b = scene.bodies;
-  const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
-  const Vector3r& n = g.normal;
-  const Real alpha = (g.radius1 + g.radius2) / (g.radius1 + g.radius2 - g.penetrationDepth);
-  g.setRelativeVelocity(scene.dt, alpha * (b.vel[i2] - b.vel[i1]) + b.angVel[i2].cross(-g.radius2 * n) -
-                                      b.angVel[i1].cross(g.radius1 * n));
-}
-
-}  // namespace
-
-void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, const Vector3r& newNormal, bool isNew,
-                              bool avoidRatcheting) {
-  sphereContactFrame(scene, c, g, newNormal, isNew, avoidRatcheting);
-}
-
 [[gnu::always_inline]] inline ScGeom* Ig2_Sphere_Sphere_ScGeom::geometry(const Scene& scene, Real r1, Real r2,
                                                                          Contact& c, ScGeom* geom) const {
   const auto& b = scene.bodies;
@@ -59,7 +35,7 @@ void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g, c
   g.contactPoint = b.pos[i1] + (r1 - 0.5 * g.penetrationDepth) * n;
   g.radius1 = r1;
   g.radius2 = r2;
-  sphereContactFrame(scene, c, g, n, isNew, avoidGranularRatcheting);
+  updateSphereContactFrame(scene, c, g, n, isNew, avoidGranularRatcheting);
   return geom;
 }
 

@@ -32,10 +32,22 @@ class Ig2_Sphere_Sphere_ScGeom final : public Ig2For<SphereShape, SphereShape, S
 /// the surface velocities evaluated with the undeformed radii, scaled so that a pure
 /// rolling cycle returns the shear displacement to zero. Or, with avoidRatcheting false,
 /// the velocities at the contact point. Shared with Ig2_Wall_Sphere_ScGeom.
-/// Hidden: called within the plugin only, so without a trip through the PLT (a few percent
-/// of the sphere loop).
-[[gnu::visibility("hidden")]] void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g,
+/// Inline: called out of line, by the wall's fused step, it cost a call and the reloads
+/// of what the caller held in registers.
+[[gnu::always_inline]] inline void updateSphereContactFrame(const Scene& scene, const Contact& c, ScGeom& g,
                                                             const Vector3r& newNormal, bool isNew,
-                                                            bool avoidRatcheting);
+                                                            bool avoidRatcheting) {
+  g.turnFrame(scene, c.id1, c.id2, newNormal, isNew);
+  if (!avoidRatcheting) {
+    g.setRelativeVelocity(scene.dt, ScGeom::relativeVelocityAt(scene, c.id1, c.id2, g.contactPoint));
+    return;
+  }
+  const auto& b = scene.bodies;
+  const auto i1 = static_cast<std::size_t>(c.id1), i2 = static_cast<std::size_t>(c.id2);
+  const Vector3r& n = g.normal;
+  const Real alpha = (g.radius1 + g.radius2) / (g.radius1 + g.radius2 - g.penetrationDepth);
+  g.setRelativeVelocity(scene.dt, alpha * (b.vel[i2] - b.vel[i1]) + b.angVel[i2].cross(-g.radius2 * n) -
+                                      b.angVel[i1].cross(g.radius1 * n));
+}
 
 }  // namespace sudodem

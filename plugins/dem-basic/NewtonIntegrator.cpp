@@ -119,6 +119,30 @@ void leapfrogLanes(BodyStore& b, Real dt, Real damping, const std::size_t* ids) 
   }
 }
 
+/// The orientation q turned by the angle |w| h about w: q' = (cos x, sin(x) w / |w|) q
+/// with x = |w| h / 2. For x^2 < 1e-4 (turns below 0.02 rad per step, the rule in DEM,
+/// where a surface point moves a small part of the radius per step) cos x and sin(x) / x
+/// by their series to x^6: the first neglected terms, x^8 / 8! and x^8 / 9!, are below
+/// 1e-20, a ten-thousandth of the rounding; so neither |w| (a square root), w / |w| (three
+/// divisions) nor sincos is needed. The product is normalised by the series of
+/// 1 / sqrt(1 + d) (|d| ~ 1e-16). Larger turns take the closed form. The result differs
+/// from the angle-axis form with libm's sincos by rounding only (a few 1e-16); nothing of
+/// a sphere's motion reads its orientation.
+[[gnu::always_inline]] inline Quaternionr sphereTurn(const Quaternionr& q, const Vector3r& w, Real wn2, Real h) {
+  const Real x2 = 0.25 * wn2 * h * h;
+  Quaternionr r;
+  if (x2 < 1e-4) {
+    const Real c = 1 - x2 * (0.5 - x2 * (1.0 / 24 - x2 * (1.0 / 720)));
+    const Real s = 0.5 * h * (1 - x2 * (1.0 / 6 - x2 * (1.0 / 120 - x2 * (1.0 / 5040))));
+    r = Quaternionr(c, s * w.x(), s * w.y(), s * w.z()) * q;
+  } else {
+    const Real wn = std::sqrt(wn2);
+    r = AngleAxisr(wn * h, w / wn) * q;
+  }
+  normalise(r);
+  return r;
+}
+
 }  // namespace
 
 void NewtonIntegrator::run(Scene& scene) {
@@ -138,6 +162,7 @@ void NewtonIntegrator::run(Scene& scene) {
   const std::uint8_t* blockedDOFs = b.blockedDOFs.data();
   const std::uint8_t* aspherical = b.aspherical.data();
   const bool exact = exactAsphericalRot;
+  const bool undamped = lambda == 0;
   // SudoDEM's second-order local damping: a <- a (1 - damping sgn(a (v + a dt/2))).
   auto damped = [lambda, halfDt](Real a, Real v) {
     // Undamped, a (1 - 0 sgn) is a, bit for bit: the sign is not needed.
@@ -162,7 +187,19 @@ void NewtonIntegrator::run(Scene& scene) {
     // (a failed store-to-load forwarding, a fifth of the loop's time). Same arithmetic.
     Vector3r v = vel[i];
     Vector3r w = angVel[i];
-    if (blocked != DOF_ALL) {
+    if (blocked == 0 && undamped) {
+      // The common free, undamped body: the same operations as below, component for
+      // component, as vector operations without a test per component.
+      const Real invM = 1 / mass[i];
+      v += h * (f * invM + grav);
+      vel[i] = v;
+      if (exact && aspherical[i]) {
+        pos[i] += h * v;
+        return true;
+      }
+      w += h * torque[i].cwiseQuotient(inertia[i]);
+      angVel[i] = w;
+    } else if (blocked != DOF_ALL) {
       const Real invM = 1 / mass[i];
       for (int k = 0; k < 3; ++k) {
         if (blocked & (1u << k)) continue;  // the velocity stays as prescribed
@@ -182,12 +219,7 @@ void NewtonIntegrator::run(Scene& scene) {
     }
     // Spherical rotation (also for fixed bodies turning at a prescribed angular velocity).
     const Real wn2 = w.squaredNorm();
-    if (wn2 > 0) {
-      const Real wn = std::sqrt(wn2);
-      Quaternionr q = AngleAxisr(wn * h, w / wn) * ori[i];
-      q.normalize();
-      ori[i] = q;
-    }
+    if (wn2 > 0) ori[i] = sphereTurn(ori[i], w, wn2, h);
     pos[i] += h * v;
     return false;
   };

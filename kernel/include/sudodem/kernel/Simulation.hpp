@@ -140,6 +140,7 @@ class Simulation {
   /// moves more than its radius in a step (infinite for fixed bodies and walls).
   void updateReach() const;
   mutable std::vector<Real> reach2_;
+  mutable Real reachMin2_ = 0;  ///< the smallest of reach2_
   mutable std::uint64_t reachVersion_ = 0;
   mutable Real reachDt_ = 0;
   mutable std::vector<Real> blockSums_;  ///< checkFinite()'s partial sums
