@@ -173,7 +173,10 @@ void NewtonIntegrator::run(Scene& scene) {
   // Returns whether the body still needs its aspherical rotation.
   // Inlined into the block loop: called per body, the captured arrays were loaded again
   // through the closure at every use.
-  auto one = [&](long long ii) __attribute__((always_inline)) {
+  // By value, and copied again into each block (below): captured by reference, every
+  // array pointer was loaded anew through the closures after each store of a body's
+  // vector, since Eigen stores through a type that may alias anything.
+  auto one = [=](long long ii) __attribute__((always_inline)) {
     // The captured values as locals: a store to a body array (a double) may alias a
     // captured double, so every use loaded dt, g and the damping again.
     const Real h = dt;
@@ -227,11 +230,12 @@ void NewtonIntegrator::run(Scene& scene) {
   // processor waiting on the chains' latency), the rest of a block in a pair and alone.
   constexpr long long kBlock = 64;
   auto block = [&](long long first) {
+    const auto local = one;
     const long long last = std::min(first + kBlock, n);
     std::size_t pending[4];
     int count = 0;
     for (long long ii = first; ii < last; ++ii) {
-      if (!one(ii)) continue;
+      if (!local(ii)) continue;
       pending[count++] = static_cast<std::size_t>(ii);
       if (count == 4) {
         leapfrogLanes<4>(b, dt, lambda, pending);
