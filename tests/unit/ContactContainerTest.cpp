@@ -90,8 +90,8 @@ TEST(ContactContainer, SortByBodiesMergesTheNewPairsIn) {
   cc.insert(2, 20);
   EXPECT_NE(cc.version(), before);
   cc.sortByBodies();
-  EXPECT_EQ(pairsOf(cc), (std::vector<std::pair<BodyId, BodyId>>{
-                             {0, 3}, {1, 11}, {2, 12}, {2, 20}, {4, 14}, {7, 8}, {7, 17}}));
+  EXPECT_EQ(pairsOf(cc),
+            (std::vector<std::pair<BodyId, BodyId>>{{0, 3}, {1, 11}, {2, 12}, {2, 20}, {4, 14}, {7, 8}, {7, 17}}));
   for (const auto& c : cc) {
     EXPECT_EQ(cc.find(c.id2, c.id1), &c);
     if (c.id2 == c.id1 + 10) {

@@ -106,7 +106,8 @@ TEST(ContactGather, ParallelSumsAreTheSerialPassBitForBit) {
   ContactGather g;
   for (int chunks : {1, 2, 3, 5, 16}) {
     for (int threads : {1, 2, 3}) {
-      EXPECT_TRUE(sameBits(reference, s.gathered(g, chunks, threads))) << chunks << " chunks, " << threads << " threads";
+      EXPECT_TRUE(sameBits(reference, s.gathered(g, chunks, threads)))
+          << chunks << " chunks, " << threads << " threads";
     }
   }
 }

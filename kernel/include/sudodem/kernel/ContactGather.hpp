@@ -91,7 +91,7 @@ class ContactGather {
   std::vector<Record> records_;             ///< per contact with a shared body
   std::vector<std::uint32_t> shared_;       ///< the bodies with contacts in several chunks
   std::vector<std::uint32_t> sharedFirst_;  ///< per shared body, its first entry (one more at the end)
-  std::vector<std::uint32_t> entries_;      ///< per shared body, its records in contact order: slot << 1 | (1 if body 2)
+  std::vector<std::uint32_t> entries_;  ///< per shared body, its records in contact order: slot << 1 | (1 if body 2)
 };
 
 }  // namespace sudodem
