@@ -67,6 +67,66 @@ struct ThreadTally {
   std::vector<InteractionLoop::FunctorTiming> list() const { return {rows, rows + count}; }
 };
 
+/// Asks the memory for what contact c's step will read, a few contacts before it runs:
+/// the bodies' state (body 2 is far in the arrays from body 1, whose contacts are
+/// adjacent) and, for a touching pair, its geometry and physics objects, which lie on the
+/// heap in the order the contacts first touched, not in contact order. In a dynamic scene
+/// these are cache misses the loop otherwise waits for one after the other (perf, pour-20k:
+/// the first loads of the geometry and of the physics were a quarter of the sphere step).
+/// Only addresses are formed here; nothing is loaded but the contact itself.
+/// The body arrays prefetchContact reads, taken once per loop: through the scene, each
+/// use reloaded the pointers after the step's stores (which may alias anything).
+struct BodyArrays {
+  const Vector3r* pos;
+  const Vector3r* vel;
+  const Vector3r* angVel;
+  const Real* radius;
+  explicit BodyArrays(const BodyStore& b)
+      : pos(b.pos.data()), vel(b.vel.data()), angVel(b.angVel.data()), radius(b.radius.data()) {}
+};
+
+[[gnu::always_inline]] inline void prefetchContact(const BodyArrays& b, const Contact& c) {
+  const auto i2 = static_cast<std::size_t>(c.id2);
+  __builtin_prefetch(b.pos + i2);
+  const IGeom* g = c.geom.get();
+  if (g == nullptr) {
+    __builtin_prefetch(b.radius + i2);
+    return;
+  }
+  // Every other line of the geometry and the physics (ScGeom 224 B, FrictPhys 160 B): the
+  // processor's adjacent-line prefetch brings the rest. Each prefetch is an instruction
+  // spent also where everything is in cache already (a settled packing).
+  const auto gl = reinterpret_cast<std::uintptr_t>(g);
+  __builtin_prefetch(reinterpret_cast<const void*>(gl), 1);
+  __builtin_prefetch(reinterpret_cast<const void*>(gl + 128), 1);
+  const auto pl = reinterpret_cast<std::uintptr_t>(c.phys.get());
+  __builtin_prefetch(reinterpret_cast<const void*>(pl), 1);
+  __builtin_prefetch(reinterpret_cast<const void*>(pl + 128), 1);
+  __builtin_prefetch(b.vel + i2);
+  __builtin_prefetch(b.angVel + i2);
+}
+
+/// Whether the real contacts' geometry objects lie scattered on the heap: more than a
+/// quarter of them more than 1 KiB from the previous real contact's. Allocated in contact
+/// order (a settled packing: all at the first step), one follows the other (~400 B with its
+/// physics) and the processor's own prefetch streams them, so that the prefetch
+/// instructions would only cost (5 % of a step on spheres-grid-20); made over time in a
+/// flowing scene, each is a cache miss. Only where the loop fetches from, never what it
+/// computes, depends on this.
+bool scatteredRecords(const ContactContainer& contacts) {
+  std::size_t real = 0, far = 0;
+  std::uintptr_t previous = 0;
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const IGeom* g = contacts[k].geom.get();
+    if (g == nullptr) continue;
+    const auto at = reinterpret_cast<std::uintptr_t>(g);
+    ++real;
+    far += at - previous + 1024 > 2048 ? 1 : 0;
+    previous = at;
+  }
+  return far * 4 > real;
+}
+
 }  // namespace
 
 void InteractionLoop::mergeTally(const std::vector<FunctorTiming>& rows) {
@@ -199,6 +259,15 @@ void InteractionLoop::run(Scene& scene) {
     }
   };
   std::size_t real = 0;
+  // The contacts' layout changes slowly (new touches, the collider's sort): looked at
+  // every 64 steps, a pass over the contact records (a few percent of a step's loop).
+  if (prefetchCheckedAt_ < 0 || scene.iter < prefetchCheckedAt_ || scene.iter - prefetchCheckedAt_ >= 64) {
+    prefetch_ = scatteredRecords(contacts);
+    prefetchCheckedAt_ = scene.iter;
+  }
+  // Far enough ahead for a miss to arrive (4 to 24 gave the same on pour-20k).
+  const long long ahead = prefetch_ ? 8 : 0;
+  const BodyArrays arrays(scene.bodies);
   // An OpenMP region costs microseconds even when it runs on one thread (an if() clause
   // does not avoid that): small scenes take the plain loop.
   const bool parallel = n > 512 && scene.threads > 1 && gather_.prepare(scene, scene.threads);
@@ -220,6 +289,7 @@ void InteractionLoop::run(Scene& scene) {
           if constexpr (decltype(timedLoop)::value) tally = &tallies[static_cast<std::size_t>(ch)];
           const auto end = static_cast<long long>(gather_.chunkBegin(ch + 1));
           for (auto k = static_cast<long long>(gather_.chunkBegin(ch)); k < end; ++k) {
+            if (ahead != 0 && k + ahead < end) prefetchContact(arrays, contacts[static_cast<std::size_t>(k + ahead)]);
             one(k, tally, timedLoop);
             const Contact& c = contacts[static_cast<std::size_t>(k)];
             realCount += c.isReal() ? 1 : 0;
@@ -241,6 +311,7 @@ void InteractionLoop::run(Scene& scene) {
     // is still in cache, instead of a second pass that fetches it again.
     auto serial = [&](ThreadTally* tally, auto timedLoop) {
       for (long long k = 0; k < n; ++k) {
+        if (ahead != 0 && k + ahead < n) prefetchContact(arrays, contacts[static_cast<std::size_t>(k + ahead)]);
         one(k, tally, timedLoop);
         const Contact& c = contacts[static_cast<std::size_t>(k)];
         if (!c.isReal()) continue;

@@ -143,6 +143,37 @@ void leapfrogLanes(BodyStore& b, Real dt, Real damping, const std::size_t* ids) 
   return r;
 }
 
+/// sphereTurn of N bodies at once, statement by statement: one turn is a chain of
+/// dependent multiplications (the series, the product, the normalisation) that left the
+/// processor waiting; N independent chains overlap. Each lane computes exactly what
+/// sphereTurn computes for its body. A lane with a large turn sends the group through
+/// sphereTurn one by one (rare: the rule in DEM is small turns per step).
+template <int N>
+[[gnu::always_inline]] inline void sphereTurnLanes(Quaternionr* ori, const Vector3r* angVel, Real h,
+                                                   const std::size_t* ids) {
+  Vector3r w[N];
+  Real wn2[N], x2[N];
+  bool small = true;
+  for (int l = 0; l < N; ++l) {
+    w[l] = angVel[ids[l]];
+    wn2[l] = w[l].squaredNorm();
+    x2[l] = 0.25 * wn2[l] * h * h;
+    small = small && x2[l] < 1e-4;
+  }
+  if (!small) {
+    for (int l = 0; l < N; ++l) ori[ids[l]] = sphereTurn(ori[ids[l]], w[l], wn2[l], h);
+    return;
+  }
+  Quaternionr r[N];
+  for (int l = 0; l < N; ++l) {
+    const Real c = 1 - x2[l] * (0.5 - x2[l] * (1.0 / 24 - x2[l] * (1.0 / 720)));
+    const Real s = 0.5 * h * (1 - x2[l] * (1.0 / 6 - x2[l] * (1.0 / 120 - x2[l] * (1.0 / 5040))));
+    r[l] = Quaternionr(c, s * w[l].x(), s * w[l].y(), s * w[l].z()) * ori[ids[l]];
+  }
+  for (int l = 0; l < N; ++l) normalise(r[l]);
+  for (int l = 0; l < N; ++l) ori[ids[l]] = r[l];
+}
+
 }  // namespace
 
 void NewtonIntegrator::run(Scene& scene) {
@@ -170,13 +201,14 @@ void NewtonIntegrator::run(Scene& scene) {
     const Real s = a * (v + halfDt * a);
     return a * (1 - lambda * static_cast<Real>((s > 0) - (s < 0)));
   };
-  // Returns whether the body still needs its aspherical rotation.
+  // Returns what the body still needs: its aspherical rotation, its sphere turn, or nothing.
   // Inlined into the block loop: called per body, the captured arrays were loaded again
   // through the closure at every use.
   // By value, and copied again into each block (below): captured by reference, every
   // array pointer was loaded anew through the closures after each store of a body's
   // vector, since Eigen stores through a type that may alias anything.
-  auto one = [=](long long ii) __attribute__((always_inline)) {
+  enum Pending { kDone, kAspherical, kSphereTurn };
+  auto one = [=](long long ii) __attribute__((always_inline))->Pending {
     // The captured values as locals: a store to a body array (a double) may alias a
     // captured double, so every use loaded dt, g and the damping again.
     const Real h = dt;
@@ -198,7 +230,7 @@ void NewtonIntegrator::run(Scene& scene) {
       vel[i] = v;
       if (exact && aspherical[i]) {
         pos[i] += h * v;
-        return true;
+        return kAspherical;
       }
       w += h * torque[i].cwiseQuotient(inertia[i]);
       angVel[i] = w;
@@ -211,7 +243,7 @@ void NewtonIntegrator::run(Scene& scene) {
       vel[i] = v;
       if (exact && aspherical[i]) {
         pos[i] += h * v;
-        return true;  // the rotation goes with another body's (leapfrogLanes)
+        return kAspherical;  // the rotation goes with another body's (leapfrogLanes)
       }
       const Vector3r t = torque[i], inert = inertia[i];
       for (int k = 0; k < 3; ++k) {
@@ -220,11 +252,10 @@ void NewtonIntegrator::run(Scene& scene) {
       }
       angVel[i] = w;
     }
-    // Spherical rotation (also for fixed bodies turning at a prescribed angular velocity).
-    const Real wn2 = w.squaredNorm();
-    if (wn2 > 0) ori[i] = sphereTurn(ori[i], w, wn2, h);
+    // Spherical rotation (also for fixed bodies turning at a prescribed angular velocity),
+    // later, with other bodies' (sphereTurnLanes); angVel[i] holds w.
     pos[i] += h * v;
-    return false;
+    return w.squaredNorm() > 0 ? kSphereTurn : kDone;
   };
   // Bodies in blocks; a block's aspherical bodies rotate four at a time (two lanes left the
   // processor waiting on the chains' latency), the rest of a block in a pair and alone.
@@ -233,9 +264,15 @@ void NewtonIntegrator::run(Scene& scene) {
     const auto local = one;
     const long long last = std::min(first + kBlock, n);
     std::size_t pending[4];
-    int count = 0;
+    std::size_t turns[kBlock];
+    int count = 0, nTurns = 0;
     for (long long ii = first; ii < last; ++ii) {
-      if (!local(ii)) continue;
+      const Pending what = local(ii);
+      if (what == kDone) continue;
+      if (what == kSphereTurn) {
+        turns[nTurns++] = static_cast<std::size_t>(ii);
+        continue;
+      }
       pending[count++] = static_cast<std::size_t>(ii);
       if (count == 4) {
         leapfrogLanes<4>(b, dt, lambda, pending);
@@ -245,6 +282,9 @@ void NewtonIntegrator::run(Scene& scene) {
     if (count >= 2) leapfrogLanes<2>(b, dt, lambda, pending);
     if (count == 3) leapfrogLanes<1>(b, dt, lambda, pending + 2);
     if (count == 1) leapfrogLanes<1>(b, dt, lambda, pending);
+    int t = 0;
+    for (; t + 4 <= nTurns; t += 4) sphereTurnLanes<4>(ori, angVel, dt, turns + t);
+    for (; t < nTurns; ++t) sphereTurnLanes<1>(ori, angVel, dt, turns + t);
   };
   const long long blocks = (n + kBlock - 1) / kBlock;
   // An OpenMP region costs microseconds even on one thread: small scenes loop plainly.
