@@ -2,6 +2,8 @@
 #include "sudodem/kernel/ContactGather.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace sudodem {
 
@@ -29,6 +31,21 @@ void ContactGather::rebuild(const Scene& scene, int chunks) {
   chunks_ = chunks;
   bodies_ = scene.bodies.size();
   version_ = contacts.version();
+  bounds_.assign(static_cast<std::size_t>(chunks) + 1, 0);
+  const bool split = split_.size() == bounds_.size();
+  for (int ch = 1; ch <= chunks; ++ch) {
+    const auto k = static_cast<std::size_t>(ch);
+    bounds_[k] =
+        ch == chunks ? n_
+        : split ? std::clamp(static_cast<std::size_t>(split_[k] * static_cast<double>(n_) + 0.5), bounds_[k - 1], n_)
+                : static_cast<std::size_t>(static_cast<unsigned long long>(n_) * k / static_cast<unsigned>(chunks));
+  }
+  // The measurements go on across layouts of the same chunk count (the boundaries are shares
+  // of the contacts, so a chunk's cost changes little when the list does).
+  if (seconds_.size() != static_cast<std::size_t>(chunks)) {
+    seconds_.assign(static_cast<std::size_t>(chunks), std::numeric_limits<double>::infinity());
+    loops_ = 0;
+  }
   // Which chunk owns each body: the only one its contacts are in, or none (shared).
   std::vector<std::int32_t> owner(bodies_, kUnseen);
   for (int ch = 0; ch < chunks; ++ch) {
@@ -82,6 +99,41 @@ void ContactGather::rebuild(const Scene& scene, int chunks) {
   }
   records_.assign(slots, Record{});
   valid_ = true;
+}
+
+void ContactGather::balance(const double* chunkSeconds) {
+  if (!valid_ || chunks_ < 2 || n_ == 0 || seconds_.size() != static_cast<std::size_t>(chunks_)) return;
+  const auto chunks = static_cast<std::size_t>(chunks_);
+  // Each chunk's fastest loop of a window: a thread that lost its core for a while (another
+  // process, the host) makes one loop slow, not the chunk's cost.
+  for (std::size_t ch = 0; ch < chunks; ++ch) seconds_[ch] = std::min(seconds_[ch], chunkSeconds[ch]);
+  constexpr int kWindow = 8;
+  if (++loops_ < kWindow) return;
+  std::vector<double> cost(seconds_);
+  std::fill(seconds_.begin(), seconds_.end(), std::numeric_limits<double>::infinity());
+  loops_ = 0;
+  double total = 0, slowest = 0;
+  for (const double t : cost) {
+    total += t;
+    slowest = std::max(slowest, t);
+  }
+  if (!(total > 0) || !std::isfinite(total) || slowest <= 1.03 * total / static_cast<double>(chunks)) return;
+  // The cost up to contact k, linear within each chunk; boundary j goes halfway towards
+  // where it reaches j / chunks of the total (halfway: a step that overshoots does not
+  // swing back and forth).
+  std::vector<double> next(chunks + 1, 0.0);
+  next[chunks] = 1;
+  std::size_t ch = 0;
+  double before = 0;  // the cost of the chunks before ch
+  for (std::size_t j = 1; j < chunks; ++j) {
+    const double target = total * static_cast<double>(j) / static_cast<double>(chunks);
+    while (ch + 1 < chunks && before + cost[ch] < target) before += cost[ch++];
+    const double within = cost[ch] > 0 ? std::clamp((target - before) / cost[ch], 0.0, 1.0) : 0.5;
+    const double at = static_cast<double>(bounds_[ch]) + within * static_cast<double>(bounds_[ch + 1] - bounds_[ch]);
+    next[j] = 0.5 * (at + static_cast<double>(bounds_[j])) / static_cast<double>(n_);
+  }
+  split_ = std::move(next);
+  valid_ = false;  // laid out again at the next prepare()
 }
 
 void ContactGather::addShared(Scene& scene) const {

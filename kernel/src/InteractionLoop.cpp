@@ -278,6 +278,8 @@ void InteractionLoop::run(Scene& scene) {
     // on the chunks: every body sums its contacts in contact order.
     std::vector<ThreadTally> tallies(timing ? static_cast<std::size_t>(gather_.chunks()) : 0);
     const int chunks = gather_.chunks();
+    chunkSeconds_.resize(static_cast<std::size_t>(chunks));
+    double* seconds = chunkSeconds_.data();
     long long realCount = 0;
     auto loop = [&](auto timedLoop) {
 #pragma omp parallel num_threads(chunks) reduction(+ : realCount)
@@ -287,6 +289,7 @@ void InteractionLoop::run(Scene& scene) {
         for (int ch = omp_get_thread_num(); ch < chunks; ch += threads) {
           ThreadTally* tally = nullptr;
           if constexpr (decltype(timedLoop)::value) tally = &tallies[static_cast<std::size_t>(ch)];
+          const auto started = std::chrono::steady_clock::now();
           const auto end = static_cast<long long>(gather_.chunkBegin(ch + 1));
           for (auto k = static_cast<long long>(gather_.chunkBegin(ch)); k < end; ++k) {
             if (ahead != 0 && k + ahead < end) prefetchContact(arrays, contacts[static_cast<std::size_t>(k + ahead)]);
@@ -295,6 +298,7 @@ void InteractionLoop::run(Scene& scene) {
             realCount += c.isReal() ? 1 : 0;
             gather_.add(scene, static_cast<std::size_t>(k), c);
           }
+          seconds[ch] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         }
 #pragma omp barrier
         gather_.addShared(scene);
@@ -305,6 +309,7 @@ void InteractionLoop::run(Scene& scene) {
     else
       loop(std::false_type{});
     for (const auto& tl : tallies) mergeTally(tl.list());
+    gather_.balance(seconds);
     real = static_cast<std::size_t>(realCount);
   } else {
     // One thread: the same sums in the same (contact) order, while the contact's physics

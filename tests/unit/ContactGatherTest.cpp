@@ -131,5 +131,40 @@ TEST(ContactGather, UnsortedContactsAndChangesOfTheList) {
   EXPECT_TRUE(sameBits(s.serial(), s.gathered(g, 3, 2)));
 }
 
+TEST(ContactGather, BalancedBoundariesMoveAndKeepTheBits) {
+  GatherScene s;
+  s.connect(1200);
+  s.scene.contacts.sortByBodies();
+  s.setForces();
+  const auto reference = s.serial();
+  ContactGather g;
+  ASSERT_TRUE(sameBits(reference, s.gathered(g, 3, 2)));
+  const std::size_t n = s.scene.contacts.size();
+  EXPECT_EQ(g.chunkBegin(1), n / 3);
+  EXPECT_EQ(g.chunkBegin(2), 2 * n / 3);
+  // Within 3 % of the mean nothing moves; chunk 0 measured four times as slow as the
+  // others: both boundaries move back (chunk 0 held two thirds of the cost).
+  const double even[3] = {1.0, 1.01, 1.02};
+  for (int loop = 0; loop < 8; ++loop) g.balance(even);
+  EXPECT_TRUE(sameBits(reference, s.gathered(g, 3, 2)));
+  EXPECT_EQ(g.chunkBegin(1), n / 3);
+  const double skewed[3] = {4.0, 1.0, 1.0};
+  for (int loop = 0; loop < 8; ++loop) g.balance(skewed);
+  EXPECT_TRUE(sameBits(reference, s.gathered(g, 3, 2)));
+  const std::size_t first = g.chunkBegin(1);
+  EXPECT_LT(first, n / 3);
+  EXPECT_GT(first, n / 12);  // halfway from n / 3 towards n / 6, where a third of the cost is: n / 4
+  EXPECT_LE(g.chunkBegin(1), g.chunkBegin(2));
+  EXPECT_EQ(g.chunkBegin(3), n);
+  // The moved boundaries stay through a change of the list (as shares of the contacts) and
+  // the sums stay bit-identical for every thread count.
+  s.connect(60);
+  s.scene.contacts.sortByBodies();
+  s.setForces();
+  const auto changed = s.serial();
+  for (int threads : {1, 2, 3}) EXPECT_TRUE(sameBits(changed, s.gathered(g, 3, threads))) << threads;
+  EXPECT_LT(g.chunkBegin(1), s.scene.contacts.size() / 3);
+}
+
 }  // namespace
 }  // namespace sudodem

@@ -27,10 +27,15 @@ class ContactGather {
   /// contact list changed. False: run the loop serially (more contacts than 32-bit entries hold).
   bool prepare(const Scene& scene, int chunks);
   int chunks() const { return chunks_; }
-  std::size_t chunkBegin(int chunk) const {
-    return static_cast<std::size_t>(static_cast<unsigned long long>(n_) * static_cast<unsigned>(chunk) /
-                                    static_cast<unsigned>(chunks_));
-  }
+  std::size_t chunkBegin(int chunk) const { return bounds_[static_cast<std::size_t>(chunk)]; }
+  /// After a parallel loop: the seconds each chunk's contacts took (chunks() values). The
+  /// chunks start equal in contacts, but contacts differ in cost (touching or not, a wall,
+  /// an aspherical pair), so one thread would wait for the other at the barrier. Every eight
+  /// loops, when the slowest chunk's fastest loop took more than 3 % above the mean, the
+  /// boundaries move towards equal shares of that cost (taken as even within each chunk),
+  /// and the layout is made again at the next prepare(). Results do not depend on the
+  /// boundaries: only which thread sums which body does.
+  void balance(const double* chunkSeconds);
   /// After contact k's law, by the thread running k's chunk, contacts in order.
   void add(Scene& scene, std::size_t k, const Contact& c) {
     const std::uint32_t plan = plan_[k];
@@ -82,7 +87,11 @@ class ContactGather {
   static constexpr std::uint32_t kSlotMask = kOwns2 - 1;
   static constexpr std::uint32_t kNoRecord = kSlotMask;
   void rebuild(const Scene& scene, int chunks);
-  std::size_t n_ = 0;  ///< contacts when laid out
+  std::size_t n_ = 0;                ///< contacts when laid out
+  std::vector<std::size_t> bounds_;  ///< chunk k: contacts [bounds_[k], bounds_[k + 1])
+  std::vector<double> split_;        ///< the boundaries as shares of the contacts (balance's); empty: even
+  std::vector<double> seconds_;      ///< per chunk, its fastest loop of the current window
+  int loops_ = 0;                    ///< loops in the current window
   int chunks_ = 0;
   std::size_t bodies_ = 0;
   std::uint64_t version_ = 0;  ///< ContactContainer::version() when laid out

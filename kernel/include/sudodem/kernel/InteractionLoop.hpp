@@ -57,6 +57,7 @@ class InteractionLoop : public Engine {
   const Dispatcher* dispatcher_ = nullptr;
   std::size_t real_ = 0, potential_ = 0;
   ContactGather gather_;
+  std::vector<double> chunkSeconds_;  ///< the last parallel loop's time per chunk (ContactGather::balance)
   /// Whether the loop prefetches the contacts ahead (their geometry and physics lie
   /// scattered on the heap), and the step it was last decided at.
   bool prefetch_ = false;
