@@ -40,6 +40,7 @@ bool CellGrid::build(const std::vector<Vector3r>& lo, const std::vector<Vector3r
     top = top.cwiseMax(lo[i]);
   }
   if (!(h > 0)) return false;
+  origin_ = origin;
   // Slightly wider than the widest binned box, so that rounding in the cell index can
   // never put two overlapping boxes two cells apart.
   h *= 1 + 1e-6;
@@ -99,6 +100,111 @@ bool CellGrid::build(const std::vector<Vector3r>& lo, const std::vector<Vector3r
   return true;
 }
 
+void CellGrid::bindSpheres(const std::vector<Vector3r>& centre, const std::vector<Real>& reach,
+                           const std::vector<std::uint8_t>& fixed) {
+  const std::size_t m = cellBodies_.size();
+  cen_.resize(m);
+  reach_.resize(m);
+  fixed_.resize(m);
+  for (std::size_t s = 0; s < m; ++s) {
+    const auto i = static_cast<std::size_t>(cellBodies_[s]);
+    cen_[s] = centre[i];
+    reach_[s] = reach[i];
+    fixed_[s] = fixed[i];
+  }
+}
+
+namespace {
+
+constexpr Real kInf = std::numeric_limits<Real>::infinity();
+
+std::uint64_t pairKey(BodyId a, BodyId b) {
+  const auto lo = static_cast<std::uint32_t>(std::min(a, b)), hi = static_cast<std::uint32_t>(std::max(a, b));
+  return (static_cast<std::uint64_t>(lo) << 32) | hi;
+}
+
+// Room for `more` keys after the first `used` of out (grown by doubling; the vector is kept
+// across runs, so a run after the first rarely grows it).
+std::uint64_t* reserveKeys(std::vector<std::uint64_t>& out, std::size_t used, std::size_t more) {
+  if (out.size() < used + more) out.resize(std::max(used + more, 2 * out.size()));
+  return out.data() + used;
+}
+
+}  // namespace
+
+void CellGrid::scanSlots(std::uint32_t s, std::uint32_t begin, std::uint32_t end, std::vector<std::uint64_t>& out,
+                         std::size_t& used) const {
+  if (begin >= end) return;
+  std::uint64_t* o = reserveKeys(out, used, end - begin);
+  const Real x0 = loX_[s], x1 = hiX_[s], y0 = loY_[s], y1 = hiY_[s], z0 = loZ_[s], z1 = hiZ_[s];
+  const Vector3r c = cen_[s];
+  const Real r = reach_[s];
+  const bool rInf = !(r < kInf);
+  const std::uint8_t f = fixed_[s];
+  const BodyId id = cellBodies_[s];
+  std::size_t k = 0;
+  for (std::uint32_t t = begin; t < end; ++t) {
+    // The collider's tests (InsertionSortCollider::spheresOverlap), same expressions.
+    const bool box =
+        (loX_[t] <= x1) & (x0 <= hiX_[t]) & (loY_[t] <= y1) & (y0 <= hiY_[t]) & (loZ_[t] <= z1) & (z0 <= hiZ_[t]);
+    const Real rt = reach_[t];
+    const bool sphere = rInf | !(rt < kInf) | ((c - cen_[t]).squaredNorm() <= (r + rt) * (r + rt));
+    const bool free = (f & fixed_[t]) == 0;
+    o[k] = pairKey(id, cellBodies_[t]);
+    k += static_cast<std::size_t>(box & sphere & free);
+  }
+  used += k;
+}
+
+void CellGrid::collectPairs(std::size_t first, std::size_t last, std::vector<std::uint64_t>& out) const {
+  std::size_t used = 0;
+  halfStencil(first, last,
+              [&](std::uint32_t s, std::uint32_t begin, std::uint32_t end) { scanSlots(s, begin, end, out, used); });
+  out.resize(used);
+}
+
+void CellGrid::collectPairsWith(BodyId id, const Vector3r& lo, const Vector3r& hi, const Vector3r& centre, Real reach,
+                                bool fixed, std::vector<std::uint64_t>& out) const {
+  if (numCells() == 0) return;
+  // Binned boxes are narrower than a cell: one overlapping [lo, hi] has its lower corner in
+  // [lo - h, hi]. One cell more on each side covers the rounding of the cell index.
+  std::size_t from[3], to[3];
+  const Real inv = 1 / h_;
+  auto cell = [&](Real x, int a) -> long long {
+    const Real f = std::floor((x - origin_[a]) * inv);
+    if (!(f >= 0)) return 0;  // below the grid, -inf or NaN
+    const auto top = static_cast<Real>(dims_[a] - 1);
+    return f > top ? static_cast<long long>(dims_[a] - 1) : static_cast<long long>(f);
+  };
+  for (int a = 0; a < 3; ++a) {
+    if (lo[a] - h_ > origin_[a] + h_ * static_cast<Real>(dims_[a]) || hi[a] < origin_[a] - h_) return;
+    from[a] = static_cast<std::size_t>(std::max(0LL, cell(lo[a] - h_, a) - 1));
+    to[a] = static_cast<std::size_t>(std::min(static_cast<long long>(dims_[a] - 1), cell(hi[a], a) + 1));
+  }
+  const bool rInf = !(reach < kInf);
+  std::size_t used = out.size();
+  for (std::size_t z = from[2]; z <= to[2]; ++z) {
+    for (std::size_t y = from[1]; y <= to[1]; ++y) {
+      const std::size_t row = dims_[0] * (y + dims_[1] * z);
+      const std::uint32_t begin = cellStart_[row + from[0]], end = cellStart_[row + to[0] + 1];
+      if (begin >= end) continue;
+      std::uint64_t* o = reserveKeys(out, used, end - begin);
+      std::size_t k = 0;
+      for (std::uint32_t t = begin; t < end; ++t) {
+        const bool box = (loX_[t] <= hi[0]) & (lo[0] <= hiX_[t]) & (loY_[t] <= hi[1]) & (lo[1] <= hiY_[t]) &
+                         (loZ_[t] <= hi[2]) & (lo[2] <= hiZ_[t]);
+        const Real rt = reach_[t];
+        const bool sphere = rInf | !(rt < kInf) | ((centre - cen_[t]).squaredNorm() <= (reach + rt) * (reach + rt));
+        const bool free = !(fixed && fixed_[t] != 0);
+        o[k] = pairKey(id, cellBodies_[t]);
+        k += static_cast<std::size_t>(box & sphere & free);
+      }
+      used += k;
+    }
+  }
+  out.resize(used);
+}
+
 double CellGrid::candidatePairs() const {
   const std::size_t numCells = this->numCells();
   if (numCells == 0) return 0;
@@ -128,7 +234,7 @@ double CellGrid::candidatePairs() const {
 std::size_t CellGrid::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(cellOf_) + bytes(cellStart_) + bytes(cellBodies_) + bytes(large_) + bytes(extent_) + bytes(fill_) +
-         6 * bytes(loX_);
+         6 * bytes(loX_) + bytes(cen_) + bytes(reach_) + bytes(fixed_);
 }
 
 }  // namespace sudodem

@@ -66,14 +66,42 @@ class CellGrid {
   /// copies in bin order, so the scan streams through memory.
   template <class F>
   void overlappingPairs(std::size_t first, std::size_t last, F&& f) const {
-    const std::size_t dx = dims_[0], dy = dims_[1], dz = dims_[2];
-    auto scan = [&](std::size_t s, std::uint32_t begin, std::uint32_t end) {
+    halfStencil(first, last, [&](std::uint32_t s, std::uint32_t begin, std::uint32_t end) {
       const Real x0 = loX_[s], x1 = hiX_[s], y0 = loY_[s], y1 = hiY_[s], z0 = loZ_[s], z1 = hiZ_[s];
       for (std::uint32_t t = begin; t < end; ++t) {
         if (loX_[t] > x1 || x0 > hiX_[t] || loY_[t] > y1 || y0 > hiY_[t] || loZ_[t] > z1 || z0 > hiZ_[t]) continue;
         f(static_cast<std::size_t>(cellBodies_[s]), static_cast<std::size_t>(cellBodies_[t]));
       }
-    };
+    });
+  }
+
+  /// Copies, in bin order, the centre, reach and fixed flag of every binned body (arrays by
+  /// body id) for collectPairs(); after build().
+  void bindSpheres(const std::vector<Vector3r>& centre, const std::vector<Real>& reach,
+                   const std::vector<std::uint8_t>& fixed);
+
+  /// The key (smaller id << 32 | larger id) of every pair found as by overlappingPairs()
+  /// whose bodies are not both fixed and whose spheres (bindSpheres(); an infinite reach
+  /// always overlaps) overlap, appended to out in the order of the scan. The tests are
+  /// made without a branch, the key stored and kept or not: a pour's pairs pass about one
+  /// test in six, at random, and a branch on each cost a misprediction.
+  void collectPairs(std::size_t first, std::size_t last, std::vector<std::uint64_t>& out) const;
+
+  /// The same tests of a body that is not binned (box [lo, hi], sphere (centre, reach))
+  /// against every binned body whose box may overlap its box: the occupants of the cells
+  /// whose lower corners lie within one cell of the box. Keys appended to out.
+  void collectPairsWith(BodyId id, const Vector3r& lo, const Vector3r& hi, const Vector3r& centre, Real reach,
+                        bool fixed, std::vector<std::uint64_t>& out) const;
+
+  std::size_t memoryBytes() const;
+
+ private:
+  /// Calls scan(s, begin, end) for every binned body s of the cells [first, last) (slots in
+  /// bin order) and each run of slots [begin, end) of its half stencil: the rest of its own
+  /// cell and the 13 cells after it, the bodies the pairs of s with a later body come from.
+  template <class Scan>
+  void halfStencil(std::size_t first, std::size_t last, Scan&& scan) const {
+    const std::size_t dx = dims_[0], dy = dims_[1], dz = dims_[2];
     for (std::size_t c = first; c < last; ++c) {
       const std::uint32_t own0 = cellStart_[c], own1 = cellStart_[c + 1];
       if (own0 == own1) continue;
@@ -96,16 +124,21 @@ class CellGrid {
     }
   }
 
-  std::size_t memoryBytes() const;
+  /// Appends the keys of slot s's pairs among slots [begin, end) (collectPairs' tests).
+  void scanSlots(std::uint32_t s, std::uint32_t begin, std::uint32_t end, std::vector<std::uint64_t>& out,
+                 std::size_t& used) const;
 
- private:
   Real h_ = 0;
+  Vector3r origin_ = Vector3r::Zero();  ///< lower corner of cell 0
   std::size_t dims_[3] = {0, 0, 0};
   std::vector<std::int32_t> cellOf_;      ///< by body id: its cell, -1 if not binned
   std::vector<std::uint32_t> cellStart_;  ///< occupants of cell c: cellBodies_[cellStart_[c] .. cellStart_[c+1])
   std::vector<BodyId> cellBodies_;        ///< binned bodies, by cell, ids ascending within a cell
   std::vector<BodyId> large_;             ///< bodies not binned, ids ascending
   std::vector<Real> loX_, hiX_, loY_, hiY_, loZ_, hiZ_;  ///< boxes of cellBodies_, in bin order
+  std::vector<Vector3r> cen_;                            ///< bindSpheres(): centres, in bin order
+  std::vector<Real> reach_;                              ///< bindSpheres(): reaches, in bin order
+  std::vector<std::uint8_t> fixed_;                      ///< bindSpheres(): fixed flags, in bin order
   std::vector<Real> extent_;                             ///< scratch: box sizes for the median
   std::vector<std::uint32_t> fill_;                      ///< scratch: next free slot per cell
 };

@@ -35,6 +35,9 @@ constexpr int kExploreEvery = 16;
 // The grid's pair search runs over fixed chunks of this many cells.
 constexpr std::size_t kCellChunk = 1024;
 constexpr double kExploreRatio = 4;
+// Up to this many large bodies (not binned by the grid), their pairs among themselves are
+// tested directly.
+constexpr std::size_t kDirectLarge = 64;
 
 }  // namespace
 
@@ -186,9 +189,12 @@ void InsertionSortCollider::run(Scene& scene) {
       sweepCost_ = secs / (sweepWork_ > 0 ? sweepWork_ : sweepCandidates() + static_cast<double>(n) + 1);
     }
   }
-  erasePairs(scene);
-  insertPairs(scene);
-  scene.contacts.sortByBodies();
+  sortKeys();
+  // Contacts not found again are dropped unless real (the law ends those); a contact naming
+  // a body that no longer exists is dropped whatever its state.
+  const auto nb = static_cast<BodyId>(n);
+  scene.contacts.mergePairs(
+      keys_, [nb](const Contact& c) { return c.id1 >= 0 && c.id2 >= 0 && c.id1 < nb && c.id2 < nb && c.isReal(); });
   ++numRuns_;
 }
 
@@ -268,7 +274,6 @@ void InsertionSortCollider::rebuild(const Scene& scene) {
   rank_.resize(n);
   sFixed_.resize(n);
   reach_.resize(n);
-  blockPairs_.resize((n + kBlock - 1) / kBlock);
 
   built_ = true;
   bodiesVersion_ = scene.bodiesVersion;
@@ -361,20 +366,22 @@ void InsertionSortCollider::sortEntries() {
   }
 }
 
-void InsertionSortCollider::sweepEntry(std::size_t k, std::vector<std::pair<BodyId, BodyId>>& out) const {
+void InsertionSortCollider::sweepEntry(std::size_t k, std::vector<std::uint64_t>& out) const {
   const std::size_t n = sId_.size();
   const Real hi = sMax_[k];
   // Every later entry has min >= this min; it overlaps on the sort axis iff min <= hi.
   for (std::size_t m = k + 1; m < n && sMin_[m] <= hi; ++m) {
-    if (entriesPair(k, m)) out.emplace_back(sId_[k], sId_[m]);
+    if (entriesPair(k, m)) out.push_back(ContactContainer::key(sId_[k], sId_[m]));
   }
 }
 
 void InsertionSortCollider::sweep() {
   const std::size_t n = sId_.size();
-  const auto nBlocks = static_cast<long long>(blockPairs_.size());
+  const auto nBlocks = static_cast<long long>((n + kBlock - 1) / kBlock);
+  if (pairLists_.size() < static_cast<std::size_t>(nBlocks)) pairLists_.resize(static_cast<std::size_t>(nBlocks));
+  listsUsed_ = static_cast<std::size_t>(nBlocks);
   auto sweepBlock = [&](long long blk) {
-    auto& out = blockPairs_[static_cast<std::size_t>(blk)];
+    auto& out = pairLists_[static_cast<std::size_t>(blk)];
     out.clear();
     const std::size_t begin = static_cast<std::size_t>(blk) * kBlock;
     const std::size_t end = std::min(n, begin + kBlock);
@@ -390,29 +397,18 @@ void InsertionSortCollider::sweep() {
 
 void InsertionSortCollider::gridSweep() {
   const std::size_t n = sId_.size();
-  const BodyId* ids = sId_.data();
-  const std::uint8_t* fixed = sFixed_.data();
-  const std::uint32_t* rank = rank_.data();
   const std::vector<BodyId>& large = grid_.large();
+  grid_.bindSpheres(refPos_, reach_, fixed_);
 
-  // Binned pairs, cell chunk by cell chunk (fixed chunks: the same lists for any thread
-  // count), as (position of the first, position of the second) in the sorted array. The
-  // grid tested the boxes; the sweep's remaining tests follow.
+  // Pairs of binned bodies, cell chunk by cell chunk; then one list for the pairs with a
+  // large body (few of them: walls, the odd big grain).
   const std::size_t numCells = grid_.numCells();
   const std::size_t nChunks = (numCells + kCellChunk - 1) / kCellChunk;
-  // One more list for the pairs with a large body.
-  if (rankPairs_.size() < nChunks + 1) rankPairs_.resize(nChunks + 1);
+  if (pairLists_.size() < nChunks + 1) pairLists_.resize(nChunks + 1);
+  listsUsed_ = nChunks + 1;
   auto chunk = [&](long long ch) {
-    auto& out = rankPairs_[static_cast<std::size_t>(ch)];
-    out.clear();
     const std::size_t first = static_cast<std::size_t>(ch) * kCellChunk;
-    grid_.overlappingPairs(first, std::min(numCells, first + kCellChunk), [&](std::size_t i, std::size_t j) {
-      std::uint32_t k = rank[i], m = rank[j];
-      if (m < k) std::swap(k, m);
-      if (fixed[k] != 0 && fixed[m] != 0) return;
-      if (!spheresOverlap(i, j)) return;
-      out.emplace_back(k, m);
-    });
+    grid_.collectPairs(first, std::min(numCells, first + kCellChunk), pairLists_[static_cast<std::size_t>(ch)]);
   };
   const auto nch = static_cast<long long>(nChunks);
   if (n >= kParallelSweep) {
@@ -422,48 +418,66 @@ void InsertionSortCollider::gridSweep() {
     for (long long ch = 0; ch < nch; ++ch) chunk(ch);
   }
 
-  // Pairs with a large body (few of them: walls, the odd big grain): a large body searches
-  // its slab as the sweep does; a binned one checks the large bodies after it.
-  auto& withLarge = rankPairs_[nChunks];
+  // A large body against the binned ones: the cells its box reaches (a wall: a layer of
+  // cells). Large against large: each pair directly while they are few, else along the
+  // large body's slab as the sweep does.
+  auto& withLarge = pairLists_[nChunks];
   withLarge.clear();
-  if (!large.empty()) {
-    std::vector<std::pair<BodyId, BodyId>> slab;
-    for (std::size_t k = 0; k < n; ++k) {
-      if (grid_.binned(static_cast<std::size_t>(ids[k]))) {
-        for (const BodyId j : large) {
-          const std::uint32_t m = rank[static_cast<std::size_t>(j)];
-          if (m > k && entriesPair(k, m)) withLarge.emplace_back(static_cast<std::uint32_t>(k), m);
-        }
-      } else {
-        slab.clear();
-        sweepEntry(k, slab);
-        for (const auto& pr : slab)
-          withLarge.emplace_back(static_cast<std::uint32_t>(k), rank[static_cast<std::size_t>(pr.second)]);
+  for (const BodyId j : large) {
+    const auto i = static_cast<std::size_t>(j);
+    grid_.collectPairsWith(j, lo_[i], hi_[i], refPos_[i], reach_[i], fixed_[i] != 0, withLarge);
+  }
+  if (large.size() <= kDirectLarge) {
+    for (std::size_t a = 0; a < large.size(); ++a) {
+      for (std::size_t b = a + 1; b < large.size(); ++b) {
+        std::uint32_t k = rank_[static_cast<std::size_t>(large[a])], m = rank_[static_cast<std::size_t>(large[b])];
+        if (m < k) std::swap(k, m);
+        if (entriesPair(k, m)) withLarge.push_back(ContactContainer::key(large[a], large[b]));
+      }
+    }
+  } else {
+    std::vector<std::uint64_t> slab;
+    for (const BodyId j : large) {
+      slab.clear();
+      sweepEntry(rank_[static_cast<std::size_t>(j)], slab);
+      for (const std::uint64_t key : slab) {
+        const auto a = static_cast<BodyId>(key >> 32), b = static_cast<BodyId>(key & 0xffffffffu);
+        if (!grid_.binned(static_cast<std::size_t>(a)) && !grid_.binned(static_cast<std::size_t>(b)))
+          withLarge.push_back(key);
       }
     }
   }
+}
 
-  // The sweep's order: by the first position, then the second (a counting sort by the
-  // first, each bucket sorted; the pairs are distinct, so the order is total).
+void InsertionSortCollider::sortKeys() {
+  // Ascending keys (the order of the contact list): a counting sort by the first body, each
+  // body's few partners then sorted. The lists' order does not matter, only their contents.
+  const std::size_t n = order_.size();
   bucketStart_.assign(n + 1, 0);
   std::size_t total = 0;
-  for (std::size_t ch = 0; ch <= nChunks; ++ch) {
-    for (const auto& [k, m] : rankPairs_[ch]) ++bucketStart_[k + 1];
-    total += rankPairs_[ch].size();
+  for (std::size_t l = 0; l < listsUsed_; ++l) {
+    for (const std::uint64_t key : pairLists_[l]) ++bucketStart_[(key >> 32) + 1];
+    total += pairLists_[l].size();
   }
   for (std::size_t k = 0; k < n; ++k) bucketStart_[k + 1] += bucketStart_[k];
-  sorted_.resize(total);
+  keys_.resize(total);
   bucketFill_.assign(bucketStart_.begin(), bucketStart_.end() - 1);
-  for (std::size_t ch = 0; ch <= nChunks; ++ch) {
-    for (const auto& [k, m] : rankPairs_[ch]) sorted_[bucketFill_[k]++] = m;
+  for (std::size_t l = 0; l < listsUsed_; ++l) {
+    for (const std::uint64_t key : pairLists_[l]) keys_[bucketFill_[key >> 32]++] = key;
   }
-  for (auto& blk : blockPairs_) blk.clear();
   for (std::size_t k = 0; k < n; ++k) {
-    const auto b = sorted_.begin() + static_cast<std::ptrdiff_t>(bucketStart_[k]);
-    const auto e = sorted_.begin() + static_cast<std::ptrdiff_t>(bucketStart_[k + 1]);
-    if (e - b > 1) std::sort(b, e);
-    auto& out = blockPairs_[k / kBlock];
-    for (auto it = b; it != e; ++it) out.emplace_back(ids[k], ids[*it]);
+    const auto b = keys_.begin() + static_cast<std::ptrdiff_t>(bucketStart_[k]);
+    const auto e = keys_.begin() + static_cast<std::ptrdiff_t>(bucketStart_[k + 1]);
+    // Insertion sort: a body has a handful of partners after it.
+    for (auto it = b + (b != e ? 1 : 0); it < e; ++it) {
+      const std::uint64_t v = *it;
+      auto j = it;
+      while (j != b && *(j - 1) > v) {
+        *j = *(j - 1);
+        --j;
+      }
+      *j = v;
+    }
   }
 }
 
@@ -489,7 +503,8 @@ InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
   // Predicted seconds of each method: measured cost per tested pair and body times this
   // run's counts. An unmeasured method is tried first (the grid before the sweep).
   const double nn = static_cast<double>(n);
-  const double gridWork = grid_.candidatePairs() + static_cast<double>(grid_.large().size() + 1) * nn + nn + 1;
+  // Per body: the binning, and the pairs with the large bodies (a layer of cells per wall).
+  const double gridWork = grid_.candidatePairs() + 2 * nn + 1;
   gridWork_ = gridWork;
   if (gridCost_ == 0) return Method::Grid;
   const double sweepWork = sweepCandidates() + nn + 1;
@@ -509,41 +524,14 @@ InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
   return best;
 }
 
-bool InsertionSortCollider::overlap(std::size_t a, std::size_t b) const {
-  const Vector3r& la = lo_[a];
-  const Vector3r& ha = hi_[a];
-  const Vector3r& lb = lo_[b];
-  const Vector3r& hb = hi_[b];
-  return la[0] <= hb[0] && lb[0] <= ha[0] && la[1] <= hb[1] && lb[1] <= ha[1] && la[2] <= hb[2] && lb[2] <= ha[2];
-}
-
-void InsertionSortCollider::erasePairs(Scene& scene) const {
-  const auto n = static_cast<BodyId>(lo_.size());
-  scene.contacts.eraseIf([&](const Contact& c) {
-    // A contact naming a body that no longer exists is dropped whatever its state.
-    if (c.id1 < 0 || c.id2 < 0 || c.id1 >= n || c.id2 >= n) return true;
-    if (c.isReal()) return false;
-    const auto a = static_cast<std::size_t>(c.id1), b = static_cast<std::size_t>(c.id2);
-    if (fixed_[a] != 0 && fixed_[b] != 0) return true;
-    return !overlap(a, b) || !spheresOverlap(a, b);
-  });
-}
-
-void InsertionSortCollider::insertPairs(Scene& scene) const {
-  for (const auto& block : blockPairs_) {
-    for (const auto& [a, b] : block) scene.contacts.insert(a, b);
-  }
-}
-
 std::size_t InsertionSortCollider::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t sum = bytes(lo_) + bytes(hi_) + bytes(refPos_) + bytes(refOri_) + bytes(aspherical_) +
                     bytes(asphRadius_) + bytes(fixed_) + bytes(reach_) + bytes(order_) + bytes(sMin_) + bytes(sMax_) +
                     bytes(bMin_) + bytes(bMax_) + bytes(cMin_) + bytes(cMax_) + bytes(sId_) + bytes(sFixed_) +
-                    bytes(blockPairs_) + bytes(rank_) + grid_.memoryBytes() + bytes(rankPairs_) + bytes(bucketStart_) +
-                    bytes(bucketFill_) + bytes(sorted_);
-  for (const auto& r : rankPairs_) sum += bytes(r);
-  for (const auto& b : blockPairs_) sum += bytes(b);
+                    bytes(pairLists_) + bytes(rank_) + grid_.memoryBytes() + bytes(keys_) + bytes(bucketStart_) +
+                    bytes(bucketFill_);
+  for (const auto& l : pairLists_) sum += bytes(l);
   return sum;
 }
 

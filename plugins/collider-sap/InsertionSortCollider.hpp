@@ -84,18 +84,19 @@ class InsertionSortCollider final : public Engine {
   void rebuild(const Scene& scene);
   void updateBounds(Scene& scene);
   void sortEntries();
+  /// The pairs by the sweep, as contact keys, into pairLists_.
   void sweep();
-  /// The pairs through the cell grid (built by the caller), in the sweep's order.
+  /// The same pairs through the cell grid (built by choose()), into pairLists_.
   void gridSweep();
+  /// pairLists_' keys, ascending, into keys_.
+  void sortKeys();
   /// Which method this run uses (builds the grid when it may be used).
   Method choose(std::size_t n);
   /// About how many pairs the sweep would test (sampled every 16th entry).
   double sweepCandidates() const;
-  /// The sweep's pairs of the entry at position k of the sorted array, appended to out.
-  void sweepEntry(std::size_t k, std::vector<std::pair<BodyId, BodyId>>& out) const;
-  void erasePairs(Scene& scene) const;
-  void insertPairs(Scene& scene) const;
-  bool overlap(std::size_t a, std::size_t b) const;
+  /// The keys of the sweep's pairs of the entry at position k of the sorted array,
+  /// appended to out.
+  void sweepEntry(std::size_t k, std::vector<std::uint64_t>& out) const;
   /// The sweep's tests of the entries at positions k < m of the sorted array (min_m >=
   /// min_k holds by the order): the boxes overlap, not both fixed, the spheres overlap.
   bool entriesPair(std::size_t k, std::size_t m) const {
@@ -153,16 +154,15 @@ class InsertionSortCollider final : public Engine {
   std::vector<BodyId> sId_;
   std::vector<std::uint32_t> rank_;  ///< by body id: its position in the sorted array
   CellGrid grid_;
-  // The grid's scratch: pairs as positions in the sorted array, per chunk of cells (and one
-  // list for pairs with a large body), then sorted by a counting sort on the first.
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> rankPairs_;
-  std::vector<std::uint32_t> bucketStart_, bucketFill_;
-  std::vector<std::uint32_t> sorted_;
   std::vector<std::uint8_t> sFixed_;
 
-  /// Candidate pairs found in each fixed block of the sorted array, concatenated in block
-  /// order for insertion: the same order for any thread count.
-  std::vector<std::vector<std::pair<BodyId, BodyId>>> blockPairs_;
+  /// A run's pairs as contact keys, in lists filled in parallel (the sweep's blocks of the
+  /// sorted array, the grid's chunks of cells); their order does not matter: sortKeys()
+  /// puts the keys in ascending order, the same for any thread count.
+  std::vector<std::vector<std::uint64_t>> pairLists_;
+  std::size_t listsUsed_ = 0;
+  std::vector<std::uint64_t> keys_;  ///< the run's pairs, ascending (ContactContainer::mergePairs)
+  std::vector<std::uint32_t> bucketStart_, bucketFill_;
 };
 
 }  // namespace sudodem

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <random>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -97,6 +100,61 @@ TEST(ContactContainer, SortByBodiesMergesTheNewPairsIn) {
     if (c.id2 == c.id1 + 10) {
       EXPECT_EQ(c.iterMadeReal, c.id1);
     }
+  }
+}
+
+// mergePairs is eraseIf (unlisted and not kept), insert (listed and new) and sortByBodies in
+// one: checked against those three on random lists, with the contacts' state following them.
+TEST(ContactContainer, MergePairsIsEraseInsertAndSortInOne) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<BodyId> id(0, 40);
+  for (int round = 0; round < 200; ++round) {
+    ContactContainer merged, reference;
+    auto fill = [&](ContactContainer& cc, std::mt19937 r) {
+      std::uniform_int_distribution<BodyId> u(0, 40);
+      for (int k = 0; k < 120; ++k) cc.insert(u(r), u(r));
+      if (round % 3 != 0) cc.sortByBodies();                     // else left unsorted, as after a plain insert
+      for (auto& c : cc) c.iterMadeReal = 1000 * c.id1 + c.id2;  // "real": kept when unlisted
+      std::size_t k = 0;
+      for (auto& c : cc) {
+        if (k++ % 2 == 0) c.iterMadeReal = -1;
+      }
+    };
+    fill(merged, rng);
+    fill(reference, rng);
+    rng.discard(240);
+    std::set<std::uint64_t> listed;
+    const int m = round % 5 == 0 ? 0 : 150;
+    for (int k = 0; k < m; ++k) {
+      const BodyId a = id(rng), b = id(rng);
+      if (a != b) listed.insert(ContactContainer::key(a, b));
+    }
+    const std::vector<std::uint64_t> keys(listed.begin(), listed.end());
+    auto keep = [](const Contact& c) { return c.iterMadeReal >= 0; };
+
+    reference.eraseIf([&](const Contact& c) { return !listed.count(ContactContainer::key(c.id1, c.id2)) && !keep(c); });
+    std::size_t added = 0;
+    for (const std::uint64_t k : keys) {
+      added += reference.insert(static_cast<BodyId>(k >> 32), static_cast<BodyId>(k & 0xffffffffu)) ? 1 : 0;
+    }
+    reference.sortByBodies();
+    const auto before = merged.version();
+    EXPECT_EQ(merged.mergePairs(keys, keep), added) << round;
+    ASSERT_EQ(pairsOf(merged), pairsOf(reference)) << round;
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+      EXPECT_EQ(merged[k].iterMadeReal, reference[k].iterMadeReal) << round << " " << k;
+      EXPECT_EQ(merged.find(merged[k].id2, merged[k].id1), &merged[k]);
+    }
+    EXPECT_EQ(merged.find(41, 42), nullptr);
+    // Merging the same list again changes nothing.
+    const auto after = merged.version();
+    if (added != 0) {
+      EXPECT_NE(after, before);
+    }
+    std::vector<std::uint64_t> all;
+    for (const auto& c : merged) all.push_back(ContactContainer::key(c.id1, c.id2));
+    EXPECT_EQ(merged.mergePairs(all, [](const Contact&) { return false; }), 0u);
+    EXPECT_EQ(merged.version(), after);
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -84,13 +85,66 @@ class ContactContainer {
   /// the set of pairs, not on when each was found. eraseIf keeps the order and insert
   /// appends: the unsorted tail is sorted and merged in.
   void sortByBodies() {
-    auto less = [](const Contact& a, const Contact& b) { return key(a.id1, a.id2) < key(b.id1, b.id2); };
-    const auto mid = std::is_sorted_until(contacts_.begin(), contacts_.end(), less);
-    if (mid == contacts_.end()) return;
-    std::sort(mid, contacts_.end(), less);
-    std::inplace_merge(contacts_.begin(), mid, contacts_.end(), less);
+    if (!sortContacts()) return;
     rebuildIndex();
     ++version_;
+  }
+
+  /// One broad-phase run's update in one pass: `keys` are the pairs the run found, as
+  /// key(a, b), ascending and distinct. Afterwards the container holds, in (id1, id2) order,
+  /// every contact whose pair is listed, a new potential contact for every listed pair it
+  /// lacked, and the unlisted contacts for which keepUnlisted(contact) holds (a collider
+  /// keeps the real ones). That is eraseIf, insert and sortByBodies in one, with one index
+  /// rebuild instead of two and no lookup per pair: both lists are in key order, so they
+  /// are merged. The contacts are unsorted only if something appended since the last
+  /// sortByBodies; they are sorted first then. Returns the number of contacts added.
+  template <class Keep>
+  std::size_t mergePairs(std::span<const std::uint64_t> keys, Keep keepUnlisted) {
+    bool changed = sortContacts();
+    // Forward: drop the unlisted contacts not kept (the survivors keep their order) and
+    // count the listed pairs that are new.
+    const std::size_t n = contacts_.size(), m = keys.size();
+    std::size_t out = 0, p = 0, fresh = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t k = key(contacts_[i].id1, contacts_[i].id2);
+      while (p < m && keys[p] < k) {
+        ++fresh;
+        ++p;
+      }
+      const bool listed = p < m && keys[p] == k;
+      if (listed) ++p;
+      if (!listed && !keepUnlisted(static_cast<const Contact&>(contacts_[i]))) continue;
+      if (out != i) contacts_[out] = std::move(contacts_[i]);
+      ++out;
+    }
+    fresh += m - p;
+    if (out != n) changed = true;
+    // Backward: the new pairs merged in, each survivor moved at most once, to its place.
+    if (fresh != 0) {
+      contacts_.resize(out + fresh);
+      std::size_t w = out + fresh, i = out;
+      for (std::size_t q = m; q-- > 0 && w != i;) {
+        const std::uint64_t kq = keys[q];
+        while (i > 0 && key(contacts_[i - 1].id1, contacts_[i - 1].id2) > kq)
+          contacts_[--w] = std::move(contacts_[--i]);
+        if (i > 0 && key(contacts_[i - 1].id1, contacts_[i - 1].id2) == kq) {
+          contacts_[--w] = std::move(contacts_[--i]);
+          continue;
+        }
+        Contact c;
+        c.id1 = static_cast<BodyId>(kq >> 32);
+        c.id2 = static_cast<BodyId>(kq & 0xffffffffu);
+        contacts_[--w] = std::move(c);
+      }
+      changed = true;
+    } else {
+      contacts_.resize(out);
+    }
+    if (changed) {
+      rebuildIndex();
+      ++version_;
+    }
+    return fresh;
   }
 
   /// After BodyStore::removeIf: drops the contacts of removed bodies (newId -1) and
@@ -115,9 +169,17 @@ class ContactContainer {
   }
 
  private:
+  /// Sorts the contacts by key; returns whether the order changed.
+  bool sortContacts() {
+    auto less = [](const Contact& a, const Contact& b) { return key(a.id1, a.id2) < key(b.id1, b.id2); };
+    const auto mid = std::is_sorted_until(contacts_.begin(), contacts_.end(), less);
+    if (mid == contacts_.end()) return false;
+    std::sort(mid, contacts_.end(), less);
+    std::inplace_merge(contacts_.begin(), mid, contacts_.end(), less);
+    return true;
+  }
   void rebuildIndex() {
-    index_.clear(contacts_.size());
-    for (std::uint32_t i = 0; i < contacts_.size(); ++i) index_.tryEmplace(key(contacts_[i].id1, contacts_[i].id2), i);
+    index_.assign(contacts_.size(), [this](std::size_t i) { return key(contacts_[i].id1, contacts_[i].id2); });
   }
   std::vector<Contact> contacts_;
   PairIndex index_;

@@ -51,6 +51,25 @@ class PairIndex {
     }
   }
 
+  /// Replaces the contents by the n distinct keys keyOf(0 .. n-1), key i with value i (a
+  /// rebuild). The slots are random, so each is prefetched a few keys ahead: the table of a
+  /// large scene does not fit the cache, and a rebuild was a cache miss per key.
+  template <class KeyOf>
+  void assign(std::size_t n, KeyOf keyOf) {
+    clear(n);
+    constexpr std::size_t kAhead = 16;
+    for (std::size_t i = 0; i < n; ++i) {
+#if defined(__GNUC__)
+      if (i + kAhead < n) {
+        const std::size_t s = slot(keyOf(i + kAhead));
+        __builtin_prefetch(&keys_[s], 1);
+        __builtin_prefetch(&values_[s], 1);
+      }
+#endif
+      tryEmplace(keyOf(i), static_cast<std::uint32_t>(i));
+    }
+  }
+
   /// Empties the index, keeping room for n keys.
   void clear(std::size_t n = 0) {
     const std::size_t want = capacityFor(n);
