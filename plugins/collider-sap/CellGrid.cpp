@@ -119,8 +119,10 @@ namespace {
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
 
 std::uint64_t pairKey(BodyId a, BodyId b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b)), hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
+  // Ids are non-negative: unsigned order is theirs (and min/max without a branch).
+  const auto ua = static_cast<std::uint64_t>(static_cast<std::uint32_t>(a));
+  const auto ub = static_cast<std::uint64_t>(static_cast<std::uint32_t>(b));
+  return (std::min(ua, ub) << 32) | std::max(ua, ub);
 }
 
 // Room for `more` keys after the first `used` of out (grown by doubling; the vector is kept
@@ -132,34 +134,58 @@ std::uint64_t* reserveKeys(std::vector<std::uint64_t>& out, std::size_t used, st
 
 }  // namespace
 
-void CellGrid::scanSlots(std::uint32_t s, std::uint32_t begin, std::uint32_t end, std::vector<std::uint64_t>& out,
-                         std::size_t& used) const {
-  if (begin >= end) return;
-  std::uint64_t* o = reserveKeys(out, used, end - begin);
-  const Real x0 = loX_[s], x1 = hiX_[s], y0 = loY_[s], y1 = hiY_[s], z0 = loZ_[s], z1 = hiZ_[s];
-  const Vector3r c = cen_[s];
-  const Real r = reach_[s];
-  const bool rInf = !(r < kInf);
-  const std::uint8_t f = fixed_[s];
-  const BodyId id = cellBodies_[s];
-  std::size_t k = 0;
-  for (std::uint32_t t = begin; t < end; ++t) {
-    // The collider's tests (InsertionSortCollider::spheresOverlap), same expressions.
-    const bool box =
-        (loX_[t] <= x1) & (x0 <= hiX_[t]) & (loY_[t] <= y1) & (y0 <= hiY_[t]) & (loZ_[t] <= z1) & (z0 <= hiZ_[t]);
-    const Real rt = reach_[t];
-    const bool sphere = rInf | !(rt < kInf) | ((c - cen_[t]).squaredNorm() <= (r + rt) * (r + rt));
-    const bool free = (f & fixed_[t]) == 0;
-    o[k] = pairKey(id, cellBodies_[t]);
-    k += static_cast<std::size_t>(box & sphere & free);
-  }
-  used += k;
-}
-
 void CellGrid::collectPairs(std::size_t first, std::size_t last, std::vector<std::uint64_t>& out) const {
+  const std::size_t dx = dims_[0], dy = dims_[1], dz = dims_[2];
   std::size_t used = 0;
-  halfStencil(first, last,
-              [&](std::uint32_t s, std::uint32_t begin, std::uint32_t end) { scanSlots(s, begin, end, out, used); });
+  for (std::size_t c = first; c < last; ++c) {
+    const std::uint32_t own0 = cellStart_[c], own1 = cellStart_[c + 1];
+    if (own0 == own1) continue;
+    const std::size_t x = c % dx, y = (c / dx) % dy, z = c / (dx * dy);
+    const std::size_t xa = x > 0 ? x - 1 : 0, xb = x + 1 < dx ? x + 1 : x;
+    // The half stencil as runs of slots, the same for every body of the cell: the rest of
+    // this cell and the next one along x, the row y + 1 and the three rows of layer z + 1
+    // (three cells along x each, consecutive in bin order).
+    const std::uint32_t ownEnd = cellStart_[c - x + xb + 1];
+    std::uint32_t runBegin[4], runEnd[4];
+    std::size_t runs = 0;
+    auto addRow = [&](std::size_t yy, std::size_t zz) {
+      const std::size_t row = dx * (yy + dy * zz);
+      runBegin[runs] = cellStart_[row + xa];
+      runEnd[runs] = cellStart_[row + xb + 1];
+      ++runs;
+    };
+    if (y + 1 < dy) addRow(y + 1, z);
+    if (z + 1 < dz) {
+      for (std::size_t yy = y > 0 ? y - 1 : 0; yy <= std::min(y + 1, dy - 1); ++yy) addRow(yy, z + 1);
+    }
+    std::size_t most = ownEnd - own0;
+    for (std::size_t r = 0; r < runs; ++r) most += runEnd[r] - runBegin[r];
+    for (std::uint32_t s = own0; s < own1; ++s) {
+      std::uint64_t* o = reserveKeys(out, used, most);
+      const Real x0 = loX_[s], x1 = hiX_[s], y0 = loY_[s], y1 = hiY_[s], z0 = loZ_[s], z1 = hiZ_[s];
+      const Vector3r cs = cen_[s];
+      const Real rs = reach_[s];
+      const bool rInf = !(rs < kInf);
+      const std::uint8_t fs = fixed_[s];
+      const BodyId id = cellBodies_[s];
+      std::size_t k = 0;
+      auto test = [&](std::uint32_t t) {
+        // The collider's tests (InsertionSortCollider::entriesPair), same expressions.
+        const bool box =
+            (loX_[t] <= x1) & (x0 <= hiX_[t]) & (loY_[t] <= y1) & (y0 <= hiY_[t]) & (loZ_[t] <= z1) & (z0 <= hiZ_[t]);
+        const Real rt = reach_[t];
+        const bool sphere = rInf | !(rt < kInf) | ((cs - cen_[t]).squaredNorm() <= (rs + rt) * (rs + rt));
+        const bool free = (fs & fixed_[t]) == 0;
+        o[k] = pairKey(id, cellBodies_[t]);
+        k += static_cast<std::size_t>(box & sphere & free);
+      };
+      for (std::uint32_t t = s + 1; t < ownEnd; ++t) test(t);
+      for (std::size_t r = 0; r < runs; ++r) {
+        for (std::uint32_t t = runBegin[r]; t < runEnd[r]; ++t) test(t);
+      }
+      used += k;
+    }
+  }
   out.resize(used);
 }
 

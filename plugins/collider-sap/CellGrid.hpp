@@ -124,10 +124,6 @@ class CellGrid {
     }
   }
 
-  /// Appends the keys of slot s's pairs among slots [begin, end) (collectPairs' tests).
-  void scanSlots(std::uint32_t s, std::uint32_t begin, std::uint32_t end, std::vector<std::uint64_t>& out,
-                 std::size_t& used) const;
-
   Real h_ = 0;
   Vector3r origin_ = Vector3r::Zero();  ///< lower corner of cell 0
   std::size_t dims_[3] = {0, 0, 0};

@@ -169,9 +169,13 @@ void InsertionSortCollider::run(Scene& scene) {
   if (!needsRun(scene)) return;
   if (!built_ || scene.bodiesVersion != bodiesVersion_ || scene.bodies.size() != order_.size()) rebuild(scene);
   updateBounds(scene);
-  sortEntries();
+  // The sorted array serves the sweep (and auto's count of its pairs): a run through the
+  // grid leaves it as it was, and the next sort has more to do; the order is total, so the
+  // array is the same either way.
+  sorted_ = false;
   const std::size_t n = order_.size();
   const Method m = choose(n);
+  if (m == Method::Sweep || grid_.large().size() > kDirectLarge) ensureSorted();
   const auto t0 = std::chrono::steady_clock::now();
   if (m == Method::Grid) {
     gridSweep();
@@ -186,7 +190,9 @@ void InsertionSortCollider::run(Scene& scene) {
     if (m == Method::Grid) {
       gridCost_ = (secs + buildSecs_) / gridWork_;
     } else {
-      sweepCost_ = secs / (sweepWork_ > 0 ? sweepWork_ : sweepCandidates() + static_cast<double>(n) + 1);
+      sweepWork_ = sweepCandidates() + static_cast<double>(n) + 1;
+      sweepCost_ = secs / sweepWork_;
+      sinceCount_ = 0;
     }
   }
   sortKeys();
@@ -312,18 +318,25 @@ void InsertionSortCollider::updateBounds(Scene& scene) {
   for (std::size_t k = 0; k < aspherical_.size(); ++k) {
     asphRadius_[k] = bodies.shape[static_cast<std::size_t>(aspherical_[k])]->boundingRadius();
   }
+  const auto axis = static_cast<Eigen::Index>(sortAxis_);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::isnan(lo_[i][axis])) {
+      throw std::runtime_error("InsertionSortCollider: body " + std::to_string(i) +
+                               " has a NaN bound (is its position finite?)");
+    }
+  }
+}
+
+void InsertionSortCollider::ensureSorted() {
+  if (sorted_) return;
+  sortEntries();
+  sorted_ = true;
 }
 
 void InsertionSortCollider::sortEntries() {
   const std::size_t n = order_.size();
   const auto axis = static_cast<Eigen::Index>(sortAxis_);
-  for (auto& e : order_) {
-    e.key = lo_[static_cast<std::size_t>(e.id)][axis];
-    if (std::isnan(e.key)) {
-      throw std::runtime_error("InsertionSortCollider: body " + std::to_string(e.id) +
-                               " has a NaN bound (is its position finite?)");
-    }
-  }
+  for (auto& e : order_) e.key = lo_[static_cast<std::size_t>(e.id)][axis];
 
   if (fullSort_) {
     std::sort(order_.begin(), order_.end(), less);
@@ -430,9 +443,8 @@ void InsertionSortCollider::gridSweep() {
   if (large.size() <= kDirectLarge) {
     for (std::size_t a = 0; a < large.size(); ++a) {
       for (std::size_t b = a + 1; b < large.size(); ++b) {
-        std::uint32_t k = rank_[static_cast<std::size_t>(large[a])], m = rank_[static_cast<std::size_t>(large[b])];
-        if (m < k) std::swap(k, m);
-        if (entriesPair(k, m)) withLarge.push_back(ContactContainer::key(large[a], large[b]));
+        if (bodiesPair(static_cast<std::size_t>(large[a]), static_cast<std::size_t>(large[b])))
+          withLarge.push_back(ContactContainer::key(large[a], large[b]));
       }
     }
   } else {
@@ -493,7 +505,6 @@ double InsertionSortCollider::sweepCandidates() const {
 }
 
 InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
-  sweepWork_ = 0;
   if (method_ == Method::Sweep || n < 2) return Method::Sweep;
   const auto t0 = std::chrono::steady_clock::now();
   const bool built = grid_.build(lo_, hi_, kCellsPerBody * n + 1024);
@@ -507,8 +518,14 @@ InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
   const double gridWork = grid_.candidatePairs() + 2 * nn + 1;
   gridWork_ = gridWork;
   if (gridCost_ == 0) return Method::Grid;
-  const double sweepWork = sweepCandidates() + nn + 1;
-  sweepWork_ = sweepWork;
+  // The sweep's count needs the sorted array: refreshed every kExploreEvery runs only (it
+  // changes slowly), so that most runs through the grid do not sort.
+  if (sweepWork_ == 0 || ++sinceCount_ >= kExploreEvery) {
+    ensureSorted();
+    sweepWork_ = sweepCandidates() + nn + 1;
+    sinceCount_ = 0;
+  }
+  const double sweepWork = sweepWork_;
   const double tGrid = gridCost_ * gridWork;
   if (sweepCost_ == 0) {
     // The sweep is tried once unless it would test far more pairs than the grid.

@@ -84,6 +84,8 @@ class InsertionSortCollider final : public Engine {
   void rebuild(const Scene& scene);
   void updateBounds(Scene& scene);
   void sortEntries();
+  /// Sorts the array unless this run did already.
+  void ensureSorted();
   /// The pairs by the sweep, as contact keys, into pairLists_.
   void sweep();
   /// The same pairs through the cell grid (built by choose()), into pairLists_.
@@ -104,6 +106,14 @@ class InsertionSortCollider final : public Engine {
     if (bMin_[m] > bMax_[k] || bMin_[k] > bMax_[m] || cMin_[m] > cMax_[k] || cMin_[k] > cMax_[m]) return false;
     if (sFixed_[k] != 0 && sFixed_[m] != 0) return false;  // two fixed bodies never interact
     return spheresOverlap(static_cast<std::size_t>(sId_[k]), static_cast<std::size_t>(sId_[m]));
+  }
+  /// The same tests of the bodies a and b (any two), from the boxes by id.
+  bool bodiesPair(std::size_t a, std::size_t b) const {
+    const Vector3r &la = lo_[a], &ha = hi_[a], &lb = lo_[b], &hb = hi_[b];
+    if (!(la[0] <= hb[0] && lb[0] <= ha[0] && la[1] <= hb[1] && lb[1] <= ha[1] && la[2] <= hb[2] && lb[2] <= ha[2]))
+      return false;
+    if (fixed_[a] != 0 && fixed_[b] != 0) return false;
+    return spheresOverlap(a, b);
   }
   bool spheresOverlap(std::size_t a, std::size_t b) const {
     const Real ra = reach_[a], rb = reach_[b];
@@ -126,9 +136,11 @@ class InsertionSortCollider final : public Engine {
   double sweepCost_ = 0, gridCost_ = 0;
   int sinceOther_ = 0;
   double buildSecs_ = 0;  ///< seconds the last grid build took
-  /// This run's counts of tested pairs plus bodies (auto): the grid's, and the sweep's or 0
-  /// when choose() did not need it.
+  /// Counts of tested pairs plus bodies (auto): the grid's of this run; the sweep's, 0 until
+  /// counted, then refreshed every kExploreEvery runs (sinceCount_) and after each sweep.
   double gridWork_ = 0, sweepWork_ = 0;
+  int sinceCount_ = 0;
+  bool sorted_ = false;  ///< the sorted array is this run's
   bool built_ = false;
   bool warnedNoRadius_ = false;
   bool fullSort_ = true;  ///< sort the next run with std::sort (fresh array)
