@@ -100,20 +100,6 @@ bool CellGrid::build(const std::vector<Vector3r>& lo, const std::vector<Vector3r
   return true;
 }
 
-void CellGrid::bindSpheres(const std::vector<Vector3r>& centre, const std::vector<Real>& reach,
-                           const std::vector<std::uint8_t>& fixed) {
-  const std::size_t m = cellBodies_.size();
-  cen_.resize(m);
-  reach_.resize(m);
-  fixed_.resize(m);
-  for (std::size_t s = 0; s < m; ++s) {
-    const auto i = static_cast<std::size_t>(cellBodies_[s]);
-    cen_[s] = centre[i];
-    reach_[s] = reach[i];
-    fixed_[s] = fixed[i];
-  }
-}
-
 namespace {
 
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
@@ -133,6 +119,23 @@ std::uint64_t* reserveKeys(std::vector<std::uint64_t>& out, std::size_t used, st
 }
 
 }  // namespace
+
+void CellGrid::bindSpheres(const std::vector<Vector3r>& centre, const std::vector<Real>& reach,
+                           const std::vector<std::uint8_t>& fixed) {
+  const std::size_t m = cellBodies_.size();
+  cen_.resize(m);
+  reach_.resize(m);
+  fixed_.resize(m);
+  for (std::size_t s = 0; s < m; ++s) {
+    const auto i = static_cast<std::size_t>(cellBodies_[s]);
+    cen_[s] = centre[i];
+    // The collider counts spheres of an infinite or undefined (NaN) reach as overlapping
+    // every other; an infinite reach gives that in the plain test (the centres of binned
+    // bodies are finite).
+    reach_[s] = reach[i] < kInf ? reach[i] : kInf;
+    fixed_[s] = fixed[i];
+  }
+}
 
 void CellGrid::collectPairs(std::size_t first, std::size_t last, std::vector<std::uint64_t>& out) const {
   const std::size_t dx = dims_[0], dy = dims_[1], dz = dims_[2];
@@ -162,26 +165,32 @@ void CellGrid::collectPairs(std::size_t first, std::size_t last, std::vector<std
     for (std::size_t r = 0; r < runs; ++r) most += runEnd[r] - runBegin[r];
     for (std::uint32_t s = own0; s < own1; ++s) {
       std::uint64_t* o = reserveKeys(out, used, most);
-      const Real x0 = loX_[s], x1 = hiX_[s], y0 = loY_[s], y1 = hiY_[s], z0 = loZ_[s], z1 = hiZ_[s];
       const Vector3r cs = cen_[s];
       const Real rs = reach_[s];
-      const bool rInf = !(rs < kInf);
+      // First the spheres (reaches infinite where the collider's test always passes, see
+      // bindSpheres), the candidates' slots kept in place of their keys; then the boxes and
+      // the fixed flags of the few that passed. Both passes without a branch.
+      std::size_t j = 0;
+      auto sphere = [&](std::uint32_t t) {
+        const Real rt = reach_[t];
+        o[j] = t;
+        j += static_cast<std::size_t>((cs - cen_[t]).squaredNorm() <= (rs + rt) * (rs + rt));
+      };
+      for (std::uint32_t t = s + 1; t < ownEnd; ++t) sphere(t);
+      for (std::size_t r = 0; r < runs; ++r) {
+        for (std::uint32_t t = runBegin[r]; t < runEnd[r]; ++t) sphere(t);
+      }
+      const Real x0 = loX_[s], x1 = hiX_[s], y0 = loY_[s], y1 = hiY_[s], z0 = loZ_[s], z1 = hiZ_[s];
       const std::uint8_t fs = fixed_[s];
       const BodyId id = cellBodies_[s];
       std::size_t k = 0;
-      auto test = [&](std::uint32_t t) {
-        // The collider's tests (InsertionSortCollider::entriesPair), same expressions.
+      for (std::size_t q = 0; q < j; ++q) {
+        const auto t = static_cast<std::uint32_t>(o[q]);
         const bool box =
             (loX_[t] <= x1) & (x0 <= hiX_[t]) & (loY_[t] <= y1) & (y0 <= hiY_[t]) & (loZ_[t] <= z1) & (z0 <= hiZ_[t]);
-        const Real rt = reach_[t];
-        const bool sphere = rInf | !(rt < kInf) | ((cs - cen_[t]).squaredNorm() <= (rs + rt) * (rs + rt));
         const bool free = (fs & fixed_[t]) == 0;
         o[k] = pairKey(id, cellBodies_[t]);
-        k += static_cast<std::size_t>(box & sphere & free);
-      };
-      for (std::uint32_t t = s + 1; t < ownEnd; ++t) test(t);
-      for (std::size_t r = 0; r < runs; ++r) {
-        for (std::uint32_t t = runBegin[r]; t < runEnd[r]; ++t) test(t);
+        k += static_cast<std::size_t>(box & free);
       }
       used += k;
     }
