@@ -284,6 +284,7 @@ void InsertionSortCollider::rebuild(const Scene& scene) {
   built_ = true;
   bodiesVersion_ = scene.bodiesVersion;
   fullSort_ = true;
+  gridWork_ = sweepWork_ = 0;  // counted again for the new bodies
 }
 
 void InsertionSortCollider::updateBounds(Scene& scene) {
@@ -514,13 +515,14 @@ InsertionSortCollider::Method InsertionSortCollider::choose(std::size_t n) {
   // Predicted seconds of each method: measured cost per tested pair and body times this
   // run's counts. An unmeasured method is tried first (the grid before the sweep).
   const double nn = static_cast<double>(n);
+  // The counts change slowly: refreshed every kExploreEvery runs only (the sweep's needs
+  // the sorted array, which most runs through the grid then do not sort).
+  const bool recount = gridCost_ == 0 || sweepWork_ == 0 || ++sinceCount_ >= kExploreEvery;
   // Per body: the binning, and the pairs with the large bodies (a layer of cells per wall).
-  const double gridWork = grid_.candidatePairs() + 2 * nn + 1;
-  gridWork_ = gridWork;
+  if (recount) gridWork_ = grid_.candidatePairs() + 2 * nn + 1;
+  const double gridWork = gridWork_;
   if (gridCost_ == 0) return Method::Grid;
-  // The sweep's count needs the sorted array: refreshed every kExploreEvery runs only (it
-  // changes slowly), so that most runs through the grid do not sort.
-  if (sweepWork_ == 0 || ++sinceCount_ >= kExploreEvery) {
+  if (recount) {
     ensureSorted();
     sweepWork_ = sweepCandidates() + nn + 1;
     sinceCount_ = 0;

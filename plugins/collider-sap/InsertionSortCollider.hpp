@@ -136,8 +136,8 @@ class InsertionSortCollider final : public Engine {
   double sweepCost_ = 0, gridCost_ = 0;
   int sinceOther_ = 0;
   double buildSecs_ = 0;  ///< seconds the last grid build took
-  /// Counts of tested pairs plus bodies (auto): the grid's of this run; the sweep's, 0 until
-  /// counted, then refreshed every kExploreEvery runs (sinceCount_) and after each sweep.
+  /// Counts of tested pairs plus bodies (auto), 0 until counted, then refreshed every
+  /// kExploreEvery runs (sinceCount_); the sweep's also after each sweep.
   double gridWork_ = 0, sweepWork_ = 0;
   int sinceCount_ = 0;
   bool sorted_ = false;  ///< the sorted array is this run's

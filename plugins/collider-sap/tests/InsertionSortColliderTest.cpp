@@ -233,6 +233,36 @@ TEST(InsertionSortCollider, GridGivesTheSweepsContactsInTheSweepsOrder) {
   }
 }
 
+TEST(InsertionSortCollider, GridWithManyLargeBodies) {
+  // Large bodies (more than four times the median box) are left out of the bins and tested
+  // against the cells their boxes reach; among themselves directly up to 64 of them, along
+  // their slab beyond. Both against brute force, with fixed ones among them.
+  for (const int numLarge : {20, 90}) {
+    World w;
+    randomScene(w, 2000, 5);
+    std::mt19937_64 rng(static_cast<unsigned>(numLarge));
+    std::uniform_real_distribution<Real> u(0, 10), h(1.5, 2.5);
+    for (int i = 0; i < numLarge; ++i) {
+      w.add(Vector3r(u(rng), u(rng), u(rng)), Vector3r(h(rng), h(rng), h(rng)), i % 3 == 0, i % 4 == 0);
+    }
+    auto grid = makeCollider(0.05, 0, "grid");
+    w.step(grid);
+    EXPECT_EQ(grid.gridRuns(), 1);
+    const auto expected = w.bruteForce(0.05);
+    EXPECT_EQ(w.pairs(), expected) << numLarge;
+    EXPECT_EQ(w.scene.contacts.size(), expected.size());
+    World v;
+    randomScene(v, 2000, 5);
+    std::mt19937_64 rng2(static_cast<unsigned>(numLarge));
+    for (int i = 0; i < numLarge; ++i) {
+      v.add(Vector3r(u(rng2), u(rng2), u(rng2)), Vector3r(h(rng2), h(rng2), h(rng2)), i % 3 == 0, i % 4 == 0);
+    }
+    auto sweep = makeCollider(0.05, 0, "sweep");
+    v.step(sweep);
+    EXPECT_EQ(v.orderedPairs(), w.orderedPairs()) << numLarge;
+  }
+}
+
 TEST(InsertionSortCollider, GridFallsBackToTheSweepWhenBodiesAreSpreadThin) {
   // One body a kilometre away: a grid over the lower corners would need ~1e13 cells.
   World w;
