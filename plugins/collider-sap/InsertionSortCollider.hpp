@@ -23,11 +23,11 @@ namespace sudodem {
 /// Sweep-and-prune broad phase with a fixed Verlet margin (SudoDEM's InsertionSortCollider).
 ///
 /// Each run computes the exact bounds of every body with its Bo1 functor, enlarges them by
-/// the Verlet distance, re-sorts a persistent array of the lower bounds along `sortAxis`
-/// with insertion sort and finds every pair of overlapping enlarged boxes, either by
-/// sweeping that array or through a cell grid (CellGrid), whichever the last runs measured
-/// faster. Both emit the same pairs in the same order (the sweep's), so the choice never
-/// changes a result.
+/// the Verlet distance and finds every pair of overlapping enlarged boxes, either by
+/// sweeping a persistent array of the lower bounds along `sortAxis` (re-sorted by insertion
+/// sort) or through a cell grid (CellGrid), whichever the last runs measured faster. Both
+/// find the same pairs; they are put in (id1, id2) order and merged with the contact list
+/// in one pass (ContactContainer::mergePairs), so the choice never changes a result.
 /// Between runs the collider only checks, in O(N), whether some body moved (or, if it is
 /// aspherical, turned) far enough to leave its enlarged box; until then every pair that can
 /// touch is already in the contact container.
