@@ -23,11 +23,11 @@ namespace sudodem {
 /// Sweep-and-prune broad phase with a fixed Verlet margin (SudoDEM's InsertionSortCollider).
 ///
 /// Each run computes the exact bounds of every body with its Bo1 functor, enlarges them by
-/// the Verlet distance, re-sorts a persistent array of the lower bounds along `sortAxis`
-/// with insertion sort and finds every pair of overlapping enlarged boxes, either by
-/// sweeping that array or through a cell grid (CellGrid), whichever the last runs measured
-/// faster. Both emit the same pairs in the same order (the sweep's), so the choice never
-/// changes a result.
+/// the Verlet distance and finds every pair of overlapping enlarged boxes, either by
+/// sweeping a persistent array of the lower bounds along `sortAxis` (re-sorted by insertion
+/// sort) or through a cell grid (CellGrid), whichever the last runs measured faster. Both
+/// find the same pairs; they are put in (id1, id2) order and merged with the contact list
+/// in one pass (ContactContainer::mergePairs), so the choice never changes a result.
 /// Between runs the collider only checks, in O(N), whether some body moved (or, if it is
 /// aspherical, turned) far enough to leave its enlarged box; until then every pair that can
 /// touch is already in the contact container.
@@ -84,18 +84,21 @@ class InsertionSortCollider final : public Engine {
   void rebuild(const Scene& scene);
   void updateBounds(Scene& scene);
   void sortEntries();
+  /// Sorts the array unless this run did already.
+  void ensureSorted();
+  /// The pairs by the sweep, as contact keys, into pairLists_.
   void sweep();
-  /// The pairs through the cell grid (built by the caller), in the sweep's order.
+  /// The same pairs through the cell grid (built by choose()), into pairLists_.
   void gridSweep();
+  /// pairLists_' keys, ascending, into keys_.
+  void sortKeys();
   /// Which method this run uses (builds the grid when it may be used).
   Method choose(std::size_t n);
   /// About how many pairs the sweep would test (sampled every 16th entry).
   double sweepCandidates() const;
-  /// The sweep's pairs of the entry at position k of the sorted array, appended to out.
-  void sweepEntry(std::size_t k, std::vector<std::pair<BodyId, BodyId>>& out) const;
-  void erasePairs(Scene& scene) const;
-  void insertPairs(Scene& scene) const;
-  bool overlap(std::size_t a, std::size_t b) const;
+  /// The keys of the sweep's pairs of the entry at position k of the sorted array,
+  /// appended to out.
+  void sweepEntry(std::size_t k, std::vector<std::uint64_t>& out) const;
   /// The sweep's tests of the entries at positions k < m of the sorted array (min_m >=
   /// min_k holds by the order): the boxes overlap, not both fixed, the spheres overlap.
   bool entriesPair(std::size_t k, std::size_t m) const {
@@ -103,6 +106,14 @@ class InsertionSortCollider final : public Engine {
     if (bMin_[m] > bMax_[k] || bMin_[k] > bMax_[m] || cMin_[m] > cMax_[k] || cMin_[k] > cMax_[m]) return false;
     if (sFixed_[k] != 0 && sFixed_[m] != 0) return false;  // two fixed bodies never interact
     return spheresOverlap(static_cast<std::size_t>(sId_[k]), static_cast<std::size_t>(sId_[m]));
+  }
+  /// The same tests of the bodies a and b (any two), from the boxes by id.
+  bool bodiesPair(std::size_t a, std::size_t b) const {
+    const Vector3r &la = lo_[a], &ha = hi_[a], &lb = lo_[b], &hb = hi_[b];
+    if (!(la[0] <= hb[0] && lb[0] <= ha[0] && la[1] <= hb[1] && lb[1] <= ha[1] && la[2] <= hb[2] && lb[2] <= ha[2]))
+      return false;
+    if (fixed_[a] != 0 && fixed_[b] != 0) return false;
+    return spheresOverlap(a, b);
   }
   bool spheresOverlap(std::size_t a, std::size_t b) const {
     const Real ra = reach_[a], rb = reach_[b];
@@ -125,9 +136,11 @@ class InsertionSortCollider final : public Engine {
   double sweepCost_ = 0, gridCost_ = 0;
   int sinceOther_ = 0;
   double buildSecs_ = 0;  ///< seconds the last grid build took
-  /// This run's counts of tested pairs plus bodies (auto): the grid's, and the sweep's or 0
-  /// when choose() did not need it.
+  /// Counts of tested pairs plus bodies (auto), 0 until counted, then refreshed every
+  /// kExploreEvery runs (sinceCount_); the sweep's also after each sweep.
   double gridWork_ = 0, sweepWork_ = 0;
+  int sinceCount_ = 0;
+  bool sorted_ = false;  ///< the sorted array is this run's
   bool built_ = false;
   bool warnedNoRadius_ = false;
   bool fullSort_ = true;  ///< sort the next run with std::sort (fresh array)
@@ -153,16 +166,15 @@ class InsertionSortCollider final : public Engine {
   std::vector<BodyId> sId_;
   std::vector<std::uint32_t> rank_;  ///< by body id: its position in the sorted array
   CellGrid grid_;
-  // The grid's scratch: pairs as positions in the sorted array, per chunk of cells (and one
-  // list for pairs with a large body), then sorted by a counting sort on the first.
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> rankPairs_;
-  std::vector<std::uint32_t> bucketStart_, bucketFill_;
-  std::vector<std::uint32_t> sorted_;
   std::vector<std::uint8_t> sFixed_;
 
-  /// Candidate pairs found in each fixed block of the sorted array, concatenated in block
-  /// order for insertion: the same order for any thread count.
-  std::vector<std::vector<std::pair<BodyId, BodyId>>> blockPairs_;
+  /// A run's pairs as contact keys, in lists filled in parallel (the sweep's blocks of the
+  /// sorted array, the grid's chunks of cells); their order does not matter: sortKeys()
+  /// puts the keys in ascending order, the same for any thread count.
+  std::vector<std::vector<std::uint64_t>> pairLists_;
+  std::size_t listsUsed_ = 0;
+  std::vector<std::uint64_t> keys_;  ///< the run's pairs, ascending (ContactContainer::mergePairs)
+  std::vector<std::uint32_t> bucketStart_, bucketFill_;
 };
 
 }  // namespace sudodem
