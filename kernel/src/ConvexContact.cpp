@@ -691,8 +691,10 @@ class Epa {
         return false;
       }
     }
+    // The faces before the first seen one stay where they are.
     int k = 0;
-    for (int f = 0; f < nf_; ++f)
+    while (!visible[k]) ++k;
+    for (int f = k + 1; f < nf_; ++f)
       if (!visible[f]) faces_[k++] = faces_[f];
     for (int e = 0; e < nh; ++e) faces_[k++] = fresh[e];
     nf_ = k;
