@@ -273,6 +273,10 @@ constexpr int kMaxEdges = 3 * kMaxFaces;
 constexpr int kEdgeWords = (kMaxVerts + 63) / 64;
 /// Faces within this fraction of the tolerance below a new EPA vertex count as seen by it.
 constexpr Real kCoplanar = 1e-2;
+/// A resumed polytope's retry when an expansion fails: faces within this many tolerances
+/// below the new vertex count as seen (the distortion of a polytope placed again after a
+/// step is some hundreds of tolerances in the benchmark of 0.1 cubes).
+constexpr Real kResumeSeen = 300;
 
 struct Face {
   int v[3];
@@ -317,7 +321,14 @@ class Epa {
         upperS_ = s2;
       }
       if (upperH_ - f.d <= tolAbs_) return Outcome::Converged;
-      if (!expand(s2)) return Outcome::Stuck;
+      if (!expand(s2, kCoplanar * tolAbs_, false)) {
+        // A resumed polytope is its vertices placed with two bodies that moved differently: no
+        // longer quite convex, and the faces the new point sees may not form a disc. Seeing
+        // also the faces it lies less than kResumeSeen tolerances below mostly joins them
+        // into one; the fan must then keep the origin strictly inside, so that the nearest
+        // plane still bounds the penetration. (Else a new GJK/EPA, as before: 35 % fewer.)
+        if (!resumed_ || !expand(s2, kResumeSeen * tolAbs_, true)) return Outcome::Stuck;
+      }
     }
   }
 
@@ -338,6 +349,7 @@ class Epa {
     }
     nv_ = n;
     nLocal_ = n;
+    resumed_ = true;
     interior_ /= n;
     nf_ = 0;
     for (const auto& t : c.faces) {
@@ -445,6 +457,7 @@ class Epa {
   /// The first nLocal_ vertices came from a cache (resume): their points in the bodies' frames.
   Vector3r loc1_[kMaxVerts - 8], loc2_[kMaxVerts - 8];
   int nLocal_ = 0;
+  bool resumed_ = false;  ///< resume() placed the polytope
   Face faces_[kMaxFaces];
   int nf_ = 0;
   int best_ = -1;
@@ -612,10 +625,11 @@ class Epa {
     return best;
   }
 
-  // Remove the faces the new point sees, close the hole with a fan from the horizon. The
-  // step is checked before it is committed: the horizon must be one simple loop and every
-  // new face well formed; otherwise the polytope stays as it was (Stuck).
-  bool expand(const Vertex& s) {
+  // Remove the faces the new point sees (lies above, or less than `below` under), close the
+  // hole with a fan from the horizon. The step is checked before it is committed: the horizon
+  // must be one simple loop and every new face well formed (with originInside, also with the
+  // origin strictly inside it); otherwise the polytope stays as it was (Stuck).
+  bool expand(const Vertex& s, Real below, bool originInside) {
     if (nv_ >= kMaxVerts) return false;
     bool visible[kMaxFaces];
     int from[kMaxEdges], to[kMaxEdges];
@@ -628,7 +642,7 @@ class Epa {
       // region pinch or split (the horizon not one loop: Stuck) in 8 % of the overlapping
       // cylinder/cone pairs of gjk's GjkCgalTest. Replacing the face instead moves the
       // surface by less than that hundredth.
-      visible[f] = f == best_ || F.m.dot(s.w - w_[F.v[0]]) > -kCoplanar * tolAbs_;
+      visible[f] = f == best_ || F.m.dot(s.w - w_[F.v[0]]) > -below;
       if (!visible[f]) continue;
       ++nVisible;
       for (int e = 0; e < 3; ++e) {
@@ -686,7 +700,7 @@ class Epa {
     addVertex(s);
     Face fresh[kMaxVerts];
     for (int e = 0; e < nh; ++e) {
-      if (!makeFace(hFrom[e], hTo[e], iv, fresh[e])) {
+      if (!makeFace(hFrom[e], hTo[e], iv, fresh[e]) || (originInside && !(fresh[e].d > tolAbs_))) {
         --nv_;
         return false;
       }
