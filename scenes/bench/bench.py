@@ -481,9 +481,36 @@ million = None
 load = {}
 
 
+latency = []  # per sphere round: the cross-core round trip in ns (None: not measured)
+_latency_exe = []
+
+
+def core_latency(scratch):
+    """The host's cross-core round trip (scenes/bench/core-latency.cpp), in ns, or None.
+    Compiled once with the system compiler; the two-thread figures depend on it."""
+    if NPROC < 2:
+        return None
+    if not _latency_exe:
+        exe = os.path.join(scratch, "core-latency")
+        cxx = shutil.which("c++") or shutil.which("g++")
+        src = os.path.join(ROOT, BENCH, "core-latency.cpp")
+        ok = cxx is not None and subprocess.run([cxx, "-O2", "-pthread", src, "-o", exe],
+                                                capture_output=True).returncode == 0
+        _latency_exe.append(exe if ok else None)
+        if not ok:
+            note("could not compile %s: no cross-core round trip in the report" % src)
+    if _latency_exe[0] is None:
+        return None
+    out = subprocess.run([_latency_exe[0]], capture_output=True, text=True).stdout
+    m = re.search(r"round-trip-ns ([0-9.]+)", out)
+    return float(m.group(1)) if m else None
+
+
 def stage_spheres(scratch):
     load["spheres_before"] = loadavg()
     for rnd in range(1, ROUNDS + 1):
+        if any(t > 1 for t in THREADS):
+            latency.append(core_latency(scratch))
         for scene in SCENES:
             for t in THREADS:
                 for code in CODES:
@@ -642,6 +669,11 @@ def report(started):
         if code in versions:
             p("- %s: %s" % (LABEL[code], versions[code]))
     p("- load average (1, 5, 15 min): %s" % "; ".join("%s %s" % (k.replace("_", " "), v) for k, v in load.items()))
+    if latency:
+        p("- cross-core round trip before each sphere round (scenes/bench/core-latency.cpp): %s. The host"
+          % ", ".join("n/a" if x is None else "%.0f ns" % x for x in latency))
+        p("  may place the two CPUs of a virtual machine near (one shared cache, ~120 ns) or far (~420 ns)")
+        p("  and move them: two threads gain much less in the far case (docs/performance.md)")
     p()
     p("Every round runs each configuration once with every code, one after the other; the")
     p("spread is over the rounds. particle-steps/s = particles x steps / the code's own timing")
