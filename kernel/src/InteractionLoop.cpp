@@ -67,13 +67,6 @@ struct ThreadTally {
   std::vector<InteractionLoop::FunctorTiming> list() const { return {rows, rows + count}; }
 };
 
-/// Asks the memory for what contact c's step will read, a few contacts before it runs:
-/// the bodies' state (body 2 is far in the arrays from body 1, whose contacts are
-/// adjacent) and, for a touching pair, its geometry and physics objects, which lie on the
-/// heap in the order the contacts first touched, not in contact order. In a dynamic scene
-/// these are cache misses the loop otherwise waits for one after the other (perf, pour-20k:
-/// the first loads of the geometry and of the physics were a quarter of the sphere step).
-/// Only addresses are formed here; nothing is loaded but the contact itself.
 /// The body arrays prefetchContact reads, taken once per loop: through the scene, each
 /// use reloaded the pointers after the step's stores (which may alias anything).
 struct BodyArrays {
@@ -85,6 +78,13 @@ struct BodyArrays {
       : pos(b.pos.data()), vel(b.vel.data()), angVel(b.angVel.data()), radius(b.radius.data()) {}
 };
 
+/// Asks the memory for what contact c's step will read, a few contacts before it runs:
+/// the bodies' state (body 2 is far in the arrays from body 1, whose contacts are
+/// adjacent) and, for a touching pair, its geometry and physics objects, which lie on the
+/// heap in the order the contacts first touched, not in contact order. In a dynamic scene
+/// these are cache misses the loop otherwise waits for one after the other (perf, pour-20k:
+/// the first loads of the geometry and of the physics were a quarter of the sphere step).
+/// Only addresses are formed here; nothing is loaded but the contact itself.
 [[gnu::always_inline]] inline void prefetchContact(const BodyArrays& b, const Contact& c) {
   const auto i2 = static_cast<std::size_t>(c.id2);
   __builtin_prefetch(b.pos + i2);

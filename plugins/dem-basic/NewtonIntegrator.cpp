@@ -128,13 +128,19 @@ void leapfrogLanes(BodyStore& b, Real dt, Real damping, const std::size_t* ids) 
 /// 1 / sqrt(1 + d) (|d| ~ 1e-16). Larger turns take the closed form. The result differs
 /// from the angle-axis form with libm's sincos by rounding only (a few 1e-16); nothing of
 /// a sphere's motion reads its orientation.
+/// The small turn's product before normalisation (x2 = (|w| h / 2)^2 < 1e-4): the series
+/// below, shared by sphereTurn and sphereTurnLanes so that both compute the same bits.
+[[gnu::always_inline]] inline Quaternionr smallTurn(const Quaternionr& q, const Vector3r& w, Real x2, Real h) {
+  const Real c = 1 - x2 * (0.5 - x2 * (1.0 / 24 - x2 * (1.0 / 720)));
+  const Real s = 0.5 * h * (1 - x2 * (1.0 / 6 - x2 * (1.0 / 120 - x2 * (1.0 / 5040))));
+  return Quaternionr(c, s * w.x(), s * w.y(), s * w.z()) * q;
+}
+
 [[gnu::always_inline]] inline Quaternionr sphereTurn(const Quaternionr& q, const Vector3r& w, Real wn2, Real h) {
   const Real x2 = 0.25 * wn2 * h * h;
   Quaternionr r;
   if (x2 < 1e-4) {
-    const Real c = 1 - x2 * (0.5 - x2 * (1.0 / 24 - x2 * (1.0 / 720)));
-    const Real s = 0.5 * h * (1 - x2 * (1.0 / 6 - x2 * (1.0 / 120 - x2 * (1.0 / 5040))));
-    r = Quaternionr(c, s * w.x(), s * w.y(), s * w.z()) * q;
+    r = smallTurn(q, w, x2, h);
   } else {
     const Real wn = std::sqrt(wn2);
     r = AngleAxisr(wn * h, w / wn) * q;
@@ -165,11 +171,7 @@ template <int N>
     return;
   }
   Quaternionr r[N];
-  for (int l = 0; l < N; ++l) {
-    const Real c = 1 - x2[l] * (0.5 - x2[l] * (1.0 / 24 - x2[l] * (1.0 / 720)));
-    const Real s = 0.5 * h * (1 - x2[l] * (1.0 / 6 - x2[l] * (1.0 / 120 - x2[l] * (1.0 / 5040))));
-    r[l] = Quaternionr(c, s * w[l].x(), s * w[l].y(), s * w[l].z()) * ori[ids[l]];
-  }
+  for (int l = 0; l < N; ++l) r[l] = smallTurn(ori[ids[l]], w[l], x2[l], h);
   for (int l = 0; l < N; ++l) normalise(r[l]);
   for (int l = 0; l < N; ++l) ori[ids[l]] = r[l];
 }
